@@ -1,0 +1,10 @@
+find_package(CLI11 REQUIRED)
+add_executable(percept main.cpp prepare.cpp listing.cpp run.cpp)
+target_link_libraries(percept PRIVATE percept::core CLI11::CLI11)
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE PERCEPT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PERCEPT_REVISION)
+  set(PERCEPT_REVISION "unknown")
+endif()
+target_compile_definitions(percept PRIVATE PERCEPT_REVISION="${PERCEPT_REVISION}")
+install(TARGETS percept RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

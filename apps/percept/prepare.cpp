@@ -1,0 +1,72 @@
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "percept/runtime/registry.hpp"
+
+namespace percept::cli {
+
+bool prepare(const PipelineArgs& args, PreparedPipeline& out, int& exit_code) {
+  PipelineRequest request;
+  request.path = args.path;
+  request.variant = args.variant;
+  for (const auto& s : args.sets) {
+    auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      fmt::print(stderr, "error: --set '{}' is not of the form name=value or node.param=value\n", s);
+      exit_code = kExitInvalid;
+      return false;
+    }
+    std::string key = s.substr(0, eq), value = s.substr(eq + 1);
+    (key.find('.') == std::string::npos ? request.variables : request.overrides)[key] = value;
+  }
+  if (!args.out.empty()) request.variables["out"] = args.out;
+  Diagnostics diag;
+  out.loaded = load_pipeline(request, diag);
+  Registry& registry = Registry::global();
+  std::vector<std::filesystem::path> extra(out.loaded.file.plugin_path.begin(), out.loaded.file.plugin_path.end());
+  registry.load_from(extra);
+  for (const auto& p : registry.problems())
+    fmt::print(stderr, "warning: plugin library {} was not loaded: {}\n", p.path.string(), p.reason);
+  out.graph = build_graph(out.loaded.file.name, out.loaded.nodes, registry, diag);
+  if (!diag.empty()) {
+    fmt::print(stderr, "{}", diag.format());
+    exit_code = kExitInvalid;
+    return false;
+  }
+  return true;
+}
+
+int validate_pipeline(const PipelineArgs& args) {
+  PreparedPipeline p;
+  int code = kExitOk;
+  if (!prepare(args, p, code)) return code;
+  fmt::print("{}: valid ({} nodes{})\n", args.path, p.graph.nodes.size(),
+             args.variant.empty() ? "" : ", variant " + args.variant);
+  return kExitOk;
+}
+
+int print_graph(const PipelineArgs& args) {
+  PreparedPipeline p;
+  int code = kExitOk;
+  if (!prepare(args, p, code)) return code;
+  fmt::print("{}", to_dot(p.graph));
+  return kExitOk;
+}
+
+int list_variants(const std::string& path) {
+  try {
+    PipelineFile file = read_pipeline_header(path);
+    fmt::print("{:<20} {}\n", "base", "the pipeline as written");
+    for (const auto& v : file.variants) {
+      std::string nodes;
+      for (const auto& n : v.patched_nodes) nodes += (nodes.empty() ? "" : ", ") + n;
+      fmt::print("{:<20} {}{}\n", v.name, v.doc, nodes.empty() ? "" : " (patches: " + nodes + ")");
+    }
+  } catch (const InvalidPipeline& e) {
+    fmt::print(stderr, "{}", e.diagnostics().format());
+    return kExitInvalid;
+  }
+  return kExitOk;
+}
+
+}  // namespace percept::cli

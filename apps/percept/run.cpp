@@ -1,0 +1,134 @@
+// `percept run`: loads, validates and runs a pipeline; progress on stderr, a per-node table at the
+// end and summary.json in the output folder. SIGINT/SIGTERM stop the sources and let the graph drain
+// so every sink closes its files; a second signal aborts at once.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+
+#include "commands.hpp"
+#include "percept/runtime/executor.hpp"
+
+#ifndef PERCEPT_REVISION
+#define PERCEPT_REVISION "unknown"
+#endif
+
+namespace percept::cli {
+
+namespace {
+
+Executor* g_executor = nullptr;
+volatile std::sig_atomic_t g_signals = 0;
+
+void on_signal(int) {
+  if (g_signals != 0) _exit(130);
+  g_signals = 1;
+  if (g_executor != nullptr) g_executor->request_stop();
+}
+
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1) {}
+  void update(double fraction) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (tty_ && since > 0.1) {
+      const int width = 40, filled = static_cast<int>(fraction * width);
+      fmt::print(stderr, "\r[{}{}] {:5.1f}%", std::string(static_cast<std::size_t>(filled), '#'),
+                 std::string(static_cast<std::size_t>(width - filled), ' '), 100.0 * fraction);
+      last_ = now;
+      drawn_ = true;
+    } else if (!tty_ && since > 5.0) {
+      fmt::print(stderr, "progress: {:.1f}%\n", 100.0 * fraction);
+      last_ = now;
+    }
+  }
+  void finish() {
+    if (drawn_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  bool quiet_, tty_, drawn_ = false;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return out + "\"";
+}
+
+void write_summary(const std::filesystem::path& file, const PreparedPipeline& p, const std::string& variant, const RunSummary& s) {
+  std::ofstream out(file);
+  out << "{\n  \"pipeline\": " << json_string(p.loaded.file.name) << ",\n  \"file\": " << json_string(p.loaded.file.path.string())
+      << ",\n  \"variant\": " << json_string(variant.empty() ? "base" : variant) << ",\n  \"revision\": " << json_string(PERCEPT_REVISION)
+      << ",\n  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n  \"wall_seconds\": " << fmt::format("{:.6f}", s.wall_seconds)
+      << ",\n  \"variables\": {";
+  bool first = true;
+  for (const auto& [k, v] : p.loaded.variables) {
+    out << (first ? "" : ",") << "\n    " << json_string(k) << ": " << json_string(v);
+    first = false;
+  }
+  out << "\n  },\n  \"nodes\": [";
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+    const auto& n = s.nodes[i];
+    out << (i ? "," : "") << "\n    {\"name\": " << json_string(n.name) << ", \"type\": " << json_string(n.type) << ", \"packets_in\": " << n.packets_in
+        << ", \"packets_out\": " << n.packets_out << ", \"calls\": " << n.calls
+        << fmt::format(", \"mean_ms\": {:.6f}, \"max_ms\": {:.6f}}}", n.calls ? 1e3 * n.total_seconds / static_cast<double>(n.calls) : 0.0,
+                       1e3 * n.max_seconds);
+  }
+  out << "\n  ]\n}\n";
+}
+
+}  // namespace
+
+int run_pipeline(const RunArgs& args) {
+  PreparedPipeline p;
+  int code = kExitOk;
+  if (!prepare(args.pipeline, p, code)) return code;
+  const std::filesystem::path out_dir = p.loaded.variables.at("out");
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    fmt::print(stderr, "error: cannot create the output folder '{}': {}\n", out_dir.string(), ec.message());
+    return kExitInvalid;
+  }
+
+  Progress progress(args.quiet);
+  ExecutorOptions options;
+  options.threads = args.threads;
+  options.on_progress = [&](double f) { progress.update(f); };
+  Executor executor(p.graph, options);
+  g_executor = &executor;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  RunSummary summary;
+  try {
+    summary = executor.run();
+  } catch (const RunError& e) {
+    progress.finish();
+    g_executor = nullptr;
+    fmt::print(stderr, "error: {}\nThe run stopped; every node was closed, so outputs written so far in {} are complete.\n", e.what(),
+               out_dir.string());
+    return kExitFailure;
+  }
+  g_executor = nullptr;
+  progress.finish();
+  write_summary(out_dir / "summary.json", p, args.pipeline.variant, summary);
+
+  if (!args.quiet) {
+    fmt::print("{:<20} {:<20} {:>10} {:>10} {:>10} {:>10}\n", "node", "type", "in", "out", "mean ms", "max ms");
+    for (const auto& n : summary.nodes)
+      fmt::print("{:<20} {:<20} {:>10} {:>10} {:>10.3f} {:>10.3f}\n", n.name, n.type, n.packets_in, n.packets_out,
+                 n.calls ? 1e3 * n.total_seconds / static_cast<double>(n.calls) : 0.0, 1e3 * n.max_seconds);
+    fmt::print("{} in {:.2f} s{}; outputs in {}\n", p.loaded.file.name, summary.wall_seconds, summary.interrupted ? " (interrupted)" : "",
+               out_dir.string());
+  }
+  return kExitOk;
+}
+
+}  // namespace percept::cli

@@ -1,0 +1,59 @@
+// Runs a graph on files, deterministically: every node sees the same input sets in the same order
+// whatever the number of threads, because an input set is formed only from inputs known to be
+// complete up to its timestamp (timestamp bounds), never from what happens to have arrived.
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "percept/runtime/graph.hpp"
+
+namespace percept {
+
+struct NodeStats {
+  std::string name;
+  std::string type;
+  std::int64_t packets_in = 0;
+  std::int64_t packets_out = 0;
+  std::int64_t calls = 0;
+  double total_seconds = 0.0;
+  double max_seconds = 0.0;
+};
+
+struct RunSummary {
+  std::vector<NodeStats> nodes;  // in graph order
+  double wall_seconds = 0.0;
+  bool interrupted = false;
+};
+
+struct ExecutorOptions {
+  int threads = 1;
+  // A source whose consumers already hold this many packets waits (unless nothing else can run).
+  std::size_t source_queue_limit = 64;
+  std::function<void(double fraction)> on_progress;  // called from the scheduler, throttled by caller
+};
+
+// A failure while running: names the node and what went wrong. Outputs written so far are closed.
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Executor {
+ public:
+  Executor(const Graph& graph, ExecutorOptions options);
+  ~Executor();
+  // Opens every node, runs until every stream has ended, closes every node.
+  RunSummary run();
+  // Asks the sources to stop (SIGINT): queued packets drain and every node closes. Signal-safe.
+  void request_stop() { stop_requested_.store(true); }
+
+ private:
+  struct State;
+  const Graph& graph_;
+  ExecutorOptions options_;
+  std::atomic<bool> stop_requested_{false};
+};
+
+}  // namespace percept

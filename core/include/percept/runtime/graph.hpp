@@ -1,0 +1,90 @@
+// A validated graph of node instances, built programmatically (like Drake's DiagramBuilder) or from
+// a YAML pipeline. build() checks everything at once: parameters against each node's declaration,
+// connections (ports exist, types agree), required inputs, and cycles not marked as back-edges.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "percept/parameter.hpp"
+#include "percept/plugin.hpp"
+#include "percept/runtime/diagnostics.hpp"
+#include "percept/runtime/sync_policy.hpp"
+
+namespace percept {
+
+class Registry;
+
+struct ParamText {
+  std::string name;
+  bool is_list = false;
+  std::string text;                // scalar
+  std::vector<std::string> items;  // list
+  SourceLocation where;            // of the value
+  SourceLocation key_where;        // of the key
+  bool unresolved = false;         // an undefined variable was already reported
+};
+
+struct Connection {
+  std::string to_port;
+  std::string from_node;
+  std::string from_port;
+  bool back_edge = false;
+  SourceLocation where;
+};
+
+struct SyncText {
+  std::string policy = "exact";
+  double tolerance_s = 0.0;
+  std::string primary;  // empty: the first declared input
+  SourceLocation where;
+};
+
+struct NodeSpec {
+  std::string name;
+  std::string type;
+  std::vector<ParamText> params;
+  std::vector<Connection> inputs;
+  std::optional<SyncText> sync;
+  SourceLocation where;       // of the node's key
+  SourceLocation type_where;  // of its type value
+};
+
+struct GraphEdge {
+  int from_node = -1;
+  int from_port = -1;
+  int to_port = -1;
+  bool back_edge = false;
+};
+
+struct GraphNode {
+  std::string name;
+  const NodeFactory* factory = nullptr;
+  std::string library;
+  Parameters params;
+  std::vector<std::optional<GraphEdge>> inputs;  // per declared input; nullopt = unconnected
+  std::vector<std::string> output_types;         // resolved (Any outputs take their input's type)
+  SyncSpec sync;
+  SourceLocation where;
+
+  const NodeContract& contract() const { return factory->contract; }
+};
+
+struct Graph {
+  std::string name;
+  std::vector<GraphNode> nodes;
+  std::vector<int> topological_order;  // ignoring back-edges
+  int find(const std::string& node_name) const;
+};
+
+// Checks and resolves `specs` against `registry`; throws InvalidPipeline listing every problem.
+Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, const Registry& registry);
+// The same, adding problems to `diag`; the graph is usable only when `diag` stays empty.
+Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, const Registry& registry, Diagnostics& diag);
+
+// Graphviz DOT of a graph: nodes with their types, edges labelled with ports and types.
+std::string to_dot(const Graph& graph);
+
+}  // namespace percept

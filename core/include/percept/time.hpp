@@ -1,0 +1,24 @@
+// Time in Percept: int64 nanoseconds from the start of a recording (files) or from a monotonic
+// clock (devices). See ../shared/design/conventions.md, "Time".
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace percept {
+
+using Timestamp = std::int64_t;  // nanoseconds
+
+inline constexpr Timestamp kNanosPerSecond = 1'000'000'000;
+// No packet is ever stamped at or after kTimestampMax: a stream whose bound reaches it has ended.
+inline constexpr Timestamp kTimestampMax = std::numeric_limits<Timestamp>::max();
+inline constexpr Timestamp kTimestampMin = std::numeric_limits<Timestamp>::min();
+
+constexpr Timestamp seconds_to_ns(double s) { return static_cast<Timestamp>(s * 1e9 + (s >= 0 ? 0.5 : -0.5)); }
+constexpr double ns_to_seconds(Timestamp t) { return static_cast<double>(t) * 1e-9; }
+
+// Exact decimal seconds ("1.25", "0.000000001"): no rounding, so text outputs are reproducible.
+std::string format_seconds(Timestamp t);
+
+}  // namespace percept

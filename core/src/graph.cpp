@@ -1,0 +1,286 @@
+#include "percept/runtime/graph.hpp"
+
+#include <fmt/format.h>
+
+#include <functional>
+#include <set>
+
+#include "percept/runtime/registry.hpp"
+
+namespace percept {
+
+int Graph::find(const std::string& node_name) const {
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].name == node_name) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+
+std::string describe_node(const GraphNode& n) { return fmt::format("'{}' ({})", n.name, n.contract().type()); }
+
+std::vector<std::string> names_of(const std::vector<PortSpec>& ports) {
+  std::vector<std::string> out;
+  for (const auto& p : ports) out.push_back(p.name);
+  return out;
+}
+
+std::string list_or_none(const std::vector<std::string>& names) {
+  if (names.empty()) return "none";
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + ("'" + names[i] + "'");
+  return out;
+}
+
+void resolve_params(const NodeSpec& spec, GraphNode& node, Diagnostics& diag) {
+  const NodeContract& contract = node.contract();
+  std::set<std::string> given;
+  for (const auto& p : spec.params) {
+    const ParamSpec* ps = contract.find_param(p.name);
+    if (ps == nullptr) {
+      std::vector<std::string> names;
+      for (const auto& s : contract.params()) names.push_back(s.name);
+      std::string hint = did_you_mean(p.name, names);
+      diag.error(p.key_where, fmt::format("unknown parameter '{}' of node {}{}", p.name, describe_node(node), hint.empty() ? "" : "; " + hint),
+                 fmt::format("parameters of {} are {} (see `percept inspect {}`)", contract.type(), list_or_none(names),
+                             contract.type()));
+      continue;
+    }
+    given.insert(p.name);
+    if (p.unresolved) continue;
+    auto parsed = p.is_list ? parse_param_list(*ps, p.items) : parse_param(*ps, p.text);
+    if (auto* reason = std::get_if<std::string>(&parsed)) {
+      diag.error(p.where, fmt::format("parameter '{}' of node {}: {}", p.name, describe_node(node), *reason),
+                 fmt::format("give {} {}", p.name, ps->expectation()));
+      continue;
+    }
+    ParamValue value = std::get<ParamValue>(parsed);
+    if (auto problem = check_param(*ps, value)) {
+      diag.error(p.where, fmt::format("parameter '{}' of node {}: {}", p.name, describe_node(node), *problem),
+                 ps->doc.empty() ? std::string{} : fmt::format("{}: {}", p.name, ps->doc));
+      continue;
+    }
+    node.params.set(p.name, std::move(value));
+  }
+  for (const auto& ps : contract.params()) {
+    if (given.count(ps.name)) continue;
+    if (ps.default_value) {
+      node.params.set(ps.name, *ps.default_value);
+    } else {
+      diag.error(spec.where, fmt::format("node {} is missing required parameter '{}' ({})", describe_node(node), ps.name, ps.doc),
+                 fmt::format("add `{}: <{}>` under nodes.{}.params", ps.name, ps.expectation(), node.name));
+    }
+  }
+}
+
+}  // namespace
+
+Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, const Registry& registry) {
+  Diagnostics diag;
+  Graph graph = build_graph(name, specs, registry, diag);
+  if (!diag.empty()) throw InvalidPipeline(std::move(diag));
+  return graph;
+}
+
+Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, const Registry& registry, Diagnostics& diag) {
+  Graph graph;
+  graph.name = name;
+  std::vector<const NodeSpec*> spec_of;
+  std::set<std::string> names;
+  for (const auto& spec : specs) {
+    if (!names.insert(spec.name).second) {
+      diag.error(spec.where, fmt::format("node '{}' is defined twice", spec.name), "give every node a unique name");
+      continue;
+    }
+    const RegisteredNode* reg = registry.find(spec.type);
+    if (reg == nullptr) {
+      std::string hint = did_you_mean(spec.type, registry.node_types());
+      diag.error(spec.type_where, fmt::format("unknown node type '{}' for node '{}'{}", spec.type, spec.name, hint.empty() ? "" : "; " + hint),
+                 "`percept plugins` lists the node types found on the plugin path");
+      continue;
+    }
+    GraphNode node;
+    node.name = spec.name;
+    node.factory = reg->factory;
+    node.library = reg->library->name;
+    node.where = spec.where;
+    node.inputs.resize(node.contract().inputs().size());
+    node.output_types.resize(node.contract().outputs().size());
+    for (std::size_t i = 0; i < node.output_types.size(); ++i) node.output_types[i] = node.contract().outputs()[i].type;
+    graph.nodes.push_back(std::move(node));
+    spec_of.push_back(&spec);
+  }
+
+  // Parameters, connections, sync.
+  for (std::size_t ni = 0; ni < graph.nodes.size(); ++ni) {
+    GraphNode& node = graph.nodes[ni];
+    const NodeSpec& spec = *spec_of[ni];
+    const NodeContract& contract = node.contract();
+    resolve_params(spec, node, diag);
+    std::set<std::string> attempted;  // a broken connection is reported once, not also as missing
+    for (const auto& c : spec.inputs) {
+      attempted.insert(c.to_port);
+      int to_port = -1;
+      for (std::size_t i = 0; i < contract.inputs().size(); ++i)
+        if (contract.inputs()[i].name == c.to_port) to_port = static_cast<int>(i);
+      if (to_port < 0) {
+        auto inputs = names_of(contract.inputs());
+        std::string hint = did_you_mean(c.to_port, inputs);
+        diag.error(c.where, fmt::format("node {} has no input '{}'{}", describe_node(node), c.to_port, hint.empty() ? "" : "; " + hint),
+                   fmt::format("inputs of {} are {}", contract.type(), list_or_none(inputs)));
+        continue;
+      }
+      int from = graph.find(c.from_node);
+      if (from < 0) {
+        std::vector<std::string> all;
+        for (const auto& s : specs) all.push_back(s.name);
+        std::string hint = did_you_mean(c.from_node, all);
+        diag.error(c.where, fmt::format("input '{}' of node {} connects to unknown node '{}'{}", c.to_port, describe_node(node), c.from_node,
+                                        hint.empty() ? "" : "; " + hint),
+                   "write the connection as <node>.<output port> naming a node of this pipeline");
+        continue;
+      }
+      const GraphNode& producer = graph.nodes[static_cast<std::size_t>(from)];
+      int from_port = -1;
+      for (std::size_t i = 0; i < producer.contract().outputs().size(); ++i)
+        if (producer.contract().outputs()[i].name == c.from_port) from_port = static_cast<int>(i);
+      if (from_port < 0) {
+        auto outputs = names_of(producer.contract().outputs());
+        std::string hint = did_you_mean(c.from_port, outputs);
+        diag.error(c.where, fmt::format("input '{}' of node {} connects to '{}.{}', but {} has no output '{}'{}", c.to_port, describe_node(node),
+                                        c.from_node, c.from_port, describe_node(producer), c.from_port, hint.empty() ? "" : "; " + hint),
+                   fmt::format("outputs of {} are {}", producer.contract().type(), list_or_none(outputs)));
+        continue;
+      }
+      node.inputs[static_cast<std::size_t>(to_port)] = GraphEdge{from, from_port, to_port, c.back_edge};
+    }
+    for (std::size_t i = 0; i < contract.inputs().size(); ++i) {
+      const PortSpec& port = contract.inputs()[i];
+      if (!node.inputs[i] && !port.optional && !attempted.count(port.name))
+        diag.error(spec.where, fmt::format("required input '{}' ({}) of node {} is not connected", port.name, port.type, describe_node(node)),
+                   fmt::format("add `{}: <node>.<port>` under nodes.{}.inputs", port.name, node.name));
+    }
+    if (spec.sync) {
+      const SyncText& s = *spec.sync;
+      const auto& policies = sync_policy_names();
+      if (std::find(policies.begin(), policies.end(), s.policy) == policies.end()) {
+        diag.error(s.where, fmt::format("unknown sync policy '{}' for node '{}'", s.policy, node.name), "use one of: exact, nearest, latest");
+      } else {
+        node.sync.policy = s.policy;
+      }
+      if (s.tolerance_s < 0)
+        diag.error(s.where, fmt::format("sync tolerance of node '{}' is negative ({} s)", node.name, s.tolerance_s), "give a tolerance >= 0");
+      node.sync.tolerance = seconds_to_ns(s.tolerance_s);
+      if (!s.primary.empty()) {
+        const PortSpec* p = contract.find_input(s.primary);
+        if (p == nullptr)
+          diag.error(s.where, fmt::format("sync primary '{}' of node {} is not one of its inputs", s.primary, describe_node(node)),
+                     fmt::format("inputs of {} are {}", contract.type(), list_or_none(names_of(contract.inputs()))));
+        else
+          node.sync.primary = static_cast<int>(p - contract.inputs().data());
+      }
+    }
+  }
+
+  // Resolve outputs that follow an input's type, until nothing changes (chains of pass-throughs).
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (auto& node : graph.nodes) {
+      for (std::size_t o = 0; o < node.output_types.size(); ++o) {
+        const PortSpec& out = node.contract().outputs()[o];
+        if (out.type_follows.empty() || node.output_types[o] != kAnyType) continue;
+        const PortSpec* in = node.contract().find_input(out.type_follows);
+        if (in == nullptr) continue;
+        const auto& edge = node.inputs[static_cast<std::size_t>(in - node.contract().inputs().data())];
+        if (!edge) continue;
+        const std::string& upstream = graph.nodes[static_cast<std::size_t>(edge->from_node)].output_types[static_cast<std::size_t>(edge->from_port)];
+        if (upstream != kAnyType) {
+          node.output_types[o] = upstream;
+          changed = true;
+        }
+      }
+    }
+  }
+
+  // Types of every connection.
+  for (std::size_t ni = 0; ni < graph.nodes.size(); ++ni) {
+    const GraphNode& node = graph.nodes[ni];
+    const NodeSpec& spec = *spec_of[ni];
+    for (const auto& edge : node.inputs) {
+      if (!edge) continue;
+      const PortSpec& in = node.contract().inputs()[static_cast<std::size_t>(edge->to_port)];
+      const GraphNode& producer = graph.nodes[static_cast<std::size_t>(edge->from_node)];
+      const std::string& produced = producer.output_types[static_cast<std::size_t>(edge->from_port)];
+      if (in.type == kAnyType || produced == kAnyType || in.type == produced) continue;
+      std::vector<std::string> candidates;
+      for (const auto& other : graph.nodes)
+        for (std::size_t o = 0; o < other.output_types.size(); ++o)
+          if (other.output_types[o] == in.type && other.name != node.name)
+            candidates.push_back(other.name + "." + other.contract().outputs()[o].name);
+      SourceLocation where = spec.where;
+      for (const auto& c : spec.inputs)
+        if (c.to_port == in.name) where = c.where;
+      diag.error(where,
+                 fmt::format("input '{}' of node {} takes {}, but '{}.{}' ({}) produces {}", in.name, describe_node(node), in.type,
+                             producer.name, producer.contract().outputs()[static_cast<std::size_t>(edge->from_port)].name,
+                             producer.contract().type(), produced),
+                 candidates.empty() ? fmt::format("connect '{}.{}' to an output of type {}", node.name, in.name, in.type)
+                                    : fmt::format("connect '{}.{}' to a {} output, e.g. '{}'", node.name, in.name, in.type, candidates.front()));
+    }
+  }
+
+  // Cycles not marked as back-edges; the topological order ignores back-edges.
+  const std::size_t n = graph.nodes.size();
+  std::vector<int> state(n, 0);  // 0 new, 1 on stack, 2 done
+  std::vector<int> stack;
+  bool cycle_reported = false;
+  std::function<void(int)> visit = [&](int v) {
+    state[static_cast<std::size_t>(v)] = 1;
+    stack.push_back(v);
+    for (const auto& edge : graph.nodes[static_cast<std::size_t>(v)].inputs) {
+      if (!edge || edge->back_edge) continue;
+      int u = edge->from_node;
+      if (state[static_cast<std::size_t>(u)] == 1 && !cycle_reported) {
+        cycle_reported = true;
+        auto at = std::find(stack.begin(), stack.end(), u);
+        std::string path;
+        for (auto it = at; it != stack.end(); ++it) path += graph.nodes[static_cast<std::size_t>(*it)].name + " <- ";
+        path += graph.nodes[static_cast<std::size_t>(u)].name;
+        diag.error(graph.nodes[static_cast<std::size_t>(v)].where,
+                   fmt::format("cycle without a back-edge: {} (each node reads from the next)", path),
+                   fmt::format("mark one connection of the cycle as a back-edge, e.g. `{}: {{from: {}.{}, back_edge: true}}` under "
+                               "nodes.{}.inputs, or remove the cycle",
+                               graph.nodes[static_cast<std::size_t>(v)].contract().inputs()[static_cast<std::size_t>(edge->to_port)].name,
+                               graph.nodes[static_cast<std::size_t>(u)].name,
+                               graph.nodes[static_cast<std::size_t>(u)].contract().outputs()[static_cast<std::size_t>(edge->from_port)].name,
+                               graph.nodes[static_cast<std::size_t>(v)].name));
+      }
+      if (state[static_cast<std::size_t>(u)] == 0) visit(u);
+    }
+    stack.pop_back();
+    state[static_cast<std::size_t>(v)] = 2;
+    graph.topological_order.push_back(v);
+  };
+  for (std::size_t v = 0; v < n; ++v)
+    if (state[v] == 0) visit(static_cast<int>(v));
+
+  return graph;
+}
+
+std::string to_dot(const Graph& graph) {
+  std::string out = fmt::format("digraph \"{}\" {{\n  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n", graph.name);
+  for (const auto& node : graph.nodes)
+    out += fmt::format("  \"{}\" [label=\"{}\\n({})\"];\n", node.name, node.name, node.contract().type());
+  for (const auto& node : graph.nodes)
+    for (const auto& edge : node.inputs) {
+      if (!edge) continue;
+      const GraphNode& from = graph.nodes[static_cast<std::size_t>(edge->from_node)];
+      out += fmt::format("  \"{}\" -> \"{}\" [label=\"{} → {}\\n{}\"{}];\n", from.name, node.name,
+                         from.contract().outputs()[static_cast<std::size_t>(edge->from_port)].name,
+                         node.contract().inputs()[static_cast<std::size_t>(edge->to_port)].name,
+                         from.output_types[static_cast<std::size_t>(edge->from_port)], edge->back_edge ? ", style=dashed, constraint=false" : "");
+    }
+  return out + "}\n";
+}
+
+}  // namespace percept

@@ -1,0 +1,414 @@
+#include "percept/runtime/pipeline.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <set>
+
+namespace percept {
+
+namespace {
+
+// yaml-cpp's non-const operator[] mutates documents (platform-facts.md): every lookup here is const.
+using Yaml = const YAML::Node;
+
+struct NodePatch {
+  NodeSpec spec;
+  bool remove = false;
+  bool has_type = false;
+  std::vector<std::string> disconnected;  // inputs set to null
+};
+
+struct ParsedVariant {
+  VariantSpec info;
+  std::vector<NodePatch> patches;
+};
+
+struct ParsedFile {
+  PipelineFile file;
+  std::vector<NodeSpec> nodes;
+  std::vector<ParsedVariant> variants;
+  SourceLocation variants_where;
+};
+
+class Parser {
+ public:
+  Parser(std::string file, Diagnostics& diag) : file_(std::move(file)), diag_(diag) {}
+
+  SourceLocation at(const YAML::Mark& mark, const std::string& path) const {
+    if (mark.is_null()) return SourceLocation{file_, 0, 0, path};
+    return SourceLocation{file_, mark.line + 1, mark.column + 1, path};
+  }
+  SourceLocation at(Yaml& node, const std::string& path) const { return at(node.Mark(), path); }
+
+  // Reports duplicate and unknown keys of a map; returns false when `node` is not a map.
+  bool check_map(Yaml& node, const std::string& path, const std::set<std::string>& allowed, const std::string& what) {
+    if (!node.IsMap()) {
+      diag_.error(at(node, path), fmt::format("{} must be a map", what), fmt::format("write {} as `key: value` lines", path));
+      return false;
+    }
+    std::set<std::string> seen;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      const std::string key_path = path.empty() ? key : path + "." + key;
+      if (!seen.insert(key).second)
+        diag_.error(at(it->first, key_path), fmt::format("duplicate key '{}' in {}", key, what),
+                    "remove one of them (YAML would silently keep only the first)");
+      if (!allowed.empty() && !allowed.count(key)) {
+        std::vector<std::string> names(allowed.begin(), allowed.end());
+        std::string hint = did_you_mean(key, names);
+        diag_.error(at(it->first, key_path), fmt::format("unknown key '{}' in {}{}", key, what, hint.empty() ? "" : "; " + hint),
+                    fmt::format("allowed keys are {}", fmt::join(names, ", ")));
+      }
+    }
+    return true;
+  }
+
+  std::optional<std::string> scalar(Yaml& node, const std::string& path, const std::string& what) {
+    if (!node.IsScalar()) {
+      diag_.error(at(node, path), fmt::format("{} must be a single value", what));
+      return std::nullopt;
+    }
+    return node.Scalar();
+  }
+
+  std::optional<Connection> connection(Yaml& value, const std::string& port, const std::string& path) {
+    Connection c;
+    c.to_port = port;
+    c.where = at(value, path);
+    std::string from;
+    if (value.IsMap()) {
+      if (!check_map(value, path, {"from", "back_edge"}, "an input connection")) return std::nullopt;
+      Yaml f = value["from"];
+      if (!f) {
+        diag_.error(at(value, path), fmt::format("input '{}' has no `from`", port), "write `{from: <node>.<port>, back_edge: true}`");
+        return std::nullopt;
+      }
+      auto s = scalar(f, path + ".from", "`from`");
+      if (!s) return std::nullopt;
+      from = *s;
+      c.where = at(f, path + ".from");
+      if (Yaml b = value["back_edge"]) {
+        auto text = scalar(b, path + ".back_edge", "`back_edge`");
+        if (text && (*text == "true" || *text == "false")) c.back_edge = *text == "true";
+        else if (text) diag_.error(at(b, path + ".back_edge"), fmt::format("back_edge must be true or false, got '{}'", *text));
+      }
+    } else if (value.IsScalar()) {
+      from = value.Scalar();
+    } else {
+      diag_.error(c.where, fmt::format("input '{}' must be `<node>.<port>` or `{{from: <node>.<port>, back_edge: true}}`", port));
+      return std::nullopt;
+    }
+    auto dot = from.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == from.size() || from.find('.', dot + 1) != std::string::npos) {
+      diag_.error(c.where, fmt::format("input '{}' connects to '{}', expected <node>.<port>", port, from), "name the producing node and its output port, e.g. `mic.frames`");
+      return std::nullopt;
+    }
+    c.from_node = from.substr(0, dot);
+    c.from_port = from.substr(dot + 1);
+    return c;
+  }
+
+  std::optional<SyncText> sync(Yaml& value, const std::string& path) {
+    SyncText s;
+    s.where = at(value, path);
+    if (value.IsScalar()) {
+      s.policy = value.Scalar();
+      return s;
+    }
+    if (!check_map(value, path, {"policy", "tolerance", "primary"}, "a sync policy")) return std::nullopt;
+    if (Yaml p = value["policy"]) s.policy = scalar(p, path + ".policy", "`policy`").value_or("exact");
+    if (Yaml p = value["primary"]) s.primary = scalar(p, path + ".primary", "`primary`").value_or("");
+    if (Yaml t = value["tolerance"]) {
+      try {
+        s.tolerance_s = t.as<double>();
+      } catch (const YAML::Exception&) {
+        diag_.error(at(t, path + ".tolerance"), fmt::format("sync tolerance must be a number of seconds, got '{}'", t.Scalar()));
+      }
+    }
+    return s;
+  }
+
+  void params(Yaml& value, const std::string& path, std::vector<ParamText>& out) {
+    if (!check_map(value, path, {}, "`params`")) return;
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      ParamText p;
+      p.name = it->first.Scalar();
+      const std::string p_path = path + "." + p.name;
+      p.key_where = at(it->first, p_path);
+      p.where = at(it->second, p_path);
+      if (it->second.IsScalar()) {
+        p.text = it->second.Scalar();
+      } else if (it->second.IsSequence()) {
+        p.is_list = true;
+        for (const auto& item : it->second) {
+          if (!item.IsScalar()) {
+            diag_.error(at(item, p_path), fmt::format("parameter '{}' must be a list of plain values", p.name));
+            continue;
+          }
+          p.items.push_back(item.Scalar());
+        }
+      } else {
+        diag_.error(p.where, fmt::format("parameter '{}' must be a value or a list of values", p.name));
+        continue;
+      }
+      bool duplicate = false;
+      for (const auto& q : out) duplicate = duplicate || q.name == p.name;
+      if (!duplicate) out.push_back(std::move(p));
+    }
+  }
+
+  // A node definition, or (patch) a variant's change of one.
+  std::optional<NodePatch> node(const std::string& name, Yaml& key, Yaml& value, const std::string& path, bool patch) {
+    NodePatch n;
+    n.spec.name = name;
+    n.spec.where = at(key, path);
+    if (patch && value.IsNull()) {
+      n.remove = true;
+      return n;
+    }
+    if (!check_map(value, path, {"type", "params", "inputs", "sync", "doc"}, fmt::format("node '{}'", name))) return std::nullopt;
+    if (Yaml t = value["type"]) {
+      n.spec.type = scalar(t, path + ".type", "`type`").value_or("");
+      n.spec.type_where = at(t, path + ".type");
+      n.has_type = true;
+    } else if (!patch) {
+      diag_.error(at(key, path), fmt::format("node '{}' has no `type`", name), "add `type: <node type>` (`percept plugins` lists them)");
+      return std::nullopt;
+    }
+    if (Yaml p = value["params"]) params(p, path + ".params", n.spec.params);
+    if (Yaml in = value["inputs"]) {
+      if (check_map(in, path + ".inputs", {}, "`inputs`"))
+        for (auto it = in.begin(); it != in.end(); ++it) {
+          const std::string port = it->first.Scalar();
+          if (patch && it->second.IsNull()) {
+            n.disconnected.push_back(port);
+            continue;
+          }
+          if (auto c = connection(it->second, port, path + ".inputs." + port)) n.spec.inputs.push_back(*c);
+        }
+    }
+    if (Yaml s = value["sync"]) n.spec.sync = sync(s, path + ".sync");
+    return n;
+  }
+
+  ParsedFile file(Yaml& root, const std::filesystem::path& path) {
+    ParsedFile out;
+    out.file.path = path;
+    out.file.name = path.stem().string();
+    if (!check_map(root, "", {"pipeline", "doc", "defaults", "plugin_path", "nodes", "variants"}, "the pipeline")) return out;
+    if (Yaml n = root["pipeline"]) out.file.name = scalar(n, "pipeline", "`pipeline`").value_or(out.file.name);
+    if (Yaml d = root["doc"]) out.file.doc = scalar(d, "doc", "`doc`").value_or("");
+    if (Yaml d = root["defaults"]; d && check_map(d, "defaults", {}, "`defaults`"))
+      for (auto it = d.begin(); it != d.end(); ++it)
+        if (auto v = scalar(it->second, "defaults." + it->first.Scalar(), "a default"))
+          out.file.defaults.emplace(it->first.Scalar(), *v);
+    if (Yaml pp = root["plugin_path"]) {
+      if (pp.IsScalar()) out.file.plugin_path.push_back(pp.Scalar());
+      else if (pp.IsSequence())
+        for (const auto& item : pp) out.file.plugin_path.push_back(item.Scalar());
+    }
+    Yaml nodes = root["nodes"];
+    if (!nodes) diag_.error(at(root, ""), "the pipeline has no `nodes`", "add a `nodes:` map naming each node, its type, params and inputs");
+    else if (check_map(nodes, "nodes", {}, "`nodes`"))
+      for (auto it = nodes.begin(); it != nodes.end(); ++it) {
+        const std::string name = it->first.Scalar();
+        if (std::any_of(out.nodes.begin(), out.nodes.end(), [&](const NodeSpec& s) { return s.name == name; })) continue;
+        if (auto n = node(name, it->first, it->second, "nodes." + name, false)) out.nodes.push_back(n->spec);
+      }
+    if (Yaml vars = root["variants"]) {
+      out.variants_where = at(vars, "variants");
+      if (check_map(vars, "variants", {}, "`variants`"))
+        for (auto it = vars.begin(); it != vars.end(); ++it) {
+          ParsedVariant v;
+          v.info.name = it->first.Scalar();
+          const std::string vpath = "variants." + v.info.name;
+          v.info.where = at(it->first, vpath);
+          if (v.info.name == "base")
+            diag_.error(v.info.where, "a variant may not be called 'base'", "'base' always means the unpatched pipeline; rename it");
+          if (!check_map(it->second, vpath, {"doc", "nodes"}, fmt::format("variant '{}'", v.info.name))) continue;
+          if (Yaml d = it->second["doc"]) v.info.doc = scalar(d, vpath + ".doc", "`doc`").value_or("");
+          if (Yaml pn = it->second["nodes"]; pn && check_map(pn, vpath + ".nodes", {}, "a variant's `nodes`"))
+            for (auto jt = pn.begin(); jt != pn.end(); ++jt) {
+              const std::string name = jt->first.Scalar();
+              v.info.patched_nodes.push_back(name);
+              if (auto p = node(name, jt->first, jt->second, vpath + ".nodes." + name, true)) v.patches.push_back(*p);
+            }
+          out.file.variants.push_back(v.info);
+          out.variants.push_back(std::move(v));
+        }
+    }
+    return out;
+  }
+
+ private:
+  std::string file_;
+  Diagnostics& diag_;
+};
+
+ParsedFile parse_file(const std::filesystem::path& path, Diagnostics& diag) {
+  const std::string file = path.string();
+  Parser parser(file, diag);
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    diag.error(SourceLocation{file, 0, 0, ""}, "cannot open the pipeline file", "check the path (run from the project root, or give an absolute path)");
+    return {};
+  } catch (const YAML::ParserException& e) {
+    diag.error(parser.at(e.mark, ""), fmt::format("YAML syntax error: {}", e.msg), "fix the YAML syntax at this position");
+    return {};
+  }
+  return parser.file(root, path);
+}
+
+void apply_variant(const ParsedVariant& v, std::vector<NodeSpec>& nodes, Diagnostics& diag) {
+  for (const auto& patch : v.patches) {
+    auto it = std::find_if(nodes.begin(), nodes.end(), [&](const NodeSpec& n) { return n.name == patch.spec.name; });
+    if (patch.remove) {
+      if (it == nodes.end())
+        diag.error(patch.spec.where, fmt::format("variant '{}' removes node '{}', which the pipeline does not have", v.info.name, patch.spec.name));
+      else
+        nodes.erase(it);
+      continue;
+    }
+    if (it == nodes.end()) {
+      if (!patch.has_type) {
+        diag.error(patch.spec.where, fmt::format("variant '{}' adds node '{}' without a `type`", v.info.name, patch.spec.name),
+                   "give the new node a type, or fix the name of the node to patch");
+        continue;
+      }
+      nodes.push_back(patch.spec);
+      continue;
+    }
+    NodeSpec& target = *it;
+    if (patch.has_type) {
+      target.type = patch.spec.type;
+      target.type_where = patch.spec.type_where;
+      target.params = patch.spec.params;  // parameters belong to a type
+    } else {
+      for (const auto& p : patch.spec.params) {
+        auto q = std::find_if(target.params.begin(), target.params.end(), [&](const ParamText& x) { return x.name == p.name; });
+        if (q == target.params.end()) target.params.push_back(p);
+        else *q = p;
+      }
+    }
+    for (const auto& port : patch.disconnected)
+      std::erase_if(target.inputs, [&](const Connection& c) { return c.to_port == port; });
+    for (const auto& c : patch.spec.inputs) {
+      auto q = std::find_if(target.inputs.begin(), target.inputs.end(), [&](const Connection& x) { return x.to_port == c.to_port; });
+      if (q == target.inputs.end()) target.inputs.push_back(c);
+      else *q = c;
+    }
+    if (patch.spec.sync) target.sync = patch.spec.sync;
+  }
+}
+
+// Replaces ${name} in `text`; reports undefined names at `where`.
+std::string substitute(const std::string& text, const std::map<std::string, std::string>& vars, const SourceLocation& where,
+                       Diagnostics& diag, int depth = 0) {
+  std::string out;
+  std::size_t pos = 0;
+  while (true) {
+    auto open = text.find("${", pos);
+    if (open == std::string::npos) break;
+    auto close = text.find('}', open);
+    if (close == std::string::npos) {
+      diag.error(where, fmt::format("unterminated variable reference in '{}'", text), "write variables as ${name}");
+      return text;
+    }
+    out += text.substr(pos, open - pos);
+    const std::string name = text.substr(open + 2, close - open - 2);
+    auto it = vars.find(name);
+    if (it == vars.end()) {
+      std::vector<std::string> names;
+      for (const auto& [k, v] : vars) names.push_back(k);
+      std::string hint = did_you_mean(name, names);
+      diag.error(where, fmt::format("undefined variable '${{{}}}'{}", name, hint.empty() ? "" : "; " + hint),
+                 fmt::format("pass `--set {}=<value>` or add `{}: <value>` under `defaults:`", name, name));
+    } else if (depth < 8) {
+      out += substitute(it->second, vars, where, diag, depth + 1);
+    } else {
+      diag.error(where, fmt::format("variable '{}' refers to itself", name));
+    }
+    pos = close + 1;
+  }
+  return out + text.substr(pos);
+}
+
+}  // namespace
+
+PipelineFile read_pipeline_header(const std::filesystem::path& path) {
+  Diagnostics diag;
+  ParsedFile parsed = parse_file(path, diag);
+  if (!diag.empty()) throw InvalidPipeline(std::move(diag));
+  return parsed.file;
+}
+
+LoadedPipeline load_pipeline(const PipelineRequest& request) {
+  Diagnostics diag;
+  LoadedPipeline out = load_pipeline(request, diag);
+  if (!diag.empty()) throw InvalidPipeline(std::move(diag));
+  return out;
+}
+
+LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) {
+  ParsedFile parsed = parse_file(request.path, diag);
+  LoadedPipeline out;
+  out.file = parsed.file;
+  out.nodes = parsed.nodes;
+
+  if (!request.variant.empty() && request.variant != "base") {
+    std::string_view rest = request.variant;
+    while (!rest.empty()) {
+      auto plus = rest.find('+');
+      std::string name(rest.substr(0, plus));
+      auto v = std::find_if(parsed.variants.begin(), parsed.variants.end(), [&](const ParsedVariant& x) { return x.info.name == name; });
+      if (v == parsed.variants.end()) {
+        std::vector<std::string> names;
+        for (const auto& x : parsed.variants) names.push_back(x.info.name);
+        std::string hint = did_you_mean(name, names);
+        SourceLocation where = parsed.variants_where.line ? parsed.variants_where : SourceLocation{request.path.string(), 0, 0, "variants"};
+        diag.error(where, fmt::format("unknown variant '{}'{}", name, hint.empty() ? "" : "; " + hint),
+                   names.empty() ? "this pipeline defines no variants" : fmt::format("variants of this pipeline: base, {}", fmt::join(names, ", ")));
+      } else {
+        apply_variant(*v, out.nodes, diag);
+      }
+      if (plus == std::string_view::npos) break;
+      rest.remove_prefix(plus + 1);
+    }
+  }
+
+  // Variables: --set wins over defaults; ${out} defaults to out/<pipeline name>.
+  out.variables = parsed.file.defaults;
+  for (const auto& [k, v] : request.variables) out.variables[k] = v;
+  if (!out.variables.count("out")) out.variables["out"] = "out/" + parsed.file.name;
+
+  for (const auto& [key, value] : request.overrides) {
+    auto dot = key.find('.');
+    std::string node = key.substr(0, dot), param = key.substr(dot + 1);
+    auto it = std::find_if(out.nodes.begin(), out.nodes.end(), [&](const NodeSpec& n) { return n.name == node; });
+    SourceLocation where{"--set " + key, 0, 0, ""};
+    if (it == out.nodes.end()) {
+      diag.error(where, fmt::format("--set {}: the pipeline has no node '{}'", key, node), "use --set <node>.<parameter>=<value> with a node of this pipeline");
+      continue;
+    }
+    ParamText p{param, false, value, {}, where, where};
+    auto q = std::find_if(it->params.begin(), it->params.end(), [&](const ParamText& x) { return x.name == param; });
+    if (q == it->params.end()) it->params.push_back(p);
+    else *q = p;
+  }
+
+  for (auto& node : out.nodes)
+    for (auto& p : node.params) {
+      const std::size_t before = diag.size();
+      p.text = substitute(p.text, out.variables, p.where, diag);
+      for (auto& item : p.items) item = substitute(item, out.variables, p.where, diag);
+      p.unresolved = diag.size() != before;
+    }
+  for (auto& dir : out.file.plugin_path) dir = substitute(dir, out.variables, SourceLocation{request.path.string(), 0, 0, "plugin_path"}, diag);
+  return out;
+}
+
+}  // namespace percept

@@ -1,0 +1,156 @@
+#include "percept/runtime/registry.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <boost/dll/shared_library.hpp>
+#include <cstdlib>
+#include <set>
+#include <system_error>
+
+#ifndef PERCEPT_INSTALL_PLUGIN_DIR
+#define PERCEPT_INSTALL_PLUGIN_DIR "/usr/local/lib/percept"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace percept {
+
+struct Registry::Impl {
+  // Never unloaded: objects made by a library must not outlive its code (platform-facts.md).
+  std::vector<boost::dll::shared_library> libraries;
+  std::set<fs::path> seen;
+};
+
+Registry::Registry() : impl_(std::make_unique<Impl>()) {}
+
+Registry::~Registry() {
+  // Keep the libraries mapped until the process exits: nodes and packets made by them may still be
+  // referenced by static objects destroyed after this registry.
+  for (auto& lib : impl_->libraries) new boost::dll::shared_library(std::move(lib));
+}
+
+std::vector<fs::path> Registry::default_search_path() {
+  std::vector<fs::path> dirs;
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    dirs.push_back(exe.parent_path().parent_path() / "lib" / "percept");
+    dirs.push_back(exe.parent_path());
+  }
+  dirs.emplace_back(PERCEPT_INSTALL_PLUGIN_DIR);
+  if (const char* env = std::getenv("PERCEPT_PLUGIN_PATH")) {
+    std::string_view rest(env);
+    while (!rest.empty()) {
+      auto colon = rest.find(':');
+      auto part = rest.substr(0, colon);
+      if (!part.empty()) dirs.emplace_back(std::string(part));
+      if (colon == std::string_view::npos) break;
+      rest.remove_prefix(colon + 1);
+    }
+  }
+  return dirs;
+}
+
+void Registry::load_from(const std::vector<fs::path>& dirs) {
+  for (const auto& dir : dirs) {
+    std::error_code ec;
+    if (fs::is_regular_file(dir, ec)) {
+      load_library(dir);
+      continue;
+    }
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.path().extension() == ".so" && entry.path().filename().string().starts_with("libpercept_"))
+        files.push_back(entry.path());
+    std::sort(files.begin(), files.end());  // load order decides which duplicate is refused
+    for (const auto& f : files) load_library(f);
+  }
+}
+
+bool Registry::load_library(const fs::path& file) {
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(file, ec);
+  if (ec) canonical = file;
+  if (!impl_->seen.insert(canonical).second) return true;
+
+  auto refuse = [&](std::string reason) {
+    problems_.push_back(LoadProblem{file, std::move(reason)});
+    return false;
+  };
+  boost::dll::shared_library lib;
+  try {
+    lib.load(canonical, boost::dll::load_mode::default_mode);
+  } catch (const std::exception& e) {
+    return refuse(fmt::format("cannot be loaded: {}", e.what()));
+  }
+  if (!lib.has(kManifestEntryName))
+    return refuse(fmt::format("has no entry '{}': not a Percept plugin (one source file must use PERCEPT_PLUGIN_LIBRARY)",
+                              kManifestEntryName));
+  const PluginManifest* manifest = nullptr;
+  try {
+    manifest = lib.get_alias<ManifestEntry>(kManifestEntryName)();
+  } catch (const std::exception& e) {
+    return refuse(fmt::format("its entry '{}' failed: {}", kManifestEntryName, e.what()));
+  }
+  if (manifest == nullptr) return refuse("its manifest entry returned nothing");
+  if (manifest->abi_version != PERCEPT_ABI_VERSION)
+    return refuse(fmt::format("was built for Percept ABI version {}, this runtime has ABI version {}; rebuild the plugin "
+                              "against this Percept",
+                              manifest->abi_version, PERCEPT_ABI_VERSION));
+  std::set<std::string> own;
+  for (const auto& factory : manifest->nodes) {
+    const std::string& type = factory.contract.type();
+    if (!own.insert(type).second)
+      return refuse(fmt::format("library '{}' declares node type '{}' twice", manifest->library, type));
+    if (auto it = nodes_.find(type); it != nodes_.end())
+      return refuse(fmt::format("node type '{}' is already provided by library '{}' ({}); rename one of them, or "
+                                "remove one library from the plugin path",
+                                type, it->second.library->name, it->second.library->path.string()));
+  }
+  auto info = std::make_unique<LibraryInfo>(LibraryInfo{canonical, manifest->library, manifest->version, {}});
+  for (const auto& factory : manifest->nodes) {
+    info->node_types.push_back(factory.contract.type());
+    nodes_[factory.contract.type()] = RegisteredNode{&factory, info.get()};
+  }
+  libraries_.push_back(std::move(info));
+  impl_->libraries.push_back(std::move(lib));
+  return true;
+}
+
+void Registry::add(NodeFactory factory, const std::string& library) {
+  auto owned = std::make_unique<NodeFactory>(std::move(factory));
+  LibraryInfo* info = nullptr;
+  for (auto& l : libraries_)
+    if (l->name == library && l->path.empty()) info = l.get();
+  if (info == nullptr) {
+    libraries_.push_back(std::make_unique<LibraryInfo>(LibraryInfo{{}, library, "", {}}));
+    info = libraries_.back().get();
+  }
+  info->node_types.push_back(owned->contract.type());
+  nodes_[owned->contract.type()] = RegisteredNode{owned.get(), info};
+  owned_factories_.push_back(std::move(owned));
+}
+
+const RegisteredNode* Registry::find(const std::string& type) const {
+  auto it = nodes_.find(type);
+  return it == nodes_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> Registry::node_types() const {
+  std::vector<std::string> out;
+  for (const auto& [name, node] : nodes_) out.push_back(name);
+  return out;
+}
+
+Registry& Registry::global() {
+  static Registry* registry = [] {
+    auto* r = new Registry();  // never destroyed: see ~Registry
+    r->load_from(default_search_path());
+    return r;
+  }();
+  return *registry;
+}
+
+}  // namespace percept

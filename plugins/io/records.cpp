@@ -1,0 +1,84 @@
+#include "records.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace percept::io {
+
+namespace {
+
+std::string number(double v) { return fmt::format("{}", v); }
+
+class RecordCollector final : public FieldWriter {
+ public:
+  std::vector<Record> records;
+
+  void begin_record() override { records.emplace_back(); }
+  void field(std::string_view name, double value) override {
+    if (std::isfinite(value)) add(name, number(value), number(value));
+    else add(name, "", "null");
+  }
+  void field(std::string_view name, std::int64_t value) override { add(name, std::to_string(value), std::to_string(value)); }
+  void field(std::string_view name, bool value) override { add(name, value ? "1" : "0", value ? "true" : "false"); }
+  void field(std::string_view name, std::string_view value) override { add(name, csv_quote(value), json_quote(value)); }
+  void field(std::string_view name, std::span<const double> values) override {
+    for (std::size_t i = 0; i < values.size(); ++i) field(fmt::format("{}_{}", name, i), values[i]);
+  }
+
+ private:
+  void add(std::string_view name, std::string text, std::string json) {
+    if (records.empty()) records.emplace_back();
+    records.back().push_back(Cell{std::string(name), std::move(text), std::move(json)});
+  }
+};
+
+}  // namespace
+
+std::vector<Record> records_of(const Packet& packet) {
+  if (!packet.type().write_fields)
+    throw std::runtime_error(fmt::format("message type {} has no text form", packet.type().name));
+  RecordCollector c;
+  packet.type().write_fields(packet.raw(), c);
+  return std::move(c.records);
+}
+
+std::string json_quote(std::string_view text) {
+  std::string out = "\"";
+  for (char ch : text) {
+    switch (ch) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(ch) < 0x20) out += fmt::format("\\u{:04x}", static_cast<int>(ch));
+        else out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string csv_quote(std::string_view text) {
+  if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+std::FILE* open_output(const std::string& path) {
+  std::filesystem::path p(path);
+  std::error_code ec;
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create the folder of '{}': {}", path, ec.message()));
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
+  return f;
+}
+
+}  // namespace percept::io
