@@ -1,1 +1,42 @@
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
 
+# Small plugins that exercise the registry and the executor; built outside the plugin folder so
+# that `percept plugins` never lists them.
+set(TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins/good)
+set(BROKEN_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins/broken)
+percept_add_plugin(percept_testnodes SOURCES plugins/test_nodes.cpp OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR})
+percept_add_plugin(percept_bad_abi SOURCES plugins/bad_abi.cpp OUTPUT_DIRECTORY ${BROKEN_PLUGIN_DIR})
+percept_add_plugin(percept_duplicate SOURCES plugins/duplicate.cpp OUTPUT_DIRECTORY ${BROKEN_PLUGIN_DIR})
+add_library(percept_no_entry MODULE plugins/no_entry.cpp)
+set_target_properties(percept_no_entry PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${BROKEN_PLUGIN_DIR})
+
+# percept_test(NAME LABEL SOURCES...): one GoogleTest executable, every test labelled.
+function(percept_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE percept::core opencv_imgproc GTest::gtest_main GTest::gmock yaml-cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PERCEPT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    PERCEPT_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
+    PERCEPT_BROKEN_PLUGIN_DIR="${BROKEN_PLUGIN_DIR}"
+    PERCEPT_PLUGIN_DIR="${PERCEPT_PLUGIN_OUTPUT_DIR}"
+    PERCEPT_CLI="$<TARGET_FILE:percept>")
+  add_dependencies(${name} percept percept_io percept_testnodes percept_bad_abi percept_duplicate percept_no_entry)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+percept_test(test_sdk unit
+  unit/test_parameters.cpp
+  unit/test_messages.cpp
+  unit/test_sync_policies.cpp)
+percept_test(test_pipelines unit
+  unit/test_validation_errors.cpp
+  unit/test_variants.cpp)
+percept_test(test_runtime integration
+  integration/test_registry.cpp
+  integration/test_executor.cpp
+  integration/test_io_nodes.cpp)
+percept_test(test_cli integration
+  integration/test_cli.cpp)

@@ -89,7 +89,23 @@ RunSummary NodeHarness::run(int threads) {
   NodeSpec tested;
   tested.name = "node";
   tested.type = contract.type();
-  for (const auto& [k, v] : im.params) tested.params.push_back(ParamText{k, false, v, {}, {}, {}});
+  for (const auto& [k, v] : im.params) {
+    ParamText p{k, false, v, {}, {}, {}};
+    if (v.size() >= 2 && v.front() == '[' && v.back() == ']') {  // "[1, 2]": a list, as in YAML flow style
+      p.is_list = true;
+      std::string_view rest(v.data() + 1, v.size() - 2);
+      while (!rest.empty()) {
+        auto comma = rest.find(',');
+        std::string item(rest.substr(0, comma));
+        item.erase(0, item.find_first_not_of(' '));
+        item.erase(item.find_last_not_of(' ') + 1);
+        if (!item.empty()) p.items.push_back(item);
+        if (comma == std::string_view::npos) break;
+        rest.remove_prefix(comma + 1);
+      }
+    }
+    tested.params.push_back(p);
+  }
   if (im.sync) {
     SyncText s;
     s.policy = im.sync->policy;

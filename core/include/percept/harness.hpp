@@ -6,7 +6,8 @@
 //   h.run();
 //   EXPECT_EQ(h.outputs("out").size(), 2u);
 //
-// Parameters are given as YAML scalar texts and validated exactly as in a pipeline file.
+// Parameters are given as YAML scalar texts (a list as "[1, 2]") and validated exactly as in a
+// pipeline file.
 #pragma once
 
 #include <map>

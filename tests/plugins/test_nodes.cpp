@@ -1,0 +1,188 @@
+// Nodes for the executor tests. `Number` shows that a plugin can define its own message type.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "percept/node.hpp"
+#include "percept/plugin.hpp"
+
+namespace percept::testing {
+
+struct Number {
+  double value = 0;
+  void describe(FieldWriter& w) const {
+    w.begin_record();
+    w.field("value", value);
+  }
+};
+
+}  // namespace percept::testing
+
+PERCEPT_MESSAGE_TYPE(percept::testing::Number, "Number", "a number (test plugin)");
+
+namespace percept::testing {
+
+// Emits Number{values[i]} at times[i] (seconds); values default to 1, 2, 3, ...
+class NumberSource final : public Node {
+ public:
+  static constexpr Output<Number> kOut{"out", "the numbers"};
+  static NodeContract contract() {
+    return NodeContract("number_source", "emits given numbers at given times")
+        .output(kOut)
+        .param(ParamSpec::real_list("times", "when to emit, strictly increasing").in_unit("s"))
+        .param(ParamSpec::real_list("values", "what to emit; default 1, 2, 3, ...").defaults_to(std::vector<double>{}));
+  }
+  void open(Context& ctx) override {
+    times_ = ctx.param<std::vector<double>>("times");
+    values_ = ctx.param<std::vector<double>>("values");
+  }
+  void process(Context& ctx) override {
+    if (next_ >= times_.size()) return ctx.stop();
+    double v = next_ < values_.size() ? values_[next_] : static_cast<double>(next_ + 1);
+    ctx.emit(kOut, seconds_to_ns(times_[next_]), Number{v});
+    ++next_;
+  }
+
+ private:
+  std::vector<double> times_, values_;
+  std::size_t next_ = 0;
+};
+PERCEPT_REGISTER_NODE(NumberSource);
+
+// Describes each input set as text: "t a b" with "-" for a missing input.
+class Pair final : public Node {
+ public:
+  static constexpr Input<Number> kA{"a", "first"};
+  static constexpr Input<Number> kB{"b", "second"};
+  static constexpr Output<Event> kOut{"out", "the set as text"};
+  static NodeContract contract() {
+    return NodeContract("pair", "describes each input set as text").input(kA).optional_input(kB).output(kOut);
+  }
+  void process(Context& ctx) override {
+    auto show = [&](const Input<Number>& port) {
+      const Packet& p = ctx.input(port);
+      return p.empty() ? std::string("-") : fmt::format("{}@{}", p.get<Number>().value, format_seconds(p.timestamp()));
+    };
+    ctx.emit(kOut, ctx.timestamp(), Event{"set", fmt::format("{} {} {}", format_seconds(ctx.timestamp()), show(kA), show(kB))});
+  }
+};
+PERCEPT_REGISTER_NODE(Pair);
+
+// out = x + previous out (through a back-edge whose initial value is 0): a running sum.
+class Accumulate final : public Node {
+ public:
+  static constexpr Input<Number> kX{"x", "the next term"};
+  static constexpr Input<Number> kPrevious{"previous", "the last sum, through a back-edge"};
+  static constexpr Output<Number> kSum{"sum", "the running sum"};
+  static NodeContract contract() {
+    return NodeContract("accumulate", "running sum through a back-edge").input(kX).input(kPrevious, Number{0}).output(kSum);
+  }
+  void process(Context& ctx) override {
+    const Number* x = ctx.get(kX);
+    if (x == nullptr) return;
+    ctx.emit(kSum, ctx.timestamp(), Number{x->value + ctx.get(kPrevious)->value});
+  }
+};
+PERCEPT_REGISTER_NODE(Accumulate);
+
+// Multiplies by `factor` after sleeping a random time: shakes thread interleavings.
+class Jitter final : public Node {
+ public:
+  static constexpr Input<Number> kIn{"in", "numbers"};
+  static constexpr Output<Number> kOut{"out", "numbers times factor"};
+  static NodeContract contract() {
+    return NodeContract("jitter", "scales numbers after a random pause")
+        .input(kIn)
+        .output(kOut)
+        .param(ParamSpec::real("factor", "multiplier").defaults_to(1.0))
+        .param(ParamSpec::integer("max_pause_us", "longest pause").defaults_to(200).at_least(0));
+  }
+  void open(Context& ctx) override {
+    factor_ = ctx.param<double>("factor");
+    max_pause_ = ctx.param<int>("max_pause_us");
+  }
+  void process(Context& ctx) override {
+    thread_local std::mt19937 rng{std::random_device{}()};
+    if (max_pause_ > 0) std::this_thread::sleep_for(std::chrono::microseconds(rng() % static_cast<unsigned>(max_pause_)));
+    ctx.emit(kOut, ctx.timestamp(), Number{ctx.get(kIn)->value * factor_});
+  }
+
+ private:
+  double factor_ = 1;
+  int max_pause_ = 0;
+};
+PERCEPT_REGISTER_NODE(Jitter);
+
+// Throws on its `fail_at`-th packet (1-based), passing the earlier ones through.
+class FailAt final : public Node {
+ public:
+  static constexpr Input<Number> kIn{"in", "numbers"};
+  static constexpr Output<Number> kOut{"out", "the numbers before the failure"};
+  static NodeContract contract() {
+    return NodeContract("fail_at", "fails on a chosen packet")
+        .input(kIn)
+        .output(kOut)
+        .param(ParamSpec::integer("fail_at", "which packet fails").defaults_to(3).at_least(1));
+  }
+  void open(Context& ctx) override { fail_at_ = ctx.param<int>("fail_at"); }
+  void process(Context& ctx) override {
+    if (++seen_ == fail_at_) ctx.fail(fmt::format("packet {} is poisoned", seen_));
+    ctx.emit(kOut, ctx.input(kIn));
+  }
+
+ private:
+  int fail_at_ = 0, seen_ = 0;
+};
+PERCEPT_REGISTER_NODE(FailAt);
+
+// Emits each packet `shift` seconds earlier than its input: breaks the timestamp promise.
+class Backdate final : public Node {
+ public:
+  static constexpr Input<Number> kIn{"in", "numbers"};
+  static constexpr Output<Number> kOut{"out", "numbers, stamped earlier"};
+  static NodeContract contract() {
+    return NodeContract("backdate", "stamps outputs before their inputs")
+        .input(kIn)
+        .output(kOut)
+        .param(ParamSpec::real("shift", "how much earlier").defaults_to(0.5).in_unit("s"))
+        .param(ParamSpec::real("lag", "output lag declared in open()").defaults_to(0.0).at_least(0).in_unit("s"));
+  }
+  void open(Context& ctx) override {
+    shift_ = seconds_to_ns(ctx.param<double>("shift"));
+    ctx.set_output_lag(seconds_to_ns(ctx.param<double>("lag")));
+  }
+  void process(Context& ctx) override { ctx.emit(kOut, ctx.input(kIn).at(ctx.timestamp() - shift_)); }
+
+ private:
+  Timestamp shift_ = 0;
+};
+PERCEPT_REGISTER_NODE(Backdate);
+
+// Sums all packets it saw and emits the total once, from close(), stamped just after the last input:
+// the bound after that input already promised nothing more at its own timestamp.
+class Total final : public Node {
+ public:
+  static constexpr Input<Number> kIn{"in", "numbers"};
+  static constexpr Output<Number> kOut{"out", "their total, 1 ns after the last input"};
+  static NodeContract contract() { return NodeContract("total", "emits the total when its input ends").input(kIn).output(kOut); }
+  void process(Context& ctx) override {
+    total_ += ctx.get(kIn)->value;
+    last_ = ctx.timestamp();
+    seen_ = true;
+  }
+  void close(Context& ctx) override {
+    if (seen_) ctx.emit(kOut, last_ + 1, Number{total_});
+  }
+
+ private:
+  double total_ = 0;
+  Timestamp last_ = 0;
+  bool seen_ = false;
+};
+PERCEPT_REGISTER_NODE(Total);
+
+}  // namespace percept::testing
+
+PERCEPT_PLUGIN_LIBRARY("percept_testnodes", "1.0.0");

@@ -1,0 +1,440 @@
+// One test per class of pipeline problem that `percept validate` reports before anything runs: the
+// message names what is wrong (node, type, port, both types, a suggestion) and points at the
+// offending text. Every fixture is written inline; each expected line:column was counted by hand
+// from the fixture text (line 1 is the text right after `R"yaml(`; columns from 1), never taken
+// from the loader's output.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "percept/runtime/diagnostics.hpp"
+#include "percept/runtime/graph.hpp"
+#include "percept/runtime/pipeline.hpp"
+#include "percept/runtime/registry.hpp"
+
+namespace percept {
+namespace {
+
+using ::testing::HasSubstr;
+
+Registry& PluginRegistry() {
+  static Registry* registry = [] {
+    auto* r = new Registry();
+    r->load_from({PERCEPT_PLUGIN_DIR, PERCEPT_TEST_PLUGIN_DIR});
+    return r;
+  }();
+  return *registry;
+}
+
+struct Expected {
+  int line;
+  int column;
+  std::vector<std::string> message;  // substrings of the message
+  std::vector<std::string> fix;      // substrings of the fix
+};
+
+class Validation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const Registry& registry = PluginRegistry();
+    ASSERT_TRUE(registry.problems().empty()) << registry.problems().front().path << ": " << registry.problems().front().reason;
+    for (const char* type : {"synthetic_source", "throttle", "tee", "csv_sink", "number_source", "pair", "accumulate", "jitter"})
+      ASSERT_NE(registry.find(type), nullptr) << "node type " << type << " was not loaded";
+    dir_ = std::filesystem::temp_directory_path() / ("percept_validation_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+
+  // Writes `yaml` to <test name>.yaml, loads it and builds its graph; returns every problem found.
+  Diagnostics Check(std::string_view yaml, PipelineRequest request = {}) {
+    path_ = (dir_ / (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml")).string();
+    std::ofstream(path_, std::ios::binary) << yaml;
+    request.path = path_;
+    Diagnostics diag;
+    LoadedPipeline loaded = load_pipeline(request, diag);
+    build_graph(loaded.file.name, loaded.nodes, PluginRegistry(), diag);
+    return diag;
+  }
+
+  // Checks one diagnostic against the expectation, and that the formatted report shows it as
+  // `file:line:column: error: message` followed by its fix.
+  void ExpectDiagnostic(const Diagnostics& diag, const Diagnostic& d, const Expected& e) {
+    SCOPED_TRACE("all problems:\n" + diag.format());
+    EXPECT_EQ(d.where.file, path_);
+    EXPECT_EQ(d.where.line, e.line) << d.message;
+    EXPECT_EQ(d.where.column, e.column) << d.message;
+    for (const auto& part : e.message) EXPECT_THAT(d.message, HasSubstr(part));
+    for (const auto& part : e.fix) EXPECT_THAT(d.fix, HasSubstr(part));
+    const std::string location = path_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.column) + ": error: ";
+    EXPECT_THAT(diag.format(), HasSubstr(location + d.message));
+    if (!d.fix.empty()) EXPECT_THAT(diag.format(), HasSubstr(d.message + "\n  fix: " + d.fix + "\n"));
+  }
+
+  // The pipeline has exactly this one problem.
+  void ExpectOnly(const Diagnostics& diag, const Expected& e) {
+    ASSERT_EQ(diag.size(), 1u) << diag.format();
+    ExpectDiagnostic(diag, diag.items().front(), e);
+    EXPECT_THAT(diag.format(), HasSubstr("\n1 error; nothing was run.\n"));
+  }
+
+  // Among the problems, one is at e.line:e.column and matches.
+  void ExpectHas(const Diagnostics& diag, const Expected& e) {
+    for (const auto& d : diag.items())
+      if (d.where.line == e.line && d.where.column == e.column) return ExpectDiagnostic(diag, d, e);
+    ADD_FAILURE() << "no problem at " << e.line << ":" << e.column << "; got:\n" << diag.format();
+  }
+
+  std::filesystem::path dir_;
+  std::string path_;
+};
+
+TEST_F(Validation, ValidPipelineHasNoProblems) {
+  // The base that every fixture below breaks in one place.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {period: 0.5}
+)yaml");
+  EXPECT_TRUE(diag.empty()) << diag.format();
+}
+
+TEST_F(Validation, YamlSyntaxErrorPointsAtTheOffendingCharacter) {
+  // Line 5: `    params: {times: [0.1, 0.2}`; the `}` closing the sequence is column 30.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2}
+)yaml");
+  ExpectOnly(diag, {5, 30, {"YAML syntax error", "illegal flow end"}, {"fix the YAML syntax"}});
+}
+
+TEST_F(Validation, UnknownNodeTypeSuggestsNearestType) {
+  // Line 7: `    type: throtle`; the value starts at column 11.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throtle
+    inputs: {in: src.out}
+)yaml");
+  ExpectOnly(diag, {7, 11, {"unknown node type 'throtle'", "node 'thin'", "did you mean 'throttle'?"}, {"`percept plugins`"}});
+}
+
+TEST_F(Validation, UnknownKeyInNodeSuggestsAllowedKey) {
+  // Line 9: `    parms: {period: 0.5}`; the key starts at column 5.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    parms: {period: 0.5}
+)yaml");
+  ExpectOnly(diag, {9, 5, {"unknown key 'parms'", "in node 'thin'", "did you mean 'params'?"},
+                    {"allowed keys are doc, inputs, params, sync, type"}});
+}
+
+TEST_F(Validation, UnknownTopLevelKeySuggestsAllowedKey) {
+  // Line 2: `docs: ...` at column 1.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+docs: a pipeline with a typo
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+)yaml");
+  ExpectOnly(diag, {2, 1, {"unknown key 'docs'", "in the pipeline", "did you mean 'doc'?"},
+                    {"allowed keys are defaults, doc, nodes, pipeline, plugin_path, variants"}});
+}
+
+TEST_F(Validation, DuplicateKeyIsReportedAtTheSecondOccurrence) {
+  // yaml-cpp keeps both entries silently; the loader reports the second `src:` (line 9, column 3).
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  sum:
+    type: total
+    inputs: {in: src.out}
+  src:
+    type: number_source
+    params: {times: [0.5]}
+)yaml");
+  ExpectOnly(diag, {9, 3, {"duplicate key 'src'", "`nodes`"}, {"remove one of them"}});
+}
+
+TEST_F(Validation, MissingRequiredParameterIsReportedAtTheNode) {
+  // The node key `src:` is line 3, column 3.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+  sum:
+    type: total
+    inputs: {in: src.out}
+)yaml");
+  ExpectOnly(diag, {3, 3, {"node 'src' (number_source)", "missing required parameter 'times'", "when to emit"},
+                    {"add `times: <a list of numbers (s)>` under nodes.src.params"}});
+}
+
+TEST_F(Validation, WrongParameterTypeSaysWhatWasExpected) {
+  // Line 9: `    params: {period: abc}`; `abc` starts at column 22.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {period: abc}
+)yaml");
+  ExpectOnly(diag, {9, 22, {"parameter 'period' of node 'thin' (throttle)", "expected a number > 0 (s), got 'abc'"},
+                    {"give period a number > 0 (s)"}});
+}
+
+TEST_F(Validation, ValueOutOfRangeNamesTheRange) {
+  // Line 9: `    params: {period: 0}`; `0` is column 22 (the lower bound 0 is exclusive).
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {period: 0}
+)yaml");
+  ExpectOnly(diag, {9, 22, {"parameter 'period' of node 'thin' (throttle)", "value 0 is out of range: expected a number > 0 (s)"},
+                    {"period: minimum time between packets let through"}});
+}
+
+TEST_F(Validation, ValueNotAmongChoicesListsTheChoices) {
+  // Line 5: `    params: {signal: square}`; `square` starts at column 22.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  tone:
+    type: synthetic_source
+    params: {signal: square}
+)yaml");
+  ExpectOnly(diag, {5, 22, {"parameter 'signal' of node 'tone' (synthetic_source)",
+                            "'square' is not a valid choice: expected one of: sine, noise, impulses, silence"},
+                    {"signal: what to emit"}});
+}
+
+TEST_F(Validation, UnknownParameterSuggestsNearestName) {
+  // Line 9: `    params: {perod: 0.5}`; the key `perod` starts at column 14.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {perod: 0.5}
+)yaml");
+  ExpectOnly(diag, {9, 14, {"unknown parameter 'perod' of node 'thin' (throttle)", "did you mean 'period'?"},
+                    {"parameters of throttle are 'period'", "`percept inspect throttle`"}});
+}
+
+TEST_F(Validation, UnknownInputPortSuggestsNearestPort) {
+  // Line 8: `    inputs: {input: src.out}`; the connection's value `src.out` starts at column 21. The port
+  // that was meant, `in`, is then also reported unconnected, at the node key (line 6, column 3).
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {input: src.out}
+)yaml");
+  ASSERT_EQ(diag.size(), 2u) << diag.format();
+  ExpectHas(diag, {8, 21, {"node 'thin' (throttle) has no input 'input'", "did you mean 'in'?"}, {"inputs of throttle are 'in'"}});
+  ExpectHas(diag, {6, 3, {"required input 'in' (Any) of node 'thin' (throttle) is not connected"}, {}});
+}
+
+TEST_F(Validation, UnknownSourceNodeSuggestsNearestNode) {
+  // Line 8: `    inputs: {in: srcc.out}`; `srcc.out` starts at column 18.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: srcc.out}
+)yaml");
+  ExpectOnly(diag, {8, 18, {"input 'in' of node 'thin' (throttle) connects to unknown node 'srcc'", "did you mean 'src'?"},
+                    {"<node>.<output port>"}});
+}
+
+TEST_F(Validation, UnknownOutputPortSuggestsNearestPort) {
+  // Line 8: `    inputs: {in: src.output}`; `src.output` starts at column 18.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.output}
+)yaml");
+  ExpectOnly(diag, {8, 18, {"input 'in' of node 'thin' (throttle) connects to 'src.output'", "'src' (number_source) has no output 'output'",
+                            "did you mean 'out'?"},
+                    {"outputs of number_source are 'out'"}});
+}
+
+TEST_F(Validation, UnconnectedRequiredInputIsReportedAtTheNode) {
+  // The node key `thin:` is line 6, column 3.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+)yaml");
+  ExpectOnly(diag, {6, 3, {"required input 'in' (Any) of node 'thin' (throttle) is not connected"},
+                    {"add `in: <node>.<port>` under nodes.thin.inputs"}});
+}
+
+TEST_F(Validation, PortTypeMismatchNamesBothEndsAndBothTypes) {
+  // Line 10: `    inputs: {a: tone.frames}`; `tone.frames` starts at column 17. `nums.out` is the only
+  // Number output, so it is the suggested fix.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  tone:
+    type: synthetic_source
+  nums:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  both:
+    type: pair
+    inputs: {a: tone.frames}
+)yaml");
+  ExpectOnly(diag, {10, 17, {"input 'a' of node 'both' (pair) takes Number", "'tone.frames' (synthetic_source) produces AudioFrame"},
+                    {"connect 'both.a' to a Number output, e.g. 'nums.out'"}});
+}
+
+TEST_F(Validation, UndeclaredCyclePrintsTheCycle) {
+  // acc reads jit, jit reads acc, and neither connection is a back-edge. The search enters the cycle
+  // at acc (the first node of it in file order) and closes it at jit, whose key is line 9, column 3.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  acc:
+    type: accumulate
+    inputs: {x: src.out, previous: jit.out}
+  jit:
+    type: jitter
+    inputs: {in: acc.sum}
+)yaml");
+  ExpectOnly(diag, {9, 3, {"cycle without a back-edge: acc <- jit <- acc"},
+                    {"`in: {from: acc.sum, back_edge: true}` under nodes.jit.inputs", "or remove the cycle"}});
+}
+
+TEST_F(Validation, UndefinedVariableSuggestsNearestVariable) {
+  // Line 11: `    params: {period: "${perod}"}`; the quoted value starts at column 22.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+defaults:
+  period: 0.5
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {period: "${perod}"}
+)yaml");
+  ExpectOnly(diag, {11, 22, {"undefined variable '${perod}'", "did you mean 'period'?"},
+                    {"pass `--set perod=<value>` or add `perod: <value>` under `defaults:`"}});
+}
+
+TEST_F(Validation, UnknownVariantSuggestsNearestAndListsTheKnownOnes) {
+  // Reported at the `variants:` map, whose first entry `slow:` is line 10, column 3.
+  PipelineRequest request;
+  request.variant = "fsat";
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+variants:
+  slow:
+    doc: one packet every 2 s
+    nodes:
+      thin: {params: {period: 2}}
+  fast:
+    nodes:
+      thin: {params: {period: 0.1}}
+)yaml",
+                           request);
+  ExpectOnly(diag, {10, 3, {"unknown variant 'fsat'", "did you mean 'fast'?"}, {"variants of this pipeline: base, slow, fast"}});
+}
+
+TEST_F(Validation, SeveralProblemsAreReportedTogetherInFileOrder) {
+  // Found in the order 17:5 (unknown key, parser), 12:22 (undefined variable, substitution), then
+  // 5:22 (bad choice) and 8:17 (type mismatch) by the graph builder; reported sorted by position.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  tone:
+    type: synthetic_source
+    params: {signal: square}
+  both:
+    type: pair
+    inputs: {a: tone.frames}
+  thin:
+    type: throttle
+    inputs: {in: tone.frames}
+    params: {period: "${nope}"}
+  csv:
+    type: csv_sink
+    inputs: {in: thin.out}
+    params: {path: out.csv}
+    colour: red
+)yaml");
+  ASSERT_EQ(diag.size(), 4u) << diag.format();
+  ExpectHas(diag, {5, 22, {"'square' is not a valid choice"}, {}});
+  ExpectHas(diag, {8, 17, {"input 'a' of node 'both' (pair) takes Number"}, {}});
+  ExpectHas(diag, {12, 22, {"undefined variable '${nope}'"}, {}});
+  ExpectHas(diag, {17, 5, {"unknown key 'colour' in node 'csv'"}, {}});
+
+  const std::string report = diag.format();
+  std::vector<std::size_t> at;
+  for (const char* position : {":5:22: error: ", ":8:17: error: ", ":12:22: error: ", ":17:5: error: "}) {
+    at.push_back(report.find(path_ + position));
+    ASSERT_NE(at.back(), std::string::npos) << position << " missing from:\n" << report;
+  }
+  for (std::size_t i = 1; i < at.size(); ++i) EXPECT_LT(at[i - 1], at[i]) << "not in file order:\n" << report;
+  const std::string count = "4 errors; nothing was run.\n";
+  ASSERT_GE(report.size(), count.size());
+  EXPECT_EQ(report.substr(report.size() - count.size()), count) << report;
+}
+
+}  // namespace
+}  // namespace percept
