@@ -1,1 +1,6 @@
 add_subdirectory(io)
+foreach(family tracking sim audio)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
+    add_subdirectory(${family})
+  endif()
+endforeach()

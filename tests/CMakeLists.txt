@@ -40,3 +40,10 @@ percept_test(test_runtime integration
   integration/test_io_nodes.cpp)
 percept_test(test_cli integration
   integration/test_cli.cpp)
+
+# One folder of tests per plugin family, using percept_test() above.
+foreach(family tracking sim audio)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
+    add_subdirectory(${family})
+  endif()
+endforeach()

@@ -133,16 +133,19 @@ class Parser {
   void params(Yaml& value, const std::string& path, std::vector<ParamText>& out) {
     if (!check_map(value, path, {}, "`params`")) return;
     for (auto it = value.begin(); it != value.end(); ++it) {
+      // Copies, not references: yaml-cpp's iterator proxies die at the end of each expression.
+      const YAML::Node key = it->first;
+      const YAML::Node item_value = it->second;
       ParamText p;
-      p.name = it->first.Scalar();
+      p.name = key.Scalar();
       const std::string p_path = path + "." + p.name;
-      p.key_where = at(it->first, p_path);
-      p.where = at(it->second, p_path);
-      if (it->second.IsScalar()) {
-        p.text = it->second.Scalar();
-      } else if (it->second.IsSequence()) {
+      p.key_where = at(key, p_path);
+      p.where = at(item_value, p_path);
+      if (item_value.IsScalar()) {
+        p.text = item_value.Scalar();
+      } else if (item_value.IsSequence()) {
         p.is_list = true;
-        for (const auto& item : it->second) {
+        for (const auto& item : item_value) {
           if (!item.IsScalar()) {
             diag_.error(at(item, p_path), fmt::format("parameter '{}' must be a list of plain values", p.name));
             continue;

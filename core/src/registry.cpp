@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <set>
 #include <system_error>
@@ -17,18 +19,13 @@ namespace fs = std::filesystem;
 namespace percept {
 
 struct Registry::Impl {
-  // Never unloaded: objects made by a library must not outlive its code (platform-facts.md).
   std::vector<boost::dll::shared_library> libraries;
   std::set<fs::path> seen;
 };
 
 Registry::Registry() : impl_(std::make_unique<Impl>()) {}
 
-Registry::~Registry() {
-  // Keep the libraries mapped until the process exits: nodes and packets made by them may still be
-  // referenced by static objects destroyed after this registry.
-  for (auto& lib : impl_->libraries) new boost::dll::shared_library(std::move(lib));
-}
+Registry::~Registry() = default;
 
 std::vector<fs::path> Registry::default_search_path() {
   std::vector<fs::path> dirs;
@@ -85,6 +82,9 @@ bool Registry::load_library(const fs::path& file) {
   } catch (const std::exception& e) {
     return refuse(fmt::format("cannot be loaded: {}", e.what()));
   }
+  // Objects whose code lives in a library must never outlive it (platform-facts.md), and packets
+  // made by a plugin may outlive any registry: RTLD_NODELETE keeps the code mapped until exit.
+  ::dlopen(canonical.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
   if (!lib.has(kManifestEntryName))
     return refuse(fmt::format("has no entry '{}': not a Percept plugin (one source file must use PERCEPT_PLUGIN_LIBRARY)",
                               kManifestEntryName));
@@ -146,7 +146,7 @@ std::vector<std::string> Registry::node_types() const {
 
 Registry& Registry::global() {
   static Registry* registry = [] {
-    auto* r = new Registry();  // never destroyed: see ~Registry
+    auto* r = new Registry();  // never destroyed: its factories may be used until exit
     r->load_from(default_search_path());
     return r;
   }();

@@ -1,0 +1,11 @@
+# Built with the tree so the plugin guide's code always compiles and its test runs.
+percept_add_plugin(percept_example SOURCES level_flag.cpp OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugin)
+if(PERCEPT_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED)
+  include(GoogleTest)
+  add_executable(test_level_flag test_level_flag.cpp)
+  target_link_libraries(test_level_flag PRIVATE percept::core GTest::gtest_main)
+  target_compile_definitions(test_level_flag PRIVATE EXAMPLE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugin")
+  add_dependencies(test_level_flag percept_example)
+  gtest_discover_tests(test_level_flag PROPERTIES LABELS unit)
+endif()
