@@ -47,3 +47,8 @@ foreach(family tracking sim audio)
     add_subdirectory(${family})
   endif()
 endforeach()
+
+# docs/nodes.md is generated from the nodes' declarations: it must match what the build declares.
+add_test(NAME Docs.NodeReferenceMatchesTheDeclarations
+  COMMAND sh -c "\"$<TARGET_FILE:percept>\" docs | diff -u \"${PROJECT_SOURCE_DIR}/docs/nodes.md\" - || { echo 'docs/nodes.md is stale: run build/bin/percept docs > docs/nodes.md'; exit 1; }")
+set_tests_properties(Docs.NodeReferenceMatchesTheDeclarations PROPERTIES LABELS unit ENVIRONMENT "PERCEPT_PLUGIN_PATH=")

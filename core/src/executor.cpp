@@ -199,6 +199,8 @@ struct Executor::State {
     }
   }
 
+  static Timestamp source_bound(const NodeRuntime& n) { return n.outputs.empty() ? kTimestampMin : n.outputs.front().bound; }
+
   bool source_throttled(const NodeRuntime& n) const {
     for (const auto& out : n.outputs)
       for (auto [c, p] : out.consumers) {
@@ -256,9 +258,7 @@ struct Executor::State {
         return Task{TaskKind::kClose, static_cast<int>(i), {}};
       }
       const bool throttled = source_throttled(n);
-      const Timestamp bound = n.outputs.empty() ? kTimestampMin : n.outputs.front().bound;
-      if (best < 0 || (best_throttled && !throttled) ||
-          (throttled == best_throttled && bound < nodes[static_cast<std::size_t>(best)].outputs.front().bound)) {
+      if (best < 0 || (best_throttled && !throttled) || (throttled == best_throttled && source_bound(n) < source_bound(nodes[static_cast<std::size_t>(best)]))) {
         best = static_cast<int>(i);
         best_throttled = throttled;
       }
