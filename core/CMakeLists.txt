@@ -22,3 +22,4 @@ target_compile_definitions(percept_core PRIVATE
 set_target_properties(percept_core PROPERTIES OUTPUT_NAME percept_core VERSION ${PROJECT_VERSION})
 install(TARGETS percept_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/percept DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+add_subdirectory(dsp)

@@ -12,13 +12,14 @@ add_library(percept_no_entry MODULE plugins/no_entry.cpp)
 set_target_properties(percept_no_entry PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${BROKEN_PLUGIN_DIR})
 
 # percept_test(NAME LABEL SOURCES...): one GoogleTest executable, every test labelled.
+set(PERCEPT_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 function(percept_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE percept::core opencv_imgproc GTest::gtest_main GTest::gmock yaml-cpp)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${PERCEPT_TESTS_DIR})
   target_compile_definitions(${name} PRIVATE
     PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PERCEPT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    PERCEPT_TEST_DATA_DIR="${PERCEPT_TESTS_DIR}"
     PERCEPT_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
     PERCEPT_BROKEN_PLUGIN_DIR="${BROKEN_PLUGIN_DIR}"
     PERCEPT_PLUGIN_DIR="${PERCEPT_PLUGIN_OUTPUT_DIR}"

@@ -87,6 +87,7 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
   graph.name = name;
   std::vector<const NodeSpec*> spec_of;
   std::set<std::string> names;
+  std::set<std::string> unbuildable;  // reported already; connections to them are not reported again
   for (const auto& spec : specs) {
     if (!names.insert(spec.name).second) {
       diag.error(spec.where, fmt::format("node '{}' is defined twice", spec.name), "give every node a unique name");
@@ -94,6 +95,7 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
     }
     const RegisteredNode* reg = registry.find(spec.type);
     if (reg == nullptr) {
+      unbuildable.insert(spec.name);
       std::string hint = did_you_mean(spec.type, registry.node_types());
       diag.error(spec.type_where, fmt::format("unknown node type '{}' for node '{}'{}", spec.type, spec.name, hint.empty() ? "" : "; " + hint),
                  "`percept plugins` lists the node types found on the plugin path");
@@ -126,11 +128,12 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
       if (to_port < 0) {
         auto inputs = names_of(contract.inputs());
         std::string hint = did_you_mean(c.to_port, inputs);
-        diag.error(c.where, fmt::format("node {} has no input '{}'{}", describe_node(node), c.to_port, hint.empty() ? "" : "; " + hint),
+        diag.error(c.port_where, fmt::format("node {} has no input '{}'{}", describe_node(node), c.to_port, hint.empty() ? "" : "; " + hint),
                    fmt::format("inputs of {} are {}", contract.type(), list_or_none(inputs)));
         continue;
       }
       int from = graph.find(c.from_node);
+      if (from < 0 && unbuildable.count(c.from_node)) continue;
       if (from < 0) {
         std::vector<std::string> all;
         for (const auto& s : specs) all.push_back(s.name);

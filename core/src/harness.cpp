@@ -90,19 +90,10 @@ RunSummary NodeHarness::run(int threads) {
   tested.name = "node";
   tested.type = contract.type();
   for (const auto& [k, v] : im.params) {
-    ParamText p{k, false, v, {}, {}, {}};
-    if (v.size() >= 2 && v.front() == '[' && v.back() == ']') {  // "[1, 2]": a list, as in YAML flow style
+    ParamText p{k, false, v, {}, {}, {}, {}};
+    if (auto items = parse_flow_list(v)) {  // "[1, 2]": a list, as in YAML flow style
       p.is_list = true;
-      std::string_view rest(v.data() + 1, v.size() - 2);
-      while (!rest.empty()) {
-        auto comma = rest.find(',');
-        std::string item(rest.substr(0, comma));
-        item.erase(0, item.find_first_not_of(' '));
-        item.erase(item.find_last_not_of(' ') + 1);
-        if (!item.empty()) p.items.push_back(item);
-        if (comma == std::string_view::npos) break;
-        rest.remove_prefix(comma + 1);
-      }
+      p.items = *items;
     }
     tested.params.push_back(p);
   }
@@ -124,7 +115,7 @@ RunSummary NodeHarness::run(int threads) {
     feeder.name = "feed_" + port.name;
     feeder.type = feeder_type;
     specs.push_back(feeder);
-    tested.inputs.push_back(Connection{port.name, feeder.name, "out", im.back_edges.count(port.name) > 0, {}});
+    tested.inputs.push_back(Connection{port.name, feeder.name, "out", im.back_edges.count(port.name) > 0, {}, {}});
   }
   specs.push_back(tested);
   for (const auto& port : contract.outputs()) {
@@ -136,7 +127,7 @@ RunSummary NodeHarness::run(int threads) {
     NodeSpec collector;
     collector.name = "collect_" + port.name;
     collector.type = collector_type;
-    collector.inputs.push_back(Connection{"in", "node", port.name, false, {}});
+    collector.inputs.push_back(Connection{"in", "node", port.name, false, {}, {}});
     specs.push_back(collector);
   }
   Graph graph = build_graph("harness", specs, *im.registry);

@@ -158,6 +158,22 @@ std::variant<ParamValue, std::string> parse_param_list(const ParamSpec& spec, co
   return ParamValue(out);
 }
 
+std::optional<std::vector<std::string>> parse_flow_list(std::string_view text) {
+  if (text.size() < 2 || text.front() != '[' || text.back() != ']') return std::nullopt;
+  std::vector<std::string> items;
+  std::string_view rest = text.substr(1, text.size() - 2);
+  while (!rest.empty()) {
+    auto comma = rest.find(',');
+    std::string item(rest.substr(0, comma));
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty()) items.push_back(item);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  return items;
+}
+
 std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& value) {
   auto in_range = [&](double v) {
     if (spec.min && (spec.min_exclusive ? v <= *spec.min : v < *spec.min)) return false;

@@ -73,10 +73,11 @@ class Parser {
     return node.Scalar();
   }
 
-  std::optional<Connection> connection(Yaml& value, const std::string& port, const std::string& path) {
+  std::optional<Connection> connection(Yaml& key, Yaml& value, const std::string& port, const std::string& path) {
     Connection c;
     c.to_port = port;
     c.where = at(value, path);
+    c.port_where = at(key, path);
     std::string from;
     if (value.IsMap()) {
       if (!check_map(value, path, {"from", "back_edge"}, "an input connection")) return std::nullopt;
@@ -151,6 +152,7 @@ class Parser {
             continue;
           }
           p.items.push_back(item.Scalar());
+          p.item_where.push_back(at(item, p_path));
         }
       } else {
         diag_.error(p.where, fmt::format("parameter '{}' must be a value or a list of values", p.name));
@@ -185,11 +187,14 @@ class Parser {
       if (check_map(in, path + ".inputs", {}, "`inputs`"))
         for (auto it = in.begin(); it != in.end(); ++it) {
           const std::string port = it->first.Scalar();
+          const bool seen = std::find(n.disconnected.begin(), n.disconnected.end(), port) != n.disconnected.end() ||
+                            std::any_of(n.spec.inputs.begin(), n.spec.inputs.end(), [&](const Connection& x) { return x.to_port == port; });
+          if (seen) continue;  // a duplicate key, reported by check_map; the first one counts
           if (patch && it->second.IsNull()) {
             n.disconnected.push_back(port);
             continue;
           }
-          if (auto c = connection(it->second, port, path + ".inputs." + port)) n.spec.inputs.push_back(*c);
+          if (auto c = connection(it->first, it->second, port, path + ".inputs." + port)) n.spec.inputs.push_back(*c);
         }
     }
     if (Yaml s = value["sync"]) n.spec.sync = sync(s, path + ".sync");
@@ -221,7 +226,8 @@ class Parser {
         if (auto n = node(name, it->first, it->second, "nodes." + name, false)) out.nodes.push_back(n->spec);
       }
     if (Yaml vars = root["variants"]) {
-      out.variants_where = at(vars, "variants");
+      for (auto it = root.begin(); it != root.end(); ++it)
+        if (it->first.Scalar() == "variants") out.variants_where = at(it->first, "variants");
       if (check_map(vars, "variants", {}, "`variants`"))
         for (auto it = vars.begin(); it != vars.end(); ++it) {
           ParsedVariant v;
@@ -367,6 +373,13 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
     while (!rest.empty()) {
       auto plus = rest.find('+');
       std::string name(rest.substr(0, plus));
+      if (name.empty()) {
+        diag.error(SourceLocation{"--variant " + request.variant, 0, 0, ""}, fmt::format("'{}' names an empty variant", request.variant),
+                   "join variant names with single '+' signs, e.g. a+b");
+        if (plus == std::string_view::npos) break;
+        rest.remove_prefix(plus + 1);
+        continue;
+      }
       auto v = std::find_if(parsed.variants.begin(), parsed.variants.end(), [&](const ParsedVariant& x) { return x.info.name == name; });
       if (v == parsed.variants.end()) {
         std::vector<std::string> names;
@@ -397,7 +410,11 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
       diag.error(where, fmt::format("--set {}: the pipeline has no node '{}'", key, node), "use --set <node>.<parameter>=<value> with a node of this pipeline");
       continue;
     }
-    ParamText p{param, false, value, {}, where, where};
+    ParamText p{param, false, value, {}, where, {}, where};
+    if (auto items = parse_flow_list(value)) {
+      p.is_list = true;
+      p.items = *items;
+    }
     auto q = std::find_if(it->params.begin(), it->params.end(), [&](const ParamText& x) { return x.name == param; });
     if (q == it->params.end()) it->params.push_back(p);
     else *q = p;
@@ -407,7 +424,8 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
     for (auto& p : node.params) {
       const std::size_t before = diag.size();
       p.text = substitute(p.text, out.variables, p.where, diag);
-      for (auto& item : p.items) item = substitute(item, out.variables, p.where, diag);
+      for (std::size_t i = 0; i < p.items.size(); ++i)
+        p.items[i] = substitute(p.items[i], out.variables, i < p.item_where.size() ? p.item_where[i] : p.where, diag);
       p.unresolved = diag.size() != before;
     }
   for (auto& dir : out.file.plugin_path) dir = substitute(dir, out.variables, SourceLocation{request.path.string(), 0, 0, "plugin_path"}, diag);

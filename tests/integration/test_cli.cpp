@@ -1,1 +1,383 @@
-// being written
+// The `percept` command line, run as a process from a fresh temporary folder: exit codes (0 ok,
+// 1 failure while running, 2 invalid input), what each subcommand prints, and the files a run
+// writes. Expected outputs are derived from the pipelines' text, not from earlier runs.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+using ::testing::StartsWith;
+
+const std::string kToneDemo = std::string(PERCEPT_SOURCE_DIR) + "/pipelines/tone_demo.yaml";
+const std::string kCsvHeader = "t,sample_rate,channels,frames,first_sample,rms_0,rms_1";
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string line; std::getline(ss, line);) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> Split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, sep);) out.push_back(cell);
+  return out;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(PERCEPT_CLI)) << PERCEPT_CLI;
+    dir_ = fs::temp_directory_path() /
+           ("percept_cli_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);  // kept for a look when the test failed
+  }
+
+  // Runs `percept <args>` in the temporary folder, without any PERCEPT_PLUGIN_PATH unless `env`
+  // gives one (e.g. "PERCEPT_PLUGIN_PATH=/x").
+  Result Percept(const std::string& args, const std::string& env = "") {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string command = "cd '" + dir_.string() + "' && env -u PERCEPT_PLUGIN_PATH " + env + " '" + PERCEPT_CLI + "' " + args +
+                                " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = Slurp(out);
+    r.err = Slurp(err);
+    return r;
+  }
+
+  fs::path Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+
+  fs::path dir_;
+};
+
+std::string Show(const Result& r) { return "exit " + std::to_string(r.code) + "\n--- stdout:\n" + r.out + "--- stderr:\n" + r.err; }
+
+// The tone demo writes the frames the throttle lets through. Frames are 1024 samples at 16 kHz,
+// i.e. 64 ms: frame k starts at t = 0.064 k s (sample 1024 k). `duration` s give
+// ceil(16000 duration / 1024) frames. The throttle passes frame 0, then the first frame at least
+// `period` after the last one passed: every n-th frame with n = ceil(period / 0.064).
+std::vector<int> PassedFrames(double duration, double period) {
+  const int frames = static_cast<int>(std::ceil(16000 * duration / 1024));
+  const int every = static_cast<int>(std::ceil(period / 0.064 - 1e-9));
+  std::vector<int> out;
+  for (int k = 0; k < frames; k += every) out.push_back(k);
+  return out;
+}
+
+// Checks frames.csv of a `duration` s tone demo run: the header, then one row per passed frame at
+// its time and first sample, 2 channels at 16 kHz, 1024 samples (fewer in the last frame), and the
+// RMS of a 0.5 sine over whole periods, 0.5/sqrt(2): 500 Hz has 32 periods in 1024 samples, and the
+// only partial frame of the fixtures (896 samples) holds 28.
+void ExpectToneCsv(const fs::path& csv, const std::vector<int>& frames, double duration = 3.0) {
+  const int total = static_cast<int>(std::lround(16000 * duration));
+  const std::string text = Slurp(csv);
+  const auto lines = Lines(text);
+  ASSERT_EQ(lines.size(), frames.size() + 1) << text;
+  EXPECT_EQ(lines[0], kCsvHeader);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    SCOPED_TRACE("row " + std::to_string(i + 1) + ": " + lines[i + 1]);
+    const auto cells = Split(lines[i + 1], ',');
+    ASSERT_EQ(cells.size(), 7u);
+    EXPECT_NEAR(std::stod(cells[0]), 0.064 * frames[i], 1e-12);
+    EXPECT_EQ(cells[1], "16000");
+    EXPECT_EQ(cells[2], "2");
+    EXPECT_EQ(cells[3], std::to_string(std::min(1024, total - 1024 * frames[i])));
+    EXPECT_EQ(cells[4], std::to_string(1024 * frames[i]));
+    EXPECT_NEAR(std::stod(cells[5]), 0.5 / std::sqrt(2.0), 1e-6);
+    EXPECT_NEAR(std::stod(cells[6]), 0.5 / std::sqrt(2.0), 1e-6);
+  }
+  EXPECT_EQ(text.back(), '\n');
+}
+
+TEST_F(Cli, RunToneDemoWritesThrottledFramesAndSummary) {
+  // 3 s: 47 frames (46 full, one of 896 samples); period 0.25 s: every 4th (4 x 64 = 256 ms >= 250,
+  // 3 x 64 = 192 < 250), frames 0, 4, ..., 44: 12 rows plus the header, 13 lines.
+  const std::vector<int> frames = PassedFrames(3.0, 0.25);
+  ASSERT_EQ(frames.size(), 12u);
+  ASSERT_EQ(frames.back(), 44);
+
+  Result r = Percept("run '" + kToneDemo + "' --out '" + (dir_ / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  ExpectToneCsv(dir_ / "out/frames.csv", frames);
+  EXPECT_EQ(Lines(Slurp(dir_ / "out/frames.csv")).size(), 13u);
+
+  const auto json = Lines(Slurp(dir_ / "out/frames.jsonl"));
+  ASSERT_EQ(json.size(), 12u);
+  EXPECT_THAT(json[0],
+              StartsWith(R"({"t":0,"type":"AudioFrame","sample_rate":16000,"channels":2,"frames":1024,"first_sample":0,"rms_0":)"));
+  EXPECT_THAT(json[1], StartsWith(R"({"t":0.256,"type":"AudioFrame",)"));
+  EXPECT_THAT(json[1], HasSubstr(R"("first_sample":4096,)"));
+  EXPECT_THAT(json[11], StartsWith(R"({"t":2.816,)"));
+
+  const std::string summary = Slurp(dir_ / "out/summary.json");
+  EXPECT_THAT(summary, HasSubstr(R"("pipeline": "tone_demo")"));
+  EXPECT_THAT(summary, HasSubstr(R"("variant": "base")"));
+  EXPECT_THAT(summary, HasSubstr(R"("interrupted": false)"));
+  EXPECT_THAT(summary, HasSubstr(R"({"name": "tone", "type": "synthetic_source", "packets_in": 0, "packets_out": 47,)"));
+  EXPECT_THAT(summary, HasSubstr(R"({"name": "thin", "type": "throttle", "packets_in": 47, "packets_out": 12,)"));
+  EXPECT_THAT(summary, HasSubstr(R"({"name": "csv", "type": "csv_sink", "packets_in": 12, "packets_out": 0,)"));
+  // The per-node table on stdout.
+  EXPECT_THAT(r.out, HasSubstr("thin"));
+  EXPECT_THAT(r.out, HasSubstr("tone_demo in "));
+}
+
+TEST_F(Cli, RunOutputsAreIdenticalForAnyNumberOfThreads) {
+  Result one = Percept("run '" + kToneDemo + "' --quiet --threads 1 --out '" + (dir_ / "t1").string() + "'");
+  ASSERT_EQ(one.code, 0) << Show(one);
+  Result eight = Percept("run '" + kToneDemo + "' --quiet --threads 8 --out '" + (dir_ / "t8").string() + "'");
+  ASSERT_EQ(eight.code, 0) << Show(eight);
+  for (const char* file : {"frames.csv", "frames.jsonl"}) {
+    SCOPED_TRACE(file);
+    const std::string a = Slurp(dir_ / "t1" / file), b = Slurp(dir_ / "t8" / file);
+    EXPECT_EQ(Lines(a).size(), file == std::string("frames.csv") ? 13u : 12u) << a;
+    EXPECT_TRUE(a == b) << "--threads 1:\n" << a << "--threads 8:\n" << b;
+  }
+  EXPECT_EQ(one.out, "") << "--quiet printed a table";
+}
+
+TEST_F(Cli, RunSetChangesVariablesAndParameters) {
+  // period 0.5 s: every 8th frame (512 ms >= 500, 448 < 500), frames 0, 8, ..., 40.
+  Result r = Percept("run '" + kToneDemo + "' --quiet --set period=0.5 --out '" + (dir_ / "var").string() + "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  ExpectToneCsv(dir_ / "var/frames.csv", {0, 8, 16, 24, 32, 40});
+  // thin.period=1 s: every 16th frame (1024 ms >= 1000, 960 < 1000), frames 0, 16, 32.
+  r = Percept("run '" + kToneDemo + "' --quiet --set thin.period=1 --out '" + (dir_ / "param").string() + "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  ExpectToneCsv(dir_ / "param/frames.csv", {0, 16, 32});
+}
+
+TEST_F(Cli, RunVariantEveryFrameWritesAllFrames) {
+  // No throttle: all 47 frames; the last, at 2.944 s, holds the 48000 - 46 x 1024 = 896 remaining
+  // samples.
+  Result r = Percept("run '" + kToneDemo + "' --quiet --variant every_frame --out '" + (dir_ / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  std::vector<int> all(47);
+  for (int k = 0; k < 47; ++k) all[static_cast<std::size_t>(k)] = k;
+  ExpectToneCsv(dir_ / "out/frames.csv", all);
+  const auto lines = Lines(Slurp(dir_ / "out/frames.csv"));
+  ASSERT_EQ(lines.size(), 48u);
+  EXPECT_THAT(lines[47], StartsWith("2.944,16000,2,896,47104,"));
+  EXPECT_EQ(Lines(Slurp(dir_ / "out/frames.jsonl")).size(), 47u);
+  EXPECT_THAT(Slurp(dir_ / "out/summary.json"), HasSubstr(R"("variant": "every_frame")"));
+}
+
+TEST_F(Cli, ValidateBrokenPipelineExitsTwoWithFileLineColumn) {
+  // Line 9: `    params: {perod: 0.5}`; the key starts at column 14.
+  const fs::path p = Write("broken.yaml", R"yaml(pipeline: broken
+nodes:
+  tone:
+    type: synthetic_source
+    params: {duration: 0.5}
+  thin:
+    type: throttle
+    inputs: {in: tone.frames}
+    params: {perod: 0.5}
+)yaml");
+  Result r = Percept("validate '" + p.string() + "'");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr(p.string() + ":9:14: error: unknown parameter 'perod' of node 'thin' (throttle); did you mean 'period'?"))
+      << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("1 error; nothing was run.")) << Show(r);
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "validate created the output folder";
+
+  Result ok = Percept("validate '" + kToneDemo + "'");
+  EXPECT_EQ(ok.code, 0) << Show(ok);
+  EXPECT_THAT(ok.out, HasSubstr("valid (5 nodes)"));
+}
+
+TEST_F(Cli, RunThatFailsExitsOneNamesTheNodeAndKeepsCompleteRows) {
+  // gate fails on its 4th packet; with one thread the scheduler drains downstream nodes first, so
+  // the sink has written the 3 packets gate passed before failing: complete rows, then nothing.
+  const fs::path p = Write("failing.yaml", R"yaml(pipeline: failing
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2, 0.3, 0.4, 0.5]}
+  gate:
+    type: fail_at
+    inputs: {in: src.out}
+    params: {fail_at: 4}
+  csv:
+    type: csv_sink
+    inputs: {in: gate.out}
+    params: {path: "${out}/numbers.csv"}
+)yaml");
+  Result r = Percept("run '" + p.string() + "' --threads 1 --out '" + (dir_ / "out").string() + "'",
+                     std::string("PERCEPT_PLUGIN_PATH='") + PERCEPT_TEST_PLUGIN_DIR + "'");
+  EXPECT_EQ(r.code, 1) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("node 'gate' (fail_at) failed in process(): packet 4 is poisoned")) << Show(r);
+  EXPECT_EQ(Slurp(dir_ / "out/numbers.csv"), "t,value\n0.1,1\n0.2,2\n0.3,3\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out/summary.json")) << "a failed run wrote a summary";
+
+  // With several threads the sink may be behind when the run stops; what it wrote is still a
+  // prefix of those rows, each complete.
+  r = Percept("run '" + p.string() + "' --threads 4 --out '" + (dir_ / "out4").string() + "'",
+              std::string("PERCEPT_PLUGIN_PATH='") + PERCEPT_TEST_PLUGIN_DIR + "'");
+  EXPECT_EQ(r.code, 1) << Show(r);
+  const std::string rows = Slurp(dir_ / "out4/numbers.csv");
+  const std::string all = "t,value\n0.1,1\n0.2,2\n0.3,3\n";
+  EXPECT_TRUE(rows.empty() || (all.compare(0, rows.size(), rows) == 0 && rows.back() == '\n')) << rows;
+}
+
+TEST_F(Cli, PluginPathInPipelineFileLoadsTestPlugins) {
+  // The same failing pipeline finds fail_at through its own `plugin_path:` entry.
+  const fs::path p = Write("failing.yaml", std::string("pipeline: failing\nplugin_path: ") + PERCEPT_TEST_PLUGIN_DIR + R"yaml(
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  gate:
+    type: fail_at
+    inputs: {in: src.out}
+    params: {fail_at: 2}
+)yaml");
+  Result r = Percept("run '" + p.string() + "' --quiet --out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(r.code, 1) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("node 'gate' (fail_at) failed in process(): packet 2 is poisoned")) << Show(r);
+}
+
+TEST_F(Cli, PluginsListsThrottleWithItsLibrary) {
+  Result r = Percept("plugins");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  bool found = false;
+  for (const auto& line : Lines(r.out)) {
+    std::stringstream ss(line);
+    std::string type, library;
+    ss >> type >> library;
+    if (type == "throttle") {
+      found = true;
+      EXPECT_EQ(library, "percept_io") << line;
+      EXPECT_THAT(line, HasSubstr("passes at most one packet per period"));
+    }
+    EXPECT_NE(library, "percept_testnodes") << "test plugins are listed without PERCEPT_PLUGIN_PATH: " << line;
+  }
+  EXPECT_TRUE(found) << Show(r);
+}
+
+TEST_F(Cli, InspectShowsParameterDefaultRangeAndUnit) {
+  Result r = Percept("inspect throttle");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  EXPECT_THAT(r.out, StartsWith("throttle\n  passes at most one packet per period\n"));
+  EXPECT_THAT(r.out, HasSubstr("Library: percept_io 0.1.0"));
+  EXPECT_THAT(r.out, HasSubstr("  in               Any"));
+  const auto lines = Lines(r.out);
+  auto at = std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("  period ", 0) == 0; });
+  ASSERT_NE(at, lines.end()) << Show(r);
+  ASSERT_GE(lines.end() - at, 4) << Show(r);
+  EXPECT_THAT(at[0], HasSubstr("double"));
+  EXPECT_THAT(at[0], HasSubstr("default 1"));
+  EXPECT_THAT(at[1], HasSubstr("range (0, "));  // > 0, no upper bound
+  EXPECT_THAT(at[2], HasSubstr("unit s"));
+  EXPECT_THAT(at[3], HasSubstr("minimum time between packets let through"));
+}
+
+TEST_F(Cli, InspectUnknownTypeExitsTwoWithSuggestion) {
+  Result r = Percept("inspect nosuch");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("error: unknown node type 'nosuch'"));
+  EXPECT_THAT(r.err, HasSubstr("fix: `percept plugins` lists the node types"));
+  r = Percept("inspect throtle");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("unknown node type 'throtle'; did you mean 'throttle'?"));
+}
+
+TEST_F(Cli, GraphPrintsDotWithEveryEdge) {
+  Result r = Percept("graph '" + kToneDemo + "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  EXPECT_THAT(r.out, StartsWith("digraph \"tone_demo\" {\n"));
+  EXPECT_THAT(r.out, ::testing::EndsWith("}\n"));
+  EXPECT_THAT(r.out, HasSubstr(R"dot("thin" [label="thin\n(throttle)"];)dot"));
+  // The four connections of tone_demo.yaml, with ports and the (resolved) type carried.
+  EXPECT_THAT(r.out, HasSubstr(R"("tone" -> "thin" [label="frames → in\nAudioFrame"];)"));
+  EXPECT_THAT(r.out, HasSubstr(R"("thin" -> "frames" [label="out → in\nAudioFrame"];)"));
+  EXPECT_THAT(r.out, HasSubstr(R"("frames" -> "csv" [label="out → in\nAudioFrame"];)"));
+  EXPECT_THAT(r.out, HasSubstr(R"("frames" -> "jsonl" [label="out → in\nAudioFrame"];)"));
+  std::size_t edges = 0;
+  for (const auto& line : Lines(r.out)) edges += line.find(" -> ") != std::string::npos;
+  EXPECT_EQ(edges, 4u) << r.out;
+
+  // A variant rewires the graph: the tee reads the source, the throttle is gone.
+  r = Percept("graph '" + kToneDemo + "' --variant every_frame");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  EXPECT_THAT(r.out, HasSubstr(R"("tone" -> "frames" [label="frames → in\nAudioFrame"];)"));
+  EXPECT_THAT(r.out, Not(HasSubstr("\"thin\"")));
+}
+
+TEST_F(Cli, VariantsListsBaseAndEveryVariant) {
+  Result r = Percept("variants '" + kToneDemo + "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  const auto lines = Lines(r.out);
+  ASSERT_EQ(lines.size(), 4u) << r.out;
+  EXPECT_THAT(lines[0], StartsWith("base "));
+  EXPECT_THAT(lines[0], HasSubstr("the pipeline as written"));
+  EXPECT_THAT(lines[1], StartsWith("noise "));
+  EXPECT_THAT(lines[1], HasSubstr("white noise instead of the tone (patches: tone)"));
+  EXPECT_THAT(lines[2], StartsWith("every_frame "));
+  EXPECT_THAT(lines[2], HasSubstr("no thinning; the tee reads the source directly (patches: frames, thin)"));
+  EXPECT_THAT(lines[3], StartsWith("no_json "));
+  EXPECT_THAT(lines[3], HasSubstr("CSV only (patches: jsonl)"));
+}
+
+TEST_F(Cli, UnknownVariantExitsTwo) {
+  Result r = Percept("validate '" + kToneDemo + "' --variant nosie");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("unknown variant 'nosie'; did you mean 'noise'?"));
+  EXPECT_THAT(r.err, HasSubstr("variants of this pipeline: base, noise, every_frame, no_json"));
+}
+
+TEST_F(Cli, UnknownFlagExitsTwo) {
+  Result r = Percept("run '" + kToneDemo + "' --bogus");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("--bogus"));
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "bad usage ran the pipeline";
+  r = Percept("frobnicate");
+  EXPECT_EQ(r.code, 2) << Show(r);
+}
+
+TEST_F(Cli, SetWithoutEqualsExitsTwo) {
+  Result r = Percept("run '" + kToneDemo + "' --set duration --out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("--set 'duration' is not of the form name=value or node.param=value"));
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "the pipeline ran despite the bad --set";
+}
+
+}  // namespace

@@ -69,10 +69,12 @@ TEST(Registry, MissingFileIsReportedWithTheLoaderMessage) {
 }
 
 TEST(Registry, LoadingTheSameLibraryTwiceIsHarmless) {
-  Registry r;
-  r.load_from({PERCEPT_PLUGIN_DIR, PERCEPT_PLUGIN_DIR});
-  EXPECT_TRUE(r.problems().empty());
-  EXPECT_EQ(r.libraries().size(), 1u);
+  Registry once, twice;
+  once.load_from({PERCEPT_PLUGIN_DIR});
+  twice.load_from({PERCEPT_PLUGIN_DIR, PERCEPT_PLUGIN_DIR});
+  EXPECT_TRUE(twice.problems().empty());
+  EXPECT_EQ(twice.libraries().size(), once.libraries().size());
+  EXPECT_EQ(twice.node_types(), once.node_types());
 }
 
 TEST(Registry, DefaultSearchPathIncludesThePluginPathVariable) {

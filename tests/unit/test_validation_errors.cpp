@@ -12,6 +12,7 @@
 #include <fstream>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "percept/runtime/diagnostics.hpp"
@@ -51,6 +52,13 @@ class Validation : public ::testing::Test {
     std::filesystem::create_directories(dir_);
   }
 
+  void TearDown() override {
+    if (HasFailure() || path_.empty()) return;  // a failing fixture is kept for a look
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+    std::filesystem::remove(dir_, ec);  // only once empty
+  }
+
   // Writes `yaml` to <test name>.yaml, loads it and builds its graph; returns every problem found.
   Diagnostics Check(std::string_view yaml, PipelineRequest request = {}) {
     path_ = (dir_ / (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml")).string();
@@ -71,23 +79,26 @@ class Validation : public ::testing::Test {
     EXPECT_EQ(d.where.column, e.column) << d.message;
     for (const auto& part : e.message) EXPECT_THAT(d.message, HasSubstr(part));
     for (const auto& part : e.fix) EXPECT_THAT(d.fix, HasSubstr(part));
-    const std::string location = path_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.column) + ": error: ";
-    EXPECT_THAT(diag.format(), HasSubstr(location + d.message));
-    if (!d.fix.empty()) EXPECT_THAT(diag.format(), HasSubstr(d.message + "\n  fix: " + d.fix + "\n"));
+    std::string line = path_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.column) + ": error: " + d.message;
+    if (!d.where.yaml_path.empty()) line += " [at " + d.where.yaml_path + "]";
+    line += "\n";
+    if (!d.fix.empty()) line += "  fix: " + d.fix + "\n";
+    EXPECT_THAT(diag.format(), HasSubstr(line));
   }
 
-  // The pipeline has exactly this one problem.
-  void ExpectOnly(const Diagnostics& diag, const Expected& e) {
+  // The pipeline has exactly this one problem, at line:column, with these parts in its message and fix.
+  void ExpectOnly(const Diagnostics& diag, int line, int column, std::vector<std::string> message, std::vector<std::string> fix = {}) {
     ASSERT_EQ(diag.size(), 1u) << diag.format();
-    ExpectDiagnostic(diag, diag.items().front(), e);
+    ExpectDiagnostic(diag, diag.items().front(), Expected{line, column, std::move(message), std::move(fix)});
     EXPECT_THAT(diag.format(), HasSubstr("\n1 error; nothing was run.\n"));
   }
 
-  // Among the problems, one is at e.line:e.column and matches.
-  void ExpectHas(const Diagnostics& diag, const Expected& e) {
+  // Among the problems, one is at line:column and matches.
+  void ExpectHas(const Diagnostics& diag, int line, int column, std::vector<std::string> message, std::vector<std::string> fix = {}) {
     for (const auto& d : diag.items())
-      if (d.where.line == e.line && d.where.column == e.column) return ExpectDiagnostic(diag, d, e);
-    ADD_FAILURE() << "no problem at " << e.line << ":" << e.column << "; got:\n" << diag.format();
+      if (d.where.line == line && d.where.column == column)
+        return ExpectDiagnostic(diag, d, Expected{line, column, std::move(message), std::move(fix)});
+    ADD_FAILURE() << "no problem at " << line << ":" << column << "; got:\n" << diag.format();
   }
 
   std::filesystem::path dir_;
@@ -117,7 +128,7 @@ nodes:
     type: number_source
     params: {times: [0.1, 0.2}
 )yaml");
-  ExpectOnly(diag, {5, 30, {"YAML syntax error", "illegal flow end"}, {"fix the YAML syntax"}});
+  ExpectOnly(diag, 5, 30, {"YAML syntax error", "illegal flow end"}, {"fix the YAML syntax"});
 }
 
 TEST_F(Validation, UnknownNodeTypeSuggestsNearestType) {
@@ -131,7 +142,7 @@ nodes:
     type: throtle
     inputs: {in: src.out}
 )yaml");
-  ExpectOnly(diag, {7, 11, {"unknown node type 'throtle'", "node 'thin'", "did you mean 'throttle'?"}, {"`percept plugins`"}});
+  ExpectOnly(diag, 7, 11, {"unknown node type 'throtle'", "node 'thin'", "did you mean 'throttle'?"}, {"`percept plugins`"});
 }
 
 TEST_F(Validation, UnknownKeyInNodeSuggestsAllowedKey) {
@@ -146,8 +157,8 @@ nodes:
     inputs: {in: src.out}
     parms: {period: 0.5}
 )yaml");
-  ExpectOnly(diag, {9, 5, {"unknown key 'parms'", "in node 'thin'", "did you mean 'params'?"},
-                    {"allowed keys are doc, inputs, params, sync, type"}});
+  ExpectOnly(diag, 9, 5, {"unknown key 'parms'", "in node 'thin'", "did you mean 'params'?"},
+             {"allowed keys are doc, inputs, params, sync, type"});
 }
 
 TEST_F(Validation, UnknownTopLevelKeySuggestsAllowedKey) {
@@ -159,8 +170,8 @@ nodes:
     type: number_source
     params: {times: [0.1, 0.2]}
 )yaml");
-  ExpectOnly(diag, {2, 1, {"unknown key 'docs'", "in the pipeline", "did you mean 'doc'?"},
-                    {"allowed keys are defaults, doc, nodes, pipeline, plugin_path, variants"}});
+  ExpectOnly(diag, 2, 1, {"unknown key 'docs'", "in the pipeline", "did you mean 'doc'?"},
+             {"allowed keys are defaults, doc, nodes, pipeline, plugin_path, variants"});
 }
 
 TEST_F(Validation, DuplicateKeyIsReportedAtTheSecondOccurrence) {
@@ -177,7 +188,7 @@ nodes:
     type: number_source
     params: {times: [0.5]}
 )yaml");
-  ExpectOnly(diag, {9, 3, {"duplicate key 'src'", "`nodes`"}, {"remove one of them"}});
+  ExpectOnly(diag, 9, 3, {"duplicate key 'src'", "`nodes`"}, {"remove one of them"});
 }
 
 TEST_F(Validation, MissingRequiredParameterIsReportedAtTheNode) {
@@ -190,8 +201,8 @@ nodes:
     type: total
     inputs: {in: src.out}
 )yaml");
-  ExpectOnly(diag, {3, 3, {"node 'src' (number_source)", "missing required parameter 'times'", "when to emit"},
-                    {"add `times: <a list of numbers (s)>` under nodes.src.params"}});
+  ExpectOnly(diag, 3, 3, {"node 'src' (number_source)", "missing required parameter 'times'", "when to emit"},
+             {"add `times: <a list of numbers (s)>` under nodes.src.params"});
 }
 
 TEST_F(Validation, WrongParameterTypeSaysWhatWasExpected) {
@@ -206,8 +217,8 @@ nodes:
     inputs: {in: src.out}
     params: {period: abc}
 )yaml");
-  ExpectOnly(diag, {9, 22, {"parameter 'period' of node 'thin' (throttle)", "expected a number > 0 (s), got 'abc'"},
-                    {"give period a number > 0 (s)"}});
+  ExpectOnly(diag, 9, 22, {"parameter 'period' of node 'thin' (throttle)", "expected a number > 0 (s), got 'abc'"},
+             {"give period a number > 0 (s)"});
 }
 
 TEST_F(Validation, ValueOutOfRangeNamesTheRange) {
@@ -222,8 +233,8 @@ nodes:
     inputs: {in: src.out}
     params: {period: 0}
 )yaml");
-  ExpectOnly(diag, {9, 22, {"parameter 'period' of node 'thin' (throttle)", "value 0 is out of range: expected a number > 0 (s)"},
-                    {"period: minimum time between packets let through"}});
+  ExpectOnly(diag, 9, 22, {"parameter 'period' of node 'thin' (throttle)", "value 0 is out of range: expected a number > 0 (s)"},
+             {"period: minimum time between packets let through"});
 }
 
 TEST_F(Validation, ValueNotAmongChoicesListsTheChoices) {
@@ -234,9 +245,10 @@ nodes:
     type: synthetic_source
     params: {signal: square}
 )yaml");
-  ExpectOnly(diag, {5, 22, {"parameter 'signal' of node 'tone' (synthetic_source)",
-                            "'square' is not a valid choice: expected one of: sine, noise, impulses, silence"},
-                    {"signal: what to emit"}});
+  ExpectOnly(diag, 5, 22,
+             {"parameter 'signal' of node 'tone' (synthetic_source)",
+              "'square' is not a valid choice: expected one of: sine, noise, impulses, silence"},
+             {"signal: what to emit"});
 }
 
 TEST_F(Validation, UnknownParameterSuggestsNearestName) {
@@ -251,12 +263,12 @@ nodes:
     inputs: {in: src.out}
     params: {perod: 0.5}
 )yaml");
-  ExpectOnly(diag, {9, 14, {"unknown parameter 'perod' of node 'thin' (throttle)", "did you mean 'period'?"},
-                    {"parameters of throttle are 'period'", "`percept inspect throttle`"}});
+  ExpectOnly(diag, 9, 14, {"unknown parameter 'perod' of node 'thin' (throttle)", "did you mean 'period'?"},
+             {"parameters of throttle are 'period'", "`percept inspect throttle`"});
 }
 
 TEST_F(Validation, UnknownInputPortSuggestsNearestPort) {
-  // Line 8: `    inputs: {input: src.out}`; the connection's value `src.out` starts at column 21. The port
+  // Line 8: `    inputs: {input: src.out}`; the misspelled port key `input` starts at column 14. The port
   // that was meant, `in`, is then also reported unconnected, at the node key (line 6, column 3).
   Diagnostics diag = Check(R"yaml(pipeline: p
 nodes:
@@ -268,8 +280,8 @@ nodes:
     inputs: {input: src.out}
 )yaml");
   ASSERT_EQ(diag.size(), 2u) << diag.format();
-  ExpectHas(diag, {8, 21, {"node 'thin' (throttle) has no input 'input'", "did you mean 'in'?"}, {"inputs of throttle are 'in'"}});
-  ExpectHas(diag, {6, 3, {"required input 'in' (Any) of node 'thin' (throttle) is not connected"}, {}});
+  ExpectHas(diag, 8, 14, {"node 'thin' (throttle) has no input 'input'", "did you mean 'in'?"}, {"inputs of throttle are 'in'"});
+  ExpectHas(diag, 6, 3, {"required input 'in' (Any) of node 'thin' (throttle) is not connected"});
 }
 
 TEST_F(Validation, UnknownSourceNodeSuggestsNearestNode) {
@@ -283,8 +295,8 @@ nodes:
     type: throttle
     inputs: {in: srcc.out}
 )yaml");
-  ExpectOnly(diag, {8, 18, {"input 'in' of node 'thin' (throttle) connects to unknown node 'srcc'", "did you mean 'src'?"},
-                    {"<node>.<output port>"}});
+  ExpectOnly(diag, 8, 18, {"input 'in' of node 'thin' (throttle) connects to unknown node 'srcc'", "did you mean 'src'?"},
+             {"<node>.<output port>"});
 }
 
 TEST_F(Validation, UnknownOutputPortSuggestsNearestPort) {
@@ -298,9 +310,10 @@ nodes:
     type: throttle
     inputs: {in: src.output}
 )yaml");
-  ExpectOnly(diag, {8, 18, {"input 'in' of node 'thin' (throttle) connects to 'src.output'", "'src' (number_source) has no output 'output'",
-                            "did you mean 'out'?"},
-                    {"outputs of number_source are 'out'"}});
+  ExpectOnly(diag, 8, 18,
+             {"input 'in' of node 'thin' (throttle) connects to 'src.output'", "'src' (number_source) has no output 'output'",
+              "did you mean 'out'?"},
+             {"outputs of number_source are 'out'"});
 }
 
 TEST_F(Validation, UnconnectedRequiredInputIsReportedAtTheNode) {
@@ -313,8 +326,8 @@ nodes:
   thin:
     type: throttle
 )yaml");
-  ExpectOnly(diag, {6, 3, {"required input 'in' (Any) of node 'thin' (throttle) is not connected"},
-                    {"add `in: <node>.<port>` under nodes.thin.inputs"}});
+  ExpectOnly(diag, 6, 3, {"required input 'in' (Any) of node 'thin' (throttle) is not connected"},
+             {"add `in: <node>.<port>` under nodes.thin.inputs"});
 }
 
 TEST_F(Validation, PortTypeMismatchNamesBothEndsAndBothTypes) {
@@ -331,8 +344,8 @@ nodes:
     type: pair
     inputs: {a: tone.frames}
 )yaml");
-  ExpectOnly(diag, {10, 17, {"input 'a' of node 'both' (pair) takes Number", "'tone.frames' (synthetic_source) produces AudioFrame"},
-                    {"connect 'both.a' to a Number output, e.g. 'nums.out'"}});
+  ExpectOnly(diag, 10, 17, {"input 'a' of node 'both' (pair) takes Number", "'tone.frames' (synthetic_source) produces AudioFrame"},
+             {"connect 'both.a' to a Number output, e.g. 'nums.out'"});
 }
 
 TEST_F(Validation, UndeclaredCyclePrintsTheCycle) {
@@ -350,8 +363,8 @@ nodes:
     type: jitter
     inputs: {in: acc.sum}
 )yaml");
-  ExpectOnly(diag, {9, 3, {"cycle without a back-edge: acc <- jit <- acc"},
-                    {"`in: {from: acc.sum, back_edge: true}` under nodes.jit.inputs", "or remove the cycle"}});
+  ExpectOnly(diag, 9, 3, {"cycle without a back-edge: acc <- jit <- acc"},
+             {"`in: {from: acc.sum, back_edge: true}` under nodes.jit.inputs", "or remove the cycle"});
 }
 
 TEST_F(Validation, UndefinedVariableSuggestsNearestVariable) {
@@ -368,12 +381,12 @@ nodes:
     inputs: {in: src.out}
     params: {period: "${perod}"}
 )yaml");
-  ExpectOnly(diag, {11, 22, {"undefined variable '${perod}'", "did you mean 'period'?"},
-                    {"pass `--set perod=<value>` or add `perod: <value>` under `defaults:`"}});
+  ExpectOnly(diag, 11, 22, {"undefined variable '${perod}'", "did you mean 'period'?"},
+             {"pass `--set perod=<value>` or add `perod: <value>` under `defaults:`"});
 }
 
 TEST_F(Validation, UnknownVariantSuggestsNearestAndListsTheKnownOnes) {
-  // Reported at the `variants:` map, whose first entry `slow:` is line 10, column 3.
+  // Reported at the `variants:` key: line 9, column 1.
   PipelineRequest request;
   request.variant = "fsat";
   Diagnostics diag = Check(R"yaml(pipeline: p
@@ -394,7 +407,7 @@ variants:
       thin: {params: {period: 0.1}}
 )yaml",
                            request);
-  ExpectOnly(diag, {10, 3, {"unknown variant 'fsat'", "did you mean 'fast'?"}, {"variants of this pipeline: base, slow, fast"}});
+  ExpectOnly(diag, 9, 1, {"unknown variant 'fsat'", "did you mean 'fast'?"}, {"variants of this pipeline: base, slow, fast"});
 }
 
 TEST_F(Validation, SeveralProblemsAreReportedTogetherInFileOrder) {
@@ -419,10 +432,10 @@ nodes:
     colour: red
 )yaml");
   ASSERT_EQ(diag.size(), 4u) << diag.format();
-  ExpectHas(diag, {5, 22, {"'square' is not a valid choice"}, {}});
-  ExpectHas(diag, {8, 17, {"input 'a' of node 'both' (pair) takes Number"}, {}});
-  ExpectHas(diag, {12, 22, {"undefined variable '${nope}'"}, {}});
-  ExpectHas(diag, {17, 5, {"unknown key 'colour' in node 'csv'"}, {}});
+  ExpectHas(diag, 5, 22, {"'square' is not a valid choice"});
+  ExpectHas(diag, 8, 17, {"input 'a' of node 'both' (pair) takes Number"});
+  ExpectHas(diag, 12, 22, {"undefined variable '${nope}'"});
+  ExpectHas(diag, 17, 5, {"unknown key 'colour' in node 'csv'"});
 
   const std::string report = diag.format();
   std::vector<std::size_t> at;
@@ -434,6 +447,46 @@ nodes:
   const std::string count = "4 errors; nothing was run.\n";
   ASSERT_GE(report.size(), count.size());
   EXPECT_EQ(report.substr(report.size() - count.size()), count) << report;
+}
+
+TEST_F(Validation, ConsumersOfANodeWithAnUnknownTypeAreNotReportedAgain) {
+  // Line 4: `    type: synthetic_sourse`; the value starts at column 11. `thin` reads from `src`, which
+  // cannot be built: that is one problem, not two.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: synthetic_sourse
+  thin:
+    type: throttle
+    inputs: {in: src.frames}
+)yaml");
+  ExpectOnly(diag, 4, 11, {"unknown node type 'synthetic_sourse'", "did you mean 'synthetic_source'?"});
+}
+
+TEST_F(Validation, UndefinedVariableInAListIsReportedAtTheItem) {
+  // Line 5: `    params: {times: [0.1, "${nope}"]}`; the quoted item starts at column 27.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, "${nope}"]}
+)yaml");
+  ExpectOnly(diag, 5, 27, {"undefined variable '${nope}'"});
+}
+
+TEST_F(Validation, DuplicateInputIsReportedOnceAndTheFirstConnectionKept) {
+  // Line 8: `    inputs: {in: src.out, in: srcc.out}`; the second `in` key starts at column 27. The broken
+  // second connection is not checked: YAML keeps the first.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1]}
+  thin:
+    type: throttle
+    inputs: {in: src.out, in: srcc.out}
+)yaml");
+  ExpectOnly(diag, 8, 27, {"duplicate key 'in'"});
 }
 
 }  // namespace

@@ -78,6 +78,9 @@ struct ParamSpec {
 // returns the reason, phrased as what was expected.
 std::variant<ParamValue, std::string> parse_param(const ParamSpec& spec, std::string_view text);
 std::variant<ParamValue, std::string> parse_param_list(const ParamSpec& spec, const std::vector<std::string>& items);
+// "[1, 2.5, x]" -> {"1", "2.5", "x"}: the YAML flow-list form of a value given on the command line
+// or to the test harness; nullopt when `text` is not bracketed.
+std::optional<std::vector<std::string>> parse_flow_list(std::string_view text);
 // Checks range and choices; returns the reason on failure.
 std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& value);
 

@@ -23,6 +23,7 @@ struct ParamText {
   std::string text;                // scalar
   std::vector<std::string> items;  // list
   SourceLocation where;            // of the value
+  std::vector<SourceLocation> item_where;  // of each list item
   SourceLocation key_where;        // of the key
   bool unresolved = false;         // an undefined variable was already reported
 };
@@ -32,7 +33,8 @@ struct Connection {
   std::string from_node;
   std::string from_port;
   bool back_edge = false;
-  SourceLocation where;
+  SourceLocation where;       // of the connection (`node.port`)
+  SourceLocation port_where;  // of the input port's key
 };
 
 struct SyncText {

@@ -1,0 +1,90 @@
+// The acoustic DoA histogram p(A) (algorithms.md §A3; seed 000 §4.3): the gated per-window
+// estimates of each `period` are counted into equal angle bins and normalized. A period's histogram
+// is stamped at its end T and covers [T − period, T); periods start at t = 0, so the audio and the
+// visual histograms of one second carry the same stamp. A period in which no window passed the gate
+// gives an explicit "no evidence" histogram.
+#include <fmt/format.h>
+
+#include "percept/node.hpp"
+#include "percept/plugin.hpp"
+
+namespace percept::audio {
+
+class DoaHistogram final : public Node {
+ public:
+  static constexpr Input<DirectionEstimate> kDirection{"direction", "one estimate per window"};
+  static constexpr Input<Flag> kVoice{"voice", "the gate for the same window; unconnected: every window counts"};
+  static constexpr Output<AngleHistogram> kHistogram{"histogram", "p(A) per period, stamped at the period's end"};
+  static NodeContract contract() {
+    return NodeContract("doa_histogram", "accumulates gated direction estimates into a normalized angle histogram per period")
+        .input(kDirection)
+        .optional_input(kVoice)
+        .output(kHistogram)
+        .param(ParamSpec::real("period", "length of one histogram").defaults_to(1.0).greater_than(0).in_unit("s"))
+        .param(ParamSpec::integer("bins", "number of equal bins").defaults_to(18).range(1, 3600))
+        .param(ParamSpec::real("min_deg", "lower edge of the first bin").defaults_to(0.0).range(-180, 360).in_unit("deg"))
+        .param(ParamSpec::real("max_deg", "upper edge of the last bin (closed)").defaults_to(180.0).range(-180, 360).in_unit("deg"))
+        .param(ParamSpec::choice("weighting", {"count", "confidence"}, "what each accepted estimate adds to its bin").defaults_to("count"));
+  }
+
+  void open(Context& ctx) override {
+    period_ = seconds_to_ns(ctx.param<double>("period"));
+    empty_ = AngleHistogram::uniform(ctx.param<int>("bins"), ctx.param<double>("min_deg"), ctx.param<double>("max_deg"));
+    if (empty_.edges_deg.front() >= empty_.edges_deg.back()) ctx.fail("min_deg must be below max_deg");
+    by_confidence_ = ctx.param<std::string>("weighting") == "confidence";
+    current_ = empty_;
+    // A period's histogram is emitted when the first window of a later period arrives, up to one
+    // period after the period's end.
+    ctx.set_output_lag(period_);
+  }
+
+  void process(Context& ctx) override {
+    const Timestamp t = ctx.timestamp();
+    const Timestamp start = t - t % period_;
+    if (!started_) {
+      period_end_ = start + period_;
+      started_ = true;
+    }
+    if (t >= period_end_ + period_)
+      ctx.fail(fmt::format("no estimate for more than one period before t = {} s: the histogram of the period ending at {} s can no "
+                           "longer be stamped in order (the input must carry one estimate per window)",
+                           format_seconds(t), format_seconds(period_end_)));
+    while (t >= period_end_) flush(ctx);
+    const DirectionEstimate* d = ctx.get(kDirection);
+    const Flag* voice = ctx.get(kVoice);
+    const bool accepted = d != nullptr && (!ctx.connected(kVoice.name) || (voice != nullptr && voice->value));
+    if (!accepted) return;
+    const int bin = current_.bin_of(d->azimuth_head_deg);
+    if (bin < 0) return;
+    current_.probability[static_cast<std::size_t>(bin)] += by_confidence_ ? d->confidence : 1.0;
+    seen_any_ = true;
+  }
+
+  void close(Context& ctx) override {
+    if (started_) flush(ctx);
+  }
+
+ private:
+  void flush(Context& ctx) {
+    double total = 0;
+    for (double v : current_.probability) total += v;
+    if (seen_any_ && total > 0) {
+      for (double& v : current_.probability) v /= total;
+      current_.has_evidence = true;
+    } else {
+      current_ = empty_;  // explicit "no evidence"
+    }
+    ctx.emit(kHistogram, period_end_, current_);
+    current_ = empty_;
+    seen_any_ = false;
+    period_end_ += period_;
+  }
+
+  Timestamp period_ = kNanosPerSecond, period_end_ = 0;
+  bool started_ = false, seen_any_ = false, by_confidence_ = false;
+  AngleHistogram empty_, current_;
+};
+
+PERCEPT_REGISTER_NODE(DoaHistogram);
+
+}  // namespace percept::audio

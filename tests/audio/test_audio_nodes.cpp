@@ -1,0 +1,176 @@
+// wav_source, energy_gate and doa_histogram through the node harness with the real plugin.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sndfile.h>
+
+#include <cmath>
+#include <random>
+
+#include "percept/harness.hpp"
+#include "pipeline_runner.hpp"
+
+namespace percept {
+namespace {
+
+using ::testing::HasSubstr;
+
+class AudioNodes : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { setenv("PERCEPT_PLUGIN_PATH", PERCEPT_PLUGIN_DIR, 1); }
+};
+
+// Writes interleaved float samples as a WAV file with libsndfile.
+std::filesystem::path write_wav(const std::string& name, int channels, int rate, const std::vector<float>& interleaved, int format = SF_FORMAT_FLOAT) {
+  auto path = testing::fresh_temp_dir("wav") / name;
+  SF_INFO info{};
+  info.samplerate = rate;
+  info.channels = channels;
+  info.format = SF_FORMAT_WAV | format;
+  SNDFILE* f = sf_open(path.c_str(), SFM_WRITE, &info);
+  EXPECT_NE(f, nullptr) << sf_strerror(nullptr);
+  sf_writef_float(f, interleaved.data(), static_cast<sf_count_t>(interleaved.size() / static_cast<std::size_t>(channels)));
+  sf_close(f);
+  return path;
+}
+
+TEST_F(AudioNodes, WavSourceEmitsOverlappingWindowsStampedAtTheirFirstSample) {
+  // Channel c of sample n holds n + 1000 c, so every value says where it came from.
+  const int n = 4000;
+  std::vector<float> data;
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 2; ++c) data.push_back(static_cast<float>(i + 1000 * c) / 8192.0f);
+  auto path = write_wav("ramp.wav", 2, 16000, data);
+  NodeHarness h("wav_source", {{"path", path.string()}, {"window", "1024"}, {"hop", "512"}});
+  h.run();
+  const auto& frames = h.outputs("frames");
+  // Whole windows only: starts 0, 512, ..., 2560 (2560 + 1024 = 3584 <= 4000; 3072 + 1024 > 4000).
+  ASSERT_EQ(frames.size(), 6u);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const auto& f = frames[k].get<AudioFrame>();
+    EXPECT_EQ(frames[k].timestamp(), static_cast<Timestamp>(k) * 512 * kNanosPerSecond / 16000);
+    EXPECT_EQ(f.first_sample, static_cast<std::int64_t>(k * 512));
+    ASSERT_EQ(f.frames(), 1024u);
+    EXPECT_FLOAT_EQ(f.channel(0)[10], static_cast<float>(k * 512 + 10) / 8192.0f);
+    EXPECT_FLOAT_EQ(f.channel(1)[10], static_cast<float>(k * 512 + 10 + 1000) / 8192.0f);
+  }
+}
+
+TEST_F(AudioNodes, WavSourceSelectsAndReordersChannels) {
+  std::vector<float> data;
+  for (int i = 0; i < 2048; ++i) data.insert(data.end(), {0.1f, 0.2f, 0.3f});
+  auto path = write_wav("three.wav", 3, 16000, data);
+  NodeHarness h("wav_source", {{"path", path.string()}, {"channels", "[2, 0]"}, {"hop", "0"}});
+  h.run();
+  ASSERT_EQ(h.outputs("frames").size(), 2u);
+  const auto& f = h.outputs("frames")[0].get<AudioFrame>();
+  EXPECT_EQ(f.channels, 2);
+  EXPECT_FLOAT_EQ(f.channel(0)[0], 0.3f);
+  EXPECT_FLOAT_EQ(f.channel(1)[0], 0.1f);
+}
+
+TEST_F(AudioNodes, WavSourceRefusesBadFilesWithClearErrors) {
+  auto dir = testing::fresh_temp_dir("bad_audio");
+  std::ofstream(dir / "not_audio.wav") << "this is text, not RIFF";
+  auto expect_error = [](std::map<std::string, std::string> params, const std::string& what) {
+    try {
+      NodeHarness(std::string("wav_source"), std::move(params)).run();
+      ADD_FAILURE() << "expected an error containing: " << what;
+    } catch (const RunError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(what));
+    }
+  };
+  expect_error({{"path", (dir / "not_audio.wav").string()}}, "cannot read");
+  expect_error({{"path", (dir / "missing.wav").string()}}, "cannot read");
+  auto mono = write_wav("mono.wav", 1, 16000, std::vector<float>(3000, 0.0f));
+  expect_error({{"path", mono.string()}, {"expect_channels", "2"}}, "has 1 channels, the pipeline expects 2");
+  expect_error({{"path", mono.string()}, {"expect_rate", "48000"}}, "sampled at 16000 Hz, the pipeline expects 48000 Hz");
+  expect_error({{"path", mono.string()}, {"window", "4096"}}, "fewer than one window of 4096");
+  expect_error({{"path", mono.string()}, {"channels", "[1]"}}, "channel 1 was asked for");
+  std::vector<float> with_nan(3000, 0.0f);
+  with_nan[2000] = NAN;
+  auto nan = write_wav("nan.wav", 1, 16000, with_nan);
+  expect_error({{"path", nan.string()}, {"hop", "1024"}}, "non-finite sample (channel 0, sample 2000)");
+}
+
+AudioFrame noise_frame(std::mt19937& rng, double sigma, std::int64_t first) {
+  std::normal_distribution<float> g(0.0f, static_cast<float>(sigma));
+  AudioFrame f;
+  f.channels = 2;
+  f.first_sample = first;
+  f.samples.resize(2048);
+  for (auto& s : f.samples) s = g(rng);
+  return f;
+}
+
+TEST_F(AudioNodes, EnergyGateStaysClosedOnStationaryNoiseAndOpensAtOnset) {
+  std::mt19937 rng(3);
+  NodeHarness h("energy_gate", {{"margin_db", "10"}});
+  // 3 s of noise at sigma 0.01 (-40 dB), then 1 s at sigma 0.1 (-20 dB: 20 dB above the floor).
+  for (int k = 0; k < 125; ++k) {
+    const Timestamp t = static_cast<Timestamp>(k) * 32'000'000;
+    h.feed("frames", t, noise_frame(rng, k < 94 ? 0.01 : 0.1, k * 512));
+  }
+  h.run();
+  const auto flags = h.values<Flag>("voice");
+  ASSERT_EQ(flags.size(), 125u);
+  for (int k = 0; k < 94; ++k) EXPECT_FALSE(flags[static_cast<std::size_t>(k)].value) << "window " << k;
+  for (int k = 94; k < 125; ++k) EXPECT_TRUE(flags[static_cast<std::size_t>(k)].value) << "window " << k;
+}
+
+TEST_F(AudioNodes, EnergyGateWithoutCalibrationWindowsFailsClearly) {
+  std::mt19937 rng(3);
+  NodeHarness h("energy_gate", {{"calibration", "0.5"}});
+  h.feed("frames", seconds_to_ns(2.0), noise_frame(rng, 0.01, 32000));
+  EXPECT_THROW(
+      {
+        try {
+          h.run();
+        } catch (const RunError& e) {
+          EXPECT_THAT(e.what(), HasSubstr("noise floor was never measured"));
+          throw;
+        }
+      },
+      RunError);
+}
+
+DirectionEstimate at_deg(double deg) {
+  DirectionEstimate d;
+  d.azimuth_head_deg = deg;
+  d.confidence = 1;
+  return d;
+}
+
+TEST_F(AudioNodes, DoaHistogramCountsGatedEstimatesPerSecondAndSaysNoEvidence) {
+  NodeHarness h("doa_histogram");
+  // Second 0: four windows at 95° (bin 9), two of them gated out, one at 180° (bin 17, closed edge).
+  // Second 1: nothing passes the gate. Second 2: one estimate at 5° (bin 0).
+  const std::vector<std::tuple<double, double, bool>> windows{{0.0, 95, true},  {0.2, 95, false}, {0.4, 95, true}, {0.6, 95, false},
+                                                              {0.8, 180, true}, {1.1, 40, false}, {1.5, 40, false}, {2.5, 5, true}};
+  for (const auto& [t, deg, voice] : windows) {
+    h.feed("direction", seconds_to_ns(t), at_deg(deg));
+    h.feed("voice", seconds_to_ns(t), Flag{voice});
+  }
+  h.run();
+  const auto& out = h.outputs("histogram");
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].timestamp(), seconds_to_ns(1.0)) << "stamped at the end of the period it covers";
+  const auto& first = out[0].get<AngleHistogram>();
+  EXPECT_TRUE(first.has_evidence);
+  EXPECT_NEAR(first.probability[9], 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(first.probability[17], 1.0 / 3.0, 1e-12);
+  const auto& second = out[1].get<AngleHistogram>();
+  EXPECT_FALSE(second.has_evidence);
+  for (double p : second.probability) EXPECT_EQ(p, 0.0) << "no evidence is not a flat vector";
+  EXPECT_EQ(out[2].timestamp(), seconds_to_ns(3.0)) << "the last, partial period is flushed at end of stream";
+  EXPECT_DOUBLE_EQ(out[2].get<AngleHistogram>().probability[0], 1.0);
+}
+
+TEST_F(AudioNodes, DoaHistogramRefusesAGapLongerThanAPeriod) {
+  NodeHarness h("doa_histogram");
+  h.feed("direction", seconds_to_ns(0.1), at_deg(90));
+  h.feed("direction", seconds_to_ns(2.5), at_deg(90));
+  EXPECT_THROW(h.run(), RunError);
+}
+
+}  // namespace
+}  // namespace percept
