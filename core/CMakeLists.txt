@@ -5,6 +5,7 @@ add_library(percept_core SHARED
   src/executor.cpp
   src/graph.cpp
   src/harness.cpp
+  src/output_file.cpp
   src/parameter.cpp
   src/pipeline.cpp
   src/registry.cpp

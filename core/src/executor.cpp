@@ -82,6 +82,7 @@ class TaskContext final : public Context {
   }
   void stop() override { stop_requested = true; }
   void set_progress(double fraction) override { progress = fraction; }
+  CloseReason close_reason() const override { return reason; }
   void warn(std::string_view message) override {
     fmt::print(stderr, "warning: node '{}' ({}): {}\n", n_.spec->name, n_.spec->contract().type(), message);
   }
@@ -90,6 +91,7 @@ class TaskContext final : public Context {
   std::vector<std::pair<int, Timestamp>> advances;
   bool stop_requested = false;
   double progress = -1.0;
+  CloseReason reason = CloseReason::kEndOfStream;
 
  private:
   int input_index(std::string_view port) const {
@@ -332,6 +334,7 @@ struct Executor::State {
     std::int64_t packets_in = 0;
     for (const auto& p : task.set.packets) packets_in += p.empty() ? 0 : 1;
     TaskContext ctx(n, task.set.timestamp, std::move(task.set.packets), false);
+    if (interrupted) ctx.reason = CloseReason::kStopped;
     lock.unlock();
     std::string failure;
     const auto start = std::chrono::steady_clock::now();
@@ -416,6 +419,7 @@ RunSummary Executor::run() {
     NodeRuntime& n = state.nodes[static_cast<std::size_t>(v)];
     if (n.phase != Phase::kOpen) continue;
     TaskContext ctx(n, 0, {}, false);
+    ctx.reason = error.empty() ? CloseReason::kStopped : CloseReason::kFailed;
     try {
       n.node->close(ctx);
     } catch (const std::exception& e) {

@@ -61,6 +61,8 @@ NodeHarness::NodeHarness(NodeFactory factory, std::map<std::string, std::string>
     : impl_(std::make_unique<Impl>(Impl{std::move(factory), std::move(params), {}, {}, {}, {}, {}})) {}
 
 NodeHarness::~NodeHarness() = default;
+NodeHarness::NodeHarness(NodeHarness&&) noexcept = default;
+NodeHarness& NodeHarness::operator=(NodeHarness&&) noexcept = default;
 
 NodeHarness& NodeHarness::sync(SyncSpec spec) {
   impl_->sync = spec;

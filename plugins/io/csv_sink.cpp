@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "percept/node.hpp"
+#include "percept/output_file.hpp"
 #include "percept/plugin.hpp"
 #include "records.hpp"
 
@@ -21,7 +22,7 @@ class CsvSink final : public Node {
   void open(Context& ctx) override {
     path_ = ctx.param<std::string>("path");
     stream_ = ctx.param<std::string>("stream");
-    file_ = open_output(path_);
+    file_ = OutputFile(path_);
   }
   void process(Context& ctx) override {
     const Packet& p = ctx.input(kIn);
@@ -34,16 +35,10 @@ class CsvSink final : public Node {
       if (!stream_.empty()) line += "," + csv_quote(stream_);
       for (const Cell& c : r) line += "," + c.text;
       line += "\n";
-      std::fputs(line.c_str(), file_);
+      file_.write(line);
     }
   }
-  void close(Context&) override {
-    if (file_ != nullptr) std::fclose(file_);
-    file_ = nullptr;
-  }
-  ~CsvSink() override {
-    if (file_ != nullptr) std::fclose(file_);
-  }
+  void close(Context&) override { file_.close(); }
 
  private:
   void write_header(const Record& r) {
@@ -53,11 +48,11 @@ class CsvSink final : public Node {
       line += "," + c.name;
       header_.push_back(c.name);
     }
-    std::fputs((line + "\n").c_str(), file_);
+    file_.write(line + "\n");
   }
 
   std::string path_, stream_;
-  std::FILE* file_ = nullptr;
+  OutputFile file_;
   std::vector<std::string> header_;
 };
 

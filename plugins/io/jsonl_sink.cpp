@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "percept/node.hpp"
+#include "percept/output_file.hpp"
 #include "percept/plugin.hpp"
 #include "records.hpp"
 
@@ -16,7 +17,7 @@ class JsonlSink final : public Node {
         .input(kIn)
         .param(ParamSpec::path("path", "the JSON-lines file to write (its folder is created)"));
   }
-  void open(Context& ctx) override { file_ = open_output(ctx.param<std::string>("path")); }
+  void open(Context& ctx) override { file_ = OutputFile(ctx.param<std::string>("path")); }
   void process(Context& ctx) override {
     const Packet& p = ctx.input(kIn);
     std::string line = fmt::format("{{\"t\":{},\"type\":{}", format_seconds(p.timestamp()), json_quote(p.type().name));
@@ -34,18 +35,12 @@ class JsonlSink final : public Node {
       line += "," + object(records.front());
     }
     line += "}\n";
-    std::fputs(line.c_str(), file_);
+    file_.write(line);
   }
-  void close(Context&) override {
-    if (file_ != nullptr) std::fclose(file_);
-    file_ = nullptr;
-  }
-  ~JsonlSink() override {
-    if (file_ != nullptr) std::fclose(file_);
-  }
+  void close(Context&) override { file_.close(); }
 
  private:
-  std::FILE* file_ = nullptr;
+  OutputFile file_;
 };
 
 PERCEPT_REGISTER_NODE(JsonlSink);

@@ -2,10 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
 #include <stdexcept>
 
 namespace percept::io {
@@ -69,16 +66,6 @@ std::string csv_quote(std::string_view text) {
   std::string out = "\"";
   for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
   return out + "\"";
-}
-
-std::FILE* open_output(const std::string& path) {
-  std::filesystem::path p(path);
-  std::error_code ec;
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot create the folder of '{}': {}", path, ec.message()));
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-  return f;
 }
 
 }  // namespace percept::io

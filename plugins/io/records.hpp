@@ -20,7 +20,4 @@ std::vector<Record> records_of(const Packet& packet);
 std::string json_quote(std::string_view text);
 std::string csv_quote(std::string_view text);
 
-// Opens `path` for writing, creating its folder; throws naming the path when that fails.
-std::FILE* open_output(const std::string& path);
-
 }  // namespace percept::io

@@ -27,6 +27,8 @@ class NodeHarness {
   // A node compiled into the test itself.
   explicit NodeHarness(NodeFactory factory, std::map<std::string, std::string> params = {});
   ~NodeHarness();
+  NodeHarness(NodeHarness&&) noexcept;
+  NodeHarness& operator=(NodeHarness&&) noexcept;
 
   NodeHarness& sync(SyncSpec spec);
   // Marks an input as fed through a back-edge (it sees the latest packet strictly before each set).

@@ -141,6 +141,11 @@ class NodeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Why close() is called: every input ended, the run was stopped (SIGINT), or some node failed.
+// A sink that writes a summary of the whole sequence (metrics, trained tables) writes it only at
+// the end of the stream, so that a cut-short run never leaves a result that looks complete.
+enum class CloseReason { kEndOfStream, kStopped, kFailed };
+
 // What a node sees of the runtime. The executor and the test harness both implement it.
 class Context {
  public:
@@ -185,6 +190,8 @@ class Context {
   virtual void stop() = 0;
   virtual void set_progress(double fraction) = 0;
   virtual void warn(std::string_view message) = 0;
+  // In close(): why the node is being closed.
+  virtual CloseReason close_reason() const = 0;
 
   [[noreturn]] void fail(const std::string& message) const { throw NodeError(message); }
 };

@@ -1,0 +1,210 @@
+// GCC-PHAT against a peer's test vectors (FrancoisGrondin/fcc, ../shared/data/audio/tdoa_vectors)
+// and against analytic delays: integer shifts, and band-limited fractional delays made exactly in
+// the frequency domain.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sndfile.h>
+
+#include <cmath>
+#include <complex>
+#include <random>
+
+#include "percept/dsp/fft.hpp"
+#include "percept/harness.hpp"
+
+namespace percept {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kData = std::string(PERCEPT_SOURCE_DIR) + "/../shared/data/audio";
+
+class GccPhat : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { setenv("PERCEPT_PLUGIN_PATH", PERCEPT_PLUGIN_DIR, 1); }
+};
+
+struct Audio {
+  int rate = 0, channels = 0;
+  std::vector<std::vector<float>> samples;  // per channel
+};
+
+Audio read_audio(const std::string& path) {
+  Audio a;
+  SF_INFO info{};
+  SNDFILE* f = sf_open(path.c_str(), SFM_READ, &info);
+  if (f == nullptr) return a;
+  std::vector<float> interleaved(static_cast<std::size_t>(info.frames * info.channels));
+  sf_readf_float(f, interleaved.data(), info.frames);
+  sf_close(f);
+  a.rate = info.samplerate;
+  a.channels = info.channels;
+  a.samples.assign(static_cast<std::size_t>(info.channels), std::vector<float>(static_cast<std::size_t>(info.frames)));
+  for (sf_count_t n = 0; n < info.frames; ++n)
+    for (int c = 0; c < info.channels; ++c)
+      a.samples[static_cast<std::size_t>(c)][static_cast<std::size_t>(n)] = interleaved[static_cast<std::size_t>(n * info.channels + c)];
+  return a;
+}
+
+// Feeds windows of `window` samples every `hop` to a gcc_phat node and returns its outputs.
+NodeHarness run_gcc(const Audio& a, int window, int hop, std::map<std::string, std::string> params) {
+  NodeHarness h("gcc_phat", std::move(params));
+  const std::size_t length = a.samples[0].size();
+  for (std::size_t start = 0; start + static_cast<std::size_t>(window) <= length; start += static_cast<std::size_t>(hop)) {
+    AudioFrame f;
+    f.sample_rate = a.rate;
+    f.channels = a.channels;
+    f.first_sample = static_cast<std::int64_t>(start);
+    for (const auto& ch : a.samples) f.samples.insert(f.samples.end(), ch.begin() + static_cast<std::ptrdiff_t>(start), ch.begin() + static_cast<std::ptrdiff_t>(start) + window);
+    h.feed("frames", static_cast<Timestamp>(start) * kNanosPerSecond / a.rate, std::move(f));
+  }
+  h.run();
+  return h;
+}
+
+std::vector<double> expected_tdoa(int channels) {
+  if (channels == 2) return {0.6};
+  if (channels == 4) return {-2.2, 1.3, 0.7, 3.5, 2.9, -0.6};
+  return {0.2, -2.4, -3.1, 2.7, 0.4, 0.9, -1.5, -2.6, -3.3, 2.5, 0.2, 0.7, -1.7, -0.7,
+          5.1, 2.8, 3.3, 0.9, 5.8, 3.5, 4.0, 1.6, -2.3, -1.8, -4.2, 0.5, -1.9, -2.4};
+}
+
+// The peer's own test: frame 512, hop 256, GCC-PHAT with a 3-point parabola, every pair of every
+// frame within ±0.15 sample.
+TEST_F(GccPhat, PeerVectorsEveryPairOfEveryFrameWithinFifteenHundredthsOfASample) {
+  for (int channels : {2, 4, 8}) {
+    const std::string path = kData + "/tdoa_vectors/audio" + std::to_string(channels) + ".wav";
+    Audio a = read_audio(path);
+    if (a.channels == 0) GTEST_SKIP() << "shared data not found: " << path;
+    ASSERT_EQ(a.channels, channels);
+    auto h = run_gcc(a, 512, 256, {{"interpolation", "1"}, {"max_lag", "8"}});
+    const auto expected = expected_tdoa(channels);
+    const auto sets = h.values<TimeDifferences>("tdoa");
+    ASSERT_GT(sets.size(), 100u);
+    double worst = 0;
+    for (const auto& set : sets) {
+      ASSERT_EQ(set.pairs.size(), expected.size());
+      for (std::size_t p = 0; p < expected.size(); ++p) worst = std::max(worst, std::fabs(set.pairs[p].tau_s * a.rate - expected[p]));
+    }
+    EXPECT_LE(worst, 0.15) << channels << " channels: worst error " << worst << " sample";
+    RecordProperty("worst_error_samples_" + std::to_string(channels), std::to_string(worst));
+  }
+}
+
+// On a PHAT (sinc-shaped) peak the plain parabola is biased: 0.6 reads as about 0.706. Zero-padding
+// the inverse FFT by 16 removes most of the bias.
+TEST_F(GccPhat, ParabolaBiasOnThePeerVectorAndItsRemovalByInterpolation) {
+  Audio a = read_audio(kData + "/tdoa_vectors/audio2.wav");
+  if (a.channels == 0) GTEST_SKIP() << "shared data not found under " << kData;
+  auto mean_lag = [&](const std::string& factor) {
+    auto h = run_gcc(a, 1024, 512, {{"interpolation", factor}, {"max_lag", "8"}});
+    double sum = 0;
+    auto sets = h.values<TimeDifferences>("tdoa");
+    for (const auto& s : sets) sum += s.pairs[0].tau_s * a.rate;
+    return sum / static_cast<double>(sets.size());
+  };
+  const double plain = mean_lag("1"), fine = mean_lag("16");
+  EXPECT_NEAR(plain, 0.706, 0.03);
+  EXPECT_NEAR(fine, 0.6, 0.03);
+  EXPECT_LT(std::fabs(fine - 0.6), 0.3 * std::fabs(plain - 0.6)) << "plain " << plain << ", factor 16 " << fine;
+}
+
+// White noise delayed by `delay` samples on channel 1 relative to channel 0, made by a phase ramp
+// over one long FFT: an exact band-limited (circular) delay.
+Audio delayed_pair(const std::vector<float>& source, double delay, int rate) {
+  const std::size_t n = source.size();
+  dsp::RealFft fft(n);
+  std::vector<std::complex<float>> spectrum(fft.bins());
+  fft.forward(source, spectrum);
+  for (std::size_t k = 0; k < spectrum.size(); ++k) {
+    const double phase = -2.0 * M_PI * static_cast<double>(k) * delay / static_cast<double>(n);
+    spectrum[k] *= std::complex<float>(static_cast<float>(std::cos(phase)), static_cast<float>(std::sin(phase)));
+  }
+  if (n % 2 == 0) spectrum.back() = std::complex<float>(spectrum.back().real(), 0.0f);
+  Audio a;
+  a.rate = rate;
+  a.channels = 2;
+  a.samples.resize(2, std::vector<float>(n));
+  fft.inverse(spectrum, a.samples[1]);
+  a.samples[0] = source;
+  return a;
+}
+
+std::vector<float> white_noise(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> g(0.0f, 0.1f);
+  std::vector<float> x(n);
+  for (auto& v : x) v = g(rng);
+  return x;
+}
+
+// Channel 0 (left) lagging channel 1 (right) by τ means a source on the right: θ = arccos(c·τ/d).
+TEST_F(GccPhat, IntegerDelaysOfNoiseAreRecoveredExactly) {
+  const auto noise = white_noise(16384, 1);
+  for (int d : {-6, -3, -1, 0, 2, 5}) {
+    Audio a = delayed_pair(noise, -d, 16000);  // channel 1 delayed by −d: channel 0 lags by d
+    auto h = run_gcc(a, 1024, 512, {{"interpolation", "1"}, {"max_lag", "8"}});
+    // The correlation maximum sits on the integer lag; the parabola through it and its neighbours
+    // moves it by under 0.01 sample, because the taper makes the windowed overlap slightly unequal.
+    for (const auto& s : h.values<TimeDifferences>("tdoa")) {
+      EXPECT_EQ(std::lround(s.pairs[0].tau_s * 16000), d);
+      EXPECT_NEAR(s.pairs[0].tau_s * 16000, d, 0.01) << "delay " << d;
+    }
+  }
+}
+
+double azimuth_error(const Audio& a, double truth_deg) {
+  auto h = run_gcc(a, 1024, 512, {{"interpolation", "16"}});
+  double worst = 0;
+  for (const auto& d : h.values<DirectionEstimate>("direction")) worst = std::max(worst, std::fabs(d.azimuth_head_deg - truth_deg));
+  return worst;
+}
+
+// Channel 0 lags by τ = d·cos θ / c (conventions.md).
+double lag_for(double theta_deg) { return 0.135 * std::cos(theta_deg * M_PI / 180.0) / 343.0 * 16000.0; }
+
+TEST_F(GccPhat, FractionalDelaysOfNoiseGiveTheAzimuthAtEveryBinCentre) {
+  const auto noise = white_noise(32768, 2);
+  for (int bin = 0; bin < 18; ++bin) {
+    const double theta = 5.0 + 10.0 * bin;
+    const double error = azimuth_error(delayed_pair(noise, -lag_for(theta), 16000), theta);
+    const double allowed = (theta >= 35 && theta <= 145) ? 0.5 : (theta >= 15 && theta <= 165 ? 2.0 : 180.0);
+    EXPECT_LE(error, allowed) << "θ = " << theta << "°";
+  }
+}
+
+TEST_F(GccPhat, FractionalDelaysOfSpeechGiveTheAzimuth) {
+  Audio speech = read_audio(kData + "/speech/cmu_arctic_us_aew_a0001.wav");
+  if (speech.channels == 0) GTEST_SKIP() << "shared data not found under " << kData;
+  // Keep the voiced middle of the utterance: frames of silence have no direction to find.
+  std::vector<float> voiced(speech.samples[0].begin() + 8000, speech.samples[0].begin() + 8000 + 16384);
+  for (double theta : {35.0, 65.0, 95.0, 125.0, 145.0}) {
+    Audio a = delayed_pair(voiced, -lag_for(theta), speech.rate);
+    auto h = run_gcc(a, 1024, 512, {{"interpolation", "16"}});
+    std::vector<double> errors;
+    for (const auto& d : h.values<DirectionEstimate>("direction")) errors.push_back(std::fabs(d.azimuth_head_deg - theta));
+    std::sort(errors.begin(), errors.end());
+    EXPECT_LE(errors[errors.size() / 2], 0.5) << "median error at θ = " << theta << "°";
+  }
+}
+
+TEST_F(GccPhat, MonoInputIsAClearError) {
+  NodeHarness h("gcc_phat");
+  AudioFrame f;
+  f.channels = 1;
+  f.samples.assign(1024, 0.0f);
+  h.feed("frames", 0, f);
+  try {
+    h.run();
+    FAIL() << "a mono frame must fail";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("needs at least 2 channels, got 1"));
+  }
+}
+
+TEST_F(GccPhat, ZeroMicrophoneDistanceIsRefusedBeforeRunning) {
+  EXPECT_THROW(NodeHarness("gcc_phat", {{"mic_distance", "0"}}).run(), InvalidPipeline);
+}
+
+}  // namespace
+}  // namespace percept
