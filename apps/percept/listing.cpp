@@ -25,7 +25,8 @@ int list_plugins() {
     const RegisteredNode* n = registry.find(type);
     fmt::print("{:<24} {:<16} {}\n", type, n->library->name, n->factory->contract.doc());
   }
-  for (const auto& p : registry.problems()) fmt::print(stderr, "warning: plugin library {} was not loaded: {}\n", p.path.string(), p.reason);
+  for (const auto& p : registry.problems())
+    fmt::print(stderr, "warning: plugin library {} was not loaded: {}\n", p.path.string(), p.reason);
   return kExitOk;
 }
 
@@ -42,8 +43,7 @@ int inspect_node(const std::string& type) {
   fmt::print("{}\n  {}\n\nLibrary: {} {} ({})\n\n", c.type(), c.doc(), n->library->name, n->library->version, n->library->path.string());
   fmt::print("Inputs:\n");
   if (c.inputs().empty()) fmt::print("  none (a source)\n");
-  for (const auto& p : c.inputs())
-    fmt::print("  {:<16} {:<20} {}{}\n", p.name, p.type, p.doc, p.optional ? " (optional)" : "");
+  for (const auto& p : c.inputs()) fmt::print("  {:<16} {:<20} {}{}\n", p.name, p.type, p.doc, p.optional ? " (optional)" : "");
   fmt::print("\nOutputs:\n");
   if (c.outputs().empty()) fmt::print("  none (a sink)\n");
   for (const auto& p : c.outputs())

@@ -40,8 +40,7 @@ int validate_pipeline(const PipelineArgs& args) {
   PreparedPipeline p;
   int code = kExitOk;
   if (!prepare(args, p, code)) return code;
-  fmt::print("{}: valid ({} nodes{})\n", args.path, p.graph.nodes.size(),
-             args.variant.empty() ? "" : ", variant " + args.variant);
+  fmt::print("{}: valid ({} nodes{})\n", args.path, p.graph.nodes.size(), args.variant.empty() ? "" : ", variant " + args.variant);
   return kExitOk;
 }
 

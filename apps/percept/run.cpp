@@ -66,8 +66,8 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
   std::ofstream out(file);
   out << "{\n  \"pipeline\": " << json_string(p.loaded.file.name) << ",\n  \"file\": " << json_string(p.loaded.file.path.string())
       << ",\n  \"variant\": " << json_string(variant.empty() ? "base" : variant) << ",\n  \"revision\": " << json_string(PERCEPT_REVISION)
-      << ",\n  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n  \"wall_seconds\": " << fmt::format("{:.6f}", s.wall_seconds)
-      << ",\n  \"variables\": {";
+      << ",\n  \"interrupted\": " << (s.interrupted ? "true" : "false")
+      << ",\n  \"wall_seconds\": " << fmt::format("{:.6f}", s.wall_seconds) << ",\n  \"variables\": {";
   bool first = true;
   for (const auto& [k, v] : p.loaded.variables) {
     out << (first ? "" : ",") << "\n    " << json_string(k) << ": " << json_string(v);
@@ -76,8 +76,8 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
   out << "\n  },\n  \"nodes\": [";
   for (std::size_t i = 0; i < s.nodes.size(); ++i) {
     const auto& n = s.nodes[i];
-    out << (i ? "," : "") << "\n    {\"name\": " << json_string(n.name) << ", \"type\": " << json_string(n.type) << ", \"packets_in\": " << n.packets_in
-        << ", \"packets_out\": " << n.packets_out << ", \"calls\": " << n.calls
+    out << (i ? "," : "") << "\n    {\"name\": " << json_string(n.name) << ", \"type\": " << json_string(n.type)
+        << ", \"packets_in\": " << n.packets_in << ", \"packets_out\": " << n.packets_out << ", \"calls\": " << n.calls
         << fmt::format(", \"mean_ms\": {:.6f}, \"max_ms\": {:.6f}}}", n.calls ? 1e3 * n.total_seconds / static_cast<double>(n.calls) : 0.0,
                        1e3 * n.max_seconds);
   }

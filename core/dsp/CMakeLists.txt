@@ -5,7 +5,7 @@ add_library(percept_dsp STATIC
   src/fft.cpp)
 add_library(percept::dsp ALIAS percept_dsp)
 target_include_directories(percept_dsp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(percept_dsp PUBLIC opencv_core)
+target_link_libraries(percept_dsp PRIVATE opencv_core)
 set_target_properties(percept_dsp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # FFTW3f is GPL: a binary linked with it is distributed under the GPL. OFF keeps every binary under

@@ -24,14 +24,11 @@ const MessageType& MessageTraits<AnyMessage>::type() {
 }
 
 // Types are compared by name: each plugin library has its own copy of a descriptor.
-bool Packet::is_type(const MessageType& expected) const {
-  return type_ == &expected || (type_ != nullptr && type_->name == expected.name);
-}
+bool Packet::is_type(const MessageType& expected) const { return type_ == &expected || (type_ != nullptr && type_->name == expected.name); }
 
 void Packet::check_type(const MessageType& expected) const {
   if (data_ == nullptr) throw std::logic_error("read of an empty packet as " + expected.name);
-  if (!is_type(expected))
-    throw std::logic_error("packet holds " + type_->name + ", read as " + expected.name);
+  if (!is_type(expected)) throw std::logic_error("packet holds " + type_->name + ", read as " + expected.name);
 }
 
 namespace {

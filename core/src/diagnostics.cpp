@@ -49,8 +49,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 }  // namespace
 
-std::vector<std::string> nearest_names(const std::string& word, const std::vector<std::string>& candidates,
-                                       std::size_t max_results) {
+std::vector<std::string> nearest_names(const std::string& word, const std::vector<std::string>& candidates, std::size_t max_results) {
   std::vector<std::pair<std::size_t, std::string>> scored;
   const std::size_t limit = std::max<std::size_t>(2, word.size() / 2);
   for (const auto& c : candidates) {

@@ -35,12 +35,12 @@ struct NodeRuntime {
   const GraphNode* spec = nullptr;
   std::unique_ptr<Node> node;
   std::unique_ptr<SyncPolicy> policy;
-  std::vector<InputQueue> inputs;      // the connected inputs that are not back-edges
-  std::vector<int> input_port;         // their declared input index
+  std::vector<InputQueue> inputs;               // the connected inputs that are not back-edges
+  std::vector<int> input_port;                  // their declared input index
   std::vector<std::pair<int, int>> input_from;  // their producer (node, output)
   std::vector<BackInput> backs;
-  std::vector<int> slot_of_port;       // declared input index -> index in inputs (or -1)
-  std::vector<int> back_of_port;       // declared input index -> index in backs (or -1)
+  std::vector<int> slot_of_port;  // declared input index -> index in inputs (or -1)
+  std::vector<int> back_of_port;  // declared input index -> index in backs (or -1)
   std::vector<Stream> outputs;
   Phase phase = Phase::kNew;
   bool running = false;
@@ -70,9 +70,7 @@ class TaskContext final : public Context {
     int i = input_index(port);
     return static_cast<std::size_t>(i) < inputs_.size() ? inputs_[static_cast<std::size_t>(i)] : empty_;
   }
-  bool connected(std::string_view port) const override {
-    return n_.spec->inputs[static_cast<std::size_t>(input_index(port))].has_value();
-  }
+  bool connected(std::string_view port) const override { return n_.spec->inputs[static_cast<std::size_t>(input_index(port))].has_value(); }
   void emit(std::string_view port, Packet packet) override { emissions.push_back(Emission{output_index(port), std::move(packet)}); }
   void advance_bound(std::string_view port, Timestamp next) override { advances.emplace_back(output_index(port), next); }
   void set_output_lag(Timestamp lag) override {
@@ -104,7 +102,8 @@ class TaskContext final : public Context {
     const auto& outs = n_.spec->contract().outputs();
     for (std::size_t i = 0; i < outs.size(); ++i)
       if (outs[i].name == port) return static_cast<int>(i);
-    throw std::logic_error(fmt::format("node '{}' ({}) emitted on its undeclared output '{}'", n_.spec->name, n_.spec->contract().type(), port));
+    throw std::logic_error(
+        fmt::format("node '{}' ({}) emitted on its undeclared output '{}'", n_.spec->name, n_.spec->contract().type(), port));
   }
 
   NodeRuntime& n_;
@@ -178,9 +177,7 @@ struct Executor::State {
               static_cast<int>(i), static_cast<int>(p));
   }
 
-  const Stream& upstream(int node, int port) const {
-    return nodes[static_cast<std::size_t>(node)].outputs[static_cast<std::size_t>(port)];
-  }
+  const Stream& upstream(int node, int port) const { return nodes[static_cast<std::size_t>(node)].outputs[static_cast<std::size_t>(port)]; }
   static Timestamp complete_before(const Stream& s) { return s.closed ? kTimestampMax : s.bound; }
 
   // Tells consumers that nothing older than each node's earliest possible next output will come.
@@ -208,8 +205,9 @@ struct Executor::State {
       for (auto [c, p] : out.consumers) {
         const NodeRuntime& consumer = nodes[static_cast<std::size_t>(c)];
         int slot = consumer.slot_of_port[static_cast<std::size_t>(p)];
-        std::size_t size = slot >= 0 ? consumer.inputs[static_cast<std::size_t>(slot)].queue.size()
-                                     : consumer.backs[static_cast<std::size_t>(consumer.back_of_port[static_cast<std::size_t>(p)])].input.queue.size();
+        std::size_t size =
+            slot >= 0 ? consumer.inputs[static_cast<std::size_t>(slot)].queue.size()
+                      : consumer.backs[static_cast<std::size_t>(consumer.back_of_port[static_cast<std::size_t>(p)])].input.queue.size();
         if (size >= options.source_queue_limit) return true;
       }
     return false;
@@ -222,7 +220,8 @@ struct Executor::State {
       if (complete_before(upstream(b.from_node, b.from_port)) < t) return false;
     out.timestamp = t;
     out.packets.assign(n.spec->inputs.size(), Packet());
-    for (std::size_t s = 0; s < n.inputs.size(); ++s) out.packets[static_cast<std::size_t>(n.input_port[s])] = std::move(n.pending->packets[s]);
+    for (std::size_t s = 0; s < n.inputs.size(); ++s)
+      out.packets[static_cast<std::size_t>(n.input_port[s])] = std::move(n.pending->packets[s]);
     for (auto& b : n.backs) {
       while (!b.input.queue.empty() && b.input.queue.front().timestamp() < t) {
         b.input.held = std::move(b.input.queue.front());
@@ -260,7 +259,8 @@ struct Executor::State {
         return Task{TaskKind::kClose, static_cast<int>(i), {}};
       }
       const bool throttled = source_throttled(n);
-      if (best < 0 || (best_throttled && !throttled) || (throttled == best_throttled && source_bound(n) < source_bound(nodes[static_cast<std::size_t>(best)]))) {
+      if (best < 0 || (best_throttled && !throttled) ||
+          (throttled == best_throttled && source_bound(n) < source_bound(nodes[static_cast<std::size_t>(best)]))) {
         best = static_cast<int>(i);
         best_throttled = throttled;
       }
@@ -279,9 +279,10 @@ struct Executor::State {
     std::string waiting;
     for (const auto& n : nodes)
       if (n.phase == Phase::kOpen) waiting += (waiting.empty() ? "" : ", ") + ("'" + n.spec->name + "'");
-    return fmt::format("the graph stalled: nodes {} wait for inputs that can never complete. A back-edge needs every node "
-                       "on its cycle to propagate timestamps (an output lag on the cycle prevents that)",
-                       waiting);
+    return fmt::format(
+        "the graph stalled: nodes {} wait for inputs that can never complete. A back-edge needs every node "
+        "on its cycle to propagate timestamps (an output lag on the cycle prevents that)",
+        waiting);
   }
 
   // Applies what a task produced; returns an error message or empty.
@@ -293,15 +294,18 @@ struct Executor::State {
       if (out.type != kAnyType && e.packet.type().name != out.type)
         return fmt::format("{} emitted a {} on output '{}', which is declared as {}", who(n), e.packet.type().name, port, out.type);
       if (out.closed || e.packet.timestamp() < out.bound)
-        return fmt::format("{} emitted a packet stamped {} s on '{}' after promising nothing before {} s; outputs must be "
-                           "strictly increasing and no earlier than the input timestamp (less the lag set in open())",
-                           who(n), format_seconds(e.packet.timestamp()), port, format_seconds(out.bound));
+        return fmt::format(
+            "{} emitted a packet stamped {} s on '{}' after promising nothing before {} s; outputs must be "
+            "strictly increasing and no earlier than the input timestamp (less the lag set in open())",
+            who(n), format_seconds(e.packet.timestamp()), port, format_seconds(out.bound));
       out.bound = e.packet.timestamp() == kTimestampMax ? kTimestampMax : e.packet.timestamp() + 1;
       for (auto [c, p] : out.consumers) {
         NodeRuntime& consumer = nodes[static_cast<std::size_t>(c)];
         int slot = consumer.slot_of_port[static_cast<std::size_t>(p)];
-        if (slot >= 0) consumer.inputs[static_cast<std::size_t>(slot)].queue.push_back(e.packet);
-        else consumer.backs[static_cast<std::size_t>(consumer.back_of_port[static_cast<std::size_t>(p)])].input.queue.push_back(e.packet);
+        if (slot >= 0)
+          consumer.inputs[static_cast<std::size_t>(slot)].queue.push_back(e.packet);
+        else
+          consumer.backs[static_cast<std::size_t>(consumer.back_of_port[static_cast<std::size_t>(p)])].input.queue.push_back(e.packet);
       }
       ++n.stats.packets_out;
     }
@@ -339,8 +343,10 @@ struct Executor::State {
     std::string failure;
     const auto start = std::chrono::steady_clock::now();
     try {
-      if (task.kind == TaskKind::kClose) n.node->close(ctx);
-      else n.node->process(ctx);
+      if (task.kind == TaskKind::kClose)
+        n.node->close(ctx);
+      else
+        n.node->process(ctx);
     } catch (const std::exception& e) {
       failure = fmt::format("{} failed in {}: {}", who(n), task.kind == TaskKind::kClose ? "close()" : "process()", e.what());
     }

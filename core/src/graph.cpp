@@ -41,9 +41,9 @@ void resolve_params(const NodeSpec& spec, GraphNode& node, Diagnostics& diag) {
       std::vector<std::string> names;
       for (const auto& s : contract.params()) names.push_back(s.name);
       std::string hint = did_you_mean(p.name, names);
-      diag.error(p.key_where, fmt::format("unknown parameter '{}' of node {}{}", p.name, describe_node(node), hint.empty() ? "" : "; " + hint),
-                 fmt::format("parameters of {} are {} (see `percept inspect {}`)", contract.type(), list_or_none(names),
-                             contract.type()));
+      diag.error(p.key_where,
+                 fmt::format("unknown parameter '{}' of node {}{}", p.name, describe_node(node), hint.empty() ? "" : "; " + hint),
+                 fmt::format("parameters of {} are {} (see `percept inspect {}`)", contract.type(), list_or_none(names), contract.type()));
       continue;
     }
     given.insert(p.name);
@@ -97,7 +97,8 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
     if (reg == nullptr) {
       unbuildable.insert(spec.name);
       std::string hint = did_you_mean(spec.type, registry.node_types());
-      diag.error(spec.type_where, fmt::format("unknown node type '{}' for node '{}'{}", spec.type, spec.name, hint.empty() ? "" : "; " + hint),
+      diag.error(spec.type_where,
+                 fmt::format("unknown node type '{}' for node '{}'{}", spec.type, spec.name, hint.empty() ? "" : "; " + hint),
                  "`percept plugins` lists the node types found on the plugin path");
       continue;
     }
@@ -128,7 +129,8 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
       if (to_port < 0) {
         auto inputs = names_of(contract.inputs());
         std::string hint = did_you_mean(c.to_port, inputs);
-        diag.error(c.port_where, fmt::format("node {} has no input '{}'{}", describe_node(node), c.to_port, hint.empty() ? "" : "; " + hint),
+        diag.error(c.port_where,
+                   fmt::format("node {} has no input '{}'{}", describe_node(node), c.to_port, hint.empty() ? "" : "; " + hint),
                    fmt::format("inputs of {} are {}", contract.type(), list_or_none(inputs)));
         continue;
       }
@@ -138,8 +140,9 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
         std::vector<std::string> all;
         for (const auto& s : specs) all.push_back(s.name);
         std::string hint = did_you_mean(c.from_node, all);
-        diag.error(c.where, fmt::format("input '{}' of node {} connects to unknown node '{}'{}", c.to_port, describe_node(node), c.from_node,
-                                        hint.empty() ? "" : "; " + hint),
+        diag.error(c.where,
+                   fmt::format("input '{}' of node {} connects to unknown node '{}'{}", c.to_port, describe_node(node), c.from_node,
+                               hint.empty() ? "" : "; " + hint),
                    "write the connection as <node>.<output port> naming a node of this pipeline");
         continue;
       }
@@ -150,8 +153,9 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
       if (from_port < 0) {
         auto outputs = names_of(producer.contract().outputs());
         std::string hint = did_you_mean(c.from_port, outputs);
-        diag.error(c.where, fmt::format("input '{}' of node {} connects to '{}.{}', but {} has no output '{}'{}", c.to_port, describe_node(node),
-                                        c.from_node, c.from_port, describe_node(producer), c.from_port, hint.empty() ? "" : "; " + hint),
+        diag.error(c.where,
+                   fmt::format("input '{}' of node {} connects to '{}.{}', but {} has no output '{}'{}", c.to_port, describe_node(node),
+                               c.from_node, c.from_port, describe_node(producer), c.from_port, hint.empty() ? "" : "; " + hint),
                    fmt::format("outputs of {} are {}", producer.contract().type(), list_or_none(outputs)));
         continue;
       }
@@ -160,19 +164,22 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
     for (std::size_t i = 0; i < contract.inputs().size(); ++i) {
       const PortSpec& port = contract.inputs()[i];
       if (!node.inputs[i] && !port.optional && !attempted.count(port.name))
-        diag.error(spec.where, fmt::format("required input '{}' ({}) of node {} is not connected", port.name, port.type, describe_node(node)),
+        diag.error(spec.where,
+                   fmt::format("required input '{}' ({}) of node {} is not connected", port.name, port.type, describe_node(node)),
                    fmt::format("add `{}: <node>.<port>` under nodes.{}.inputs", port.name, node.name));
     }
     if (spec.sync) {
       const SyncText& s = *spec.sync;
       const auto& policies = sync_policy_names();
       if (std::find(policies.begin(), policies.end(), s.policy) == policies.end()) {
-        diag.error(s.where, fmt::format("unknown sync policy '{}' for node '{}'", s.policy, node.name), "use one of: exact, nearest, latest");
+        diag.error(s.where, fmt::format("unknown sync policy '{}' for node '{}'", s.policy, node.name),
+                   "use one of: exact, nearest, latest");
       } else {
         node.sync.policy = s.policy;
       }
       if (s.tolerance_s < 0)
-        diag.error(s.where, fmt::format("sync tolerance of node '{}' is negative ({} s)", node.name, s.tolerance_s), "give a tolerance >= 0");
+        diag.error(s.where, fmt::format("sync tolerance of node '{}' is negative ({} s)", node.name, s.tolerance_s),
+                   "give a tolerance >= 0");
       node.sync.tolerance = seconds_to_ns(s.tolerance_s);
       if (!s.primary.empty()) {
         const PortSpec* p = contract.find_input(s.primary);
@@ -196,7 +203,8 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
         if (in == nullptr) continue;
         const auto& edge = node.inputs[static_cast<std::size_t>(in - node.contract().inputs().data())];
         if (!edge) continue;
-        const std::string& upstream = graph.nodes[static_cast<std::size_t>(edge->from_node)].output_types[static_cast<std::size_t>(edge->from_port)];
+        const std::string& upstream =
+            graph.nodes[static_cast<std::size_t>(edge->from_node)].output_types[static_cast<std::size_t>(edge->from_port)];
         if (upstream != kAnyType) {
           node.output_types[o] = upstream;
           changed = true;
@@ -223,12 +231,12 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
       SourceLocation where = spec.where;
       for (const auto& c : spec.inputs)
         if (c.to_port == in.name) where = c.where;
-      diag.error(where,
-                 fmt::format("input '{}' of node {} takes {}, but '{}.{}' ({}) produces {}", in.name, describe_node(node), in.type,
-                             producer.name, producer.contract().outputs()[static_cast<std::size_t>(edge->from_port)].name,
-                             producer.contract().type(), produced),
-                 candidates.empty() ? fmt::format("connect '{}.{}' to an output of type {}", node.name, in.name, in.type)
-                                    : fmt::format("connect '{}.{}' to a {} output, e.g. '{}'", node.name, in.name, in.type, candidates.front()));
+      diag.error(
+          where,
+          fmt::format("input '{}' of node {} takes {}, but '{}.{}' ({}) produces {}", in.name, describe_node(node), in.type, producer.name,
+                      producer.contract().outputs()[static_cast<std::size_t>(edge->from_port)].name, producer.contract().type(), produced),
+          candidates.empty() ? fmt::format("connect '{}.{}' to an output of type {}", node.name, in.name, in.type)
+                             : fmt::format("connect '{}.{}' to a {} output, e.g. '{}'", node.name, in.name, in.type, candidates.front()));
     }
   }
 
@@ -249,14 +257,15 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
         std::string path;
         for (auto it = at; it != stack.end(); ++it) path += graph.nodes[static_cast<std::size_t>(*it)].name + " <- ";
         path += graph.nodes[static_cast<std::size_t>(u)].name;
-        diag.error(graph.nodes[static_cast<std::size_t>(v)].where,
-                   fmt::format("cycle without a back-edge: {} (each node reads from the next)", path),
-                   fmt::format("mark one connection of the cycle as a back-edge, e.g. `{}: {{from: {}.{}, back_edge: true}}` under "
-                               "nodes.{}.inputs, or remove the cycle",
-                               graph.nodes[static_cast<std::size_t>(v)].contract().inputs()[static_cast<std::size_t>(edge->to_port)].name,
-                               graph.nodes[static_cast<std::size_t>(u)].name,
-                               graph.nodes[static_cast<std::size_t>(u)].contract().outputs()[static_cast<std::size_t>(edge->from_port)].name,
-                               graph.nodes[static_cast<std::size_t>(v)].name));
+        diag.error(
+            graph.nodes[static_cast<std::size_t>(v)].where,
+            fmt::format("cycle without a back-edge: {} (each node reads from the next)", path),
+            fmt::format("mark one connection of the cycle as a back-edge, e.g. `{}: {{from: {}.{}, back_edge: true}}` under "
+                        "nodes.{}.inputs, or remove the cycle",
+                        graph.nodes[static_cast<std::size_t>(v)].contract().inputs()[static_cast<std::size_t>(edge->to_port)].name,
+                        graph.nodes[static_cast<std::size_t>(u)].name,
+                        graph.nodes[static_cast<std::size_t>(u)].contract().outputs()[static_cast<std::size_t>(edge->from_port)].name,
+                        graph.nodes[static_cast<std::size_t>(v)].name));
       }
       if (state[static_cast<std::size_t>(u)] == 0) visit(u);
     }
@@ -281,7 +290,8 @@ std::string to_dot(const Graph& graph) {
       out += fmt::format("  \"{}\" -> \"{}\" [label=\"{} → {}\\n{}\"{}];\n", from.name, node.name,
                          from.contract().outputs()[static_cast<std::size_t>(edge->from_port)].name,
                          node.contract().inputs()[static_cast<std::size_t>(edge->to_port)].name,
-                         from.output_types[static_cast<std::size_t>(edge->from_port)], edge->back_edge ? ", style=dashed, constraint=false" : "");
+                         from.output_types[static_cast<std::size_t>(edge->from_port)],
+                         edge->back_edge ? ", style=dashed, constraint=false" : "");
     }
   return out + "}\n";
 }

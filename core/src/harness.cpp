@@ -52,8 +52,8 @@ struct NodeHarness::Impl {
 NodeHarness::NodeHarness(const std::string& type, std::map<std::string, std::string> params) {
   const RegisteredNode* reg = Registry::global().find(type);
   if (reg == nullptr)
-    throw std::invalid_argument(fmt::format("node type '{}' is not on the plugin path ({})", type,
-                                            did_you_mean(type, Registry::global().node_types())));
+    throw std::invalid_argument(
+        fmt::format("node type '{}' is not on the plugin path ({})", type, did_you_mean(type, Registry::global().node_types())));
   impl_ = std::make_unique<Impl>(Impl{*reg->factory, std::move(params), {}, {}, {}, {}, {}});
 }
 
@@ -142,7 +142,8 @@ RunSummary NodeHarness::run(int threads) {
 const std::vector<Packet>& NodeHarness::outputs(const std::string& port) const {
   auto it = impl_->collected.find(port);
   if (it == impl_->collected.end())
-    throw std::invalid_argument(fmt::format("node type '{}' has no output '{}' (or run() was not called)", impl_->factory.contract.type(), port));
+    throw std::invalid_argument(
+        fmt::format("node type '{}' has no output '{}' (or run() was not called)", impl_->factory.contract.type(), port));
   return it->second;
 }
 

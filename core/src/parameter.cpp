@@ -11,15 +11,24 @@ namespace percept {
 
 std::string_view to_string(ParamType type) {
   switch (type) {
-    case ParamType::kBool: return "bool";
-    case ParamType::kInt: return "int";
-    case ParamType::kDouble: return "double";
-    case ParamType::kString: return "string";
-    case ParamType::kChoice: return "choice";
-    case ParamType::kPath: return "path";
-    case ParamType::kDoubleList: return "list of double";
-    case ParamType::kIntList: return "list of int";
-    case ParamType::kStringList: return "list of string";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kDouble:
+      return "double";
+    case ParamType::kString:
+      return "string";
+    case ParamType::kChoice:
+      return "choice";
+    case ParamType::kPath:
+      return "path";
+    case ParamType::kDoubleList:
+      return "list of double";
+    case ParamType::kIntList:
+      return "list of int";
+    case ParamType::kStringList:
+      return "list of string";
   }
   return "?";
 }
@@ -33,8 +42,10 @@ std::string join(const std::vector<T>& items) {
   std::string out = "[";
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (i) out += ", ";
-    if constexpr (std::is_same_v<T, std::string>) out += items[i];
-    else out += fmt::format("{}", items[i]);
+    if constexpr (std::is_same_v<T, std::string>)
+      out += items[i];
+    else
+      out += fmt::format("{}", items[i]);
   }
   return out + "]";
 }
@@ -67,9 +78,7 @@ std::optional<bool> parse_bool(std::string_view text) {
   return std::nullopt;
 }
 
-bool is_list(ParamType t) {
-  return t == ParamType::kDoubleList || t == ParamType::kIntList || t == ParamType::kStringList;
-}
+bool is_list(ParamType t) { return t == ParamType::kDoubleList || t == ParamType::kIntList || t == ParamType::kStringList; }
 
 }  // namespace
 
@@ -77,11 +86,16 @@ std::string format_value(const ParamValue& value) {
   return std::visit(
       [](const auto& v) -> std::string {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, bool>) return v ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::int64_t>) return std::to_string(v);
-        else if constexpr (std::is_same_v<T, double>) return format_double(v);
-        else if constexpr (std::is_same_v<T, std::string>) return v;
-        else return join(v);
+        if constexpr (std::is_same_v<T, bool>)
+          return v ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::int64_t>)
+          return std::to_string(v);
+        else if constexpr (std::is_same_v<T, double>)
+          return format_double(v);
+        else if constexpr (std::is_same_v<T, std::string>)
+          return v;
+        else
+          return join(v);
       },
       value);
 }
@@ -89,31 +103,44 @@ std::string format_value(const ParamValue& value) {
 std::string ParamSpec::expectation() const {
   std::string what;
   switch (type) {
-    case ParamType::kBool: return "true or false";
+    case ParamType::kBool:
+      return "true or false";
     case ParamType::kChoice: {
       what = "one of: ";
       for (std::size_t i = 0; i < choices.size(); ++i) what += (i ? ", " : "") + choices[i];
       return what;
     }
-    case ParamType::kString: return "a string";
-    case ParamType::kPath: return "a file or folder path";
-    case ParamType::kStringList: return "a list of strings";
-    case ParamType::kInt: what = "an integer"; break;
-    case ParamType::kDouble: what = "a number"; break;
-    case ParamType::kIntList: what = "a list of integers"; break;
-    case ParamType::kDoubleList: what = "a list of numbers"; break;
+    case ParamType::kString:
+      return "a string";
+    case ParamType::kPath:
+      return "a file or folder path";
+    case ParamType::kStringList:
+      return "a list of strings";
+    case ParamType::kInt:
+      what = "an integer";
+      break;
+    case ParamType::kDouble:
+      what = "a number";
+      break;
+    case ParamType::kIntList:
+      what = "a list of integers";
+      break;
+    case ParamType::kDoubleList:
+      what = "a list of numbers";
+      break;
   }
-  if (min && max) what += fmt::format(" in {}{}, {}]", min_exclusive ? "(" : "[", *min, *max);
-  else if (min) what += fmt::format(" {} {}", min_exclusive ? ">" : ">=", *min);
-  else if (max) what += fmt::format(" <= {}", *max);
+  if (min && max)
+    what += fmt::format(" in {}{}, {}]", min_exclusive ? "(" : "[", *min, *max);
+  else if (min)
+    what += fmt::format(" {} {}", min_exclusive ? ">" : ">=", *min);
+  else if (max)
+    what += fmt::format(" <= {}", *max);
   if (!unit.empty()) what += " (" + unit + ")";
   return what;
 }
 
 std::variant<ParamValue, std::string> parse_param(const ParamSpec& spec, std::string_view text) {
-  auto fail = [&]() -> std::variant<ParamValue, std::string> {
-    return fmt::format("expected {}, got '{}'", spec.expectation(), text);
-  };
+  auto fail = [&]() -> std::variant<ParamValue, std::string> { return fmt::format("expected {}, got '{}'", spec.expectation(), text); };
   switch (spec.type) {
     case ParamType::kBool:
       if (auto b = parse_bool(text)) return ParamValue(*b);
@@ -137,8 +164,7 @@ std::variant<ParamValue, std::string> parse_param(const ParamSpec& spec, std::st
 }
 
 std::variant<ParamValue, std::string> parse_param_list(const ParamSpec& spec, const std::vector<std::string>& items) {
-  if (!is_list(spec.type))
-    return fmt::format("expected {}, got a sequence", spec.expectation());
+  if (!is_list(spec.type)) return fmt::format("expected {}, got a sequence", spec.expectation());
   if (spec.type == ParamType::kStringList) return ParamValue(items);
   if (spec.type == ParamType::kIntList) {
     std::vector<std::int64_t> out;
@@ -184,8 +210,7 @@ std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& 
     return fmt::format("value {} is out of range: expected {}", shown, spec.expectation());
   };
   if (const auto* d = std::get_if<double>(&value); d && !in_range(*d)) return out_of_range(format_double(*d));
-  if (const auto* i = std::get_if<std::int64_t>(&value); i && !in_range(static_cast<double>(*i)))
-    return out_of_range(std::to_string(*i));
+  if (const auto* i = std::get_if<std::int64_t>(&value); i && !in_range(static_cast<double>(*i))) return out_of_range(std::to_string(*i));
   if (const auto* list = std::get_if<std::vector<double>>(&value))
     for (double v : *list)
       if (!in_range(v)) return out_of_range(format_double(v));

@@ -92,8 +92,10 @@ class Parser {
       c.where = at(f, path + ".from");
       if (Yaml b = value["back_edge"]) {
         auto text = scalar(b, path + ".back_edge", "`back_edge`");
-        if (text && (*text == "true" || *text == "false")) c.back_edge = *text == "true";
-        else if (text) diag_.error(at(b, path + ".back_edge"), fmt::format("back_edge must be true or false, got '{}'", *text));
+        if (text && (*text == "true" || *text == "false"))
+          c.back_edge = *text == "true";
+        else if (text)
+          diag_.error(at(b, path + ".back_edge"), fmt::format("back_edge must be true or false, got '{}'", *text));
       }
     } else if (value.IsScalar()) {
       from = value.Scalar();
@@ -103,7 +105,8 @@ class Parser {
     }
     auto dot = from.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == from.size() || from.find('.', dot + 1) != std::string::npos) {
-      diag_.error(c.where, fmt::format("input '{}' connects to '{}', expected <node>.<port>", port, from), "name the producing node and its output port, e.g. `mic.frames`");
+      diag_.error(c.where, fmt::format("input '{}' connects to '{}', expected <node>.<port>", port, from),
+                  "name the producing node and its output port, e.g. `mic.frames`");
       return std::nullopt;
     }
     c.from_node = from.substr(0, dot);
@@ -210,15 +213,16 @@ class Parser {
     if (Yaml d = root["doc"]) out.file.doc = scalar(d, "doc", "`doc`").value_or("");
     if (Yaml d = root["defaults"]; d && check_map(d, "defaults", {}, "`defaults`"))
       for (auto it = d.begin(); it != d.end(); ++it)
-        if (auto v = scalar(it->second, "defaults." + it->first.Scalar(), "a default"))
-          out.file.defaults.emplace(it->first.Scalar(), *v);
+        if (auto v = scalar(it->second, "defaults." + it->first.Scalar(), "a default")) out.file.defaults.emplace(it->first.Scalar(), *v);
     if (Yaml pp = root["plugin_path"]) {
-      if (pp.IsScalar()) out.file.plugin_path.push_back(pp.Scalar());
+      if (pp.IsScalar())
+        out.file.plugin_path.push_back(pp.Scalar());
       else if (pp.IsSequence())
         for (const auto& item : pp) out.file.plugin_path.push_back(item.Scalar());
     }
     Yaml nodes = root["nodes"];
-    if (!nodes) diag_.error(at(root, ""), "the pipeline has no `nodes`", "add a `nodes:` map naming each node, its type, params and inputs");
+    if (!nodes)
+      diag_.error(at(root, ""), "the pipeline has no `nodes`", "add a `nodes:` map naming each node, its type, params and inputs");
     else if (check_map(nodes, "nodes", {}, "`nodes`"))
       for (auto it = nodes.begin(); it != nodes.end(); ++it) {
         const std::string name = it->first.Scalar();
@@ -263,7 +267,8 @@ ParsedFile parse_file(const std::filesystem::path& path, Diagnostics& diag) {
   try {
     root = YAML::LoadFile(file);
   } catch (const YAML::BadFile&) {
-    diag.error(SourceLocation{file, 0, 0, ""}, "cannot open the pipeline file", "check the path (run from the project root, or give an absolute path)");
+    diag.error(SourceLocation{file, 0, 0, ""}, "cannot open the pipeline file",
+               "check the path (run from the project root, or give an absolute path)");
     return {};
   } catch (const YAML::ParserException& e) {
     diag.error(parser.at(e.mark, ""), fmt::format("YAML syntax error: {}", e.msg), "fix the YAML syntax at this position");
@@ -277,7 +282,8 @@ void apply_variant(const ParsedVariant& v, std::vector<NodeSpec>& nodes, Diagnos
     auto it = std::find_if(nodes.begin(), nodes.end(), [&](const NodeSpec& n) { return n.name == patch.spec.name; });
     if (patch.remove) {
       if (it == nodes.end())
-        diag.error(patch.spec.where, fmt::format("variant '{}' removes node '{}', which the pipeline does not have", v.info.name, patch.spec.name));
+        diag.error(patch.spec.where,
+                   fmt::format("variant '{}' removes node '{}', which the pipeline does not have", v.info.name, patch.spec.name));
       else
         nodes.erase(it);
       continue;
@@ -299,16 +305,19 @@ void apply_variant(const ParsedVariant& v, std::vector<NodeSpec>& nodes, Diagnos
     } else {
       for (const auto& p : patch.spec.params) {
         auto q = std::find_if(target.params.begin(), target.params.end(), [&](const ParamText& x) { return x.name == p.name; });
-        if (q == target.params.end()) target.params.push_back(p);
-        else *q = p;
+        if (q == target.params.end())
+          target.params.push_back(p);
+        else
+          *q = p;
       }
     }
-    for (const auto& port : patch.disconnected)
-      std::erase_if(target.inputs, [&](const Connection& c) { return c.to_port == port; });
+    for (const auto& port : patch.disconnected) std::erase_if(target.inputs, [&](const Connection& c) { return c.to_port == port; });
     for (const auto& c : patch.spec.inputs) {
       auto q = std::find_if(target.inputs.begin(), target.inputs.end(), [&](const Connection& x) { return x.to_port == c.to_port; });
-      if (q == target.inputs.end()) target.inputs.push_back(c);
-      else *q = c;
+      if (q == target.inputs.end())
+        target.inputs.push_back(c);
+      else
+        *q = c;
     }
     if (patch.spec.sync) target.sync = patch.spec.sync;
   }
@@ -387,7 +396,8 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
         std::string hint = did_you_mean(name, names);
         SourceLocation where = parsed.variants_where.line ? parsed.variants_where : SourceLocation{request.path.string(), 0, 0, "variants"};
         diag.error(where, fmt::format("unknown variant '{}'{}", name, hint.empty() ? "" : "; " + hint),
-                   names.empty() ? "this pipeline defines no variants" : fmt::format("variants of this pipeline: base, {}", fmt::join(names, ", ")));
+                   names.empty() ? "this pipeline defines no variants"
+                                 : fmt::format("variants of this pipeline: base, {}", fmt::join(names, ", ")));
       } else {
         apply_variant(*v, out.nodes, diag);
       }
@@ -407,7 +417,8 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
     auto it = std::find_if(out.nodes.begin(), out.nodes.end(), [&](const NodeSpec& n) { return n.name == node; });
     SourceLocation where{"--set " + key, 0, 0, ""};
     if (it == out.nodes.end()) {
-      diag.error(where, fmt::format("--set {}: the pipeline has no node '{}'", key, node), "use --set <node>.<parameter>=<value> with a node of this pipeline");
+      diag.error(where, fmt::format("--set {}: the pipeline has no node '{}'", key, node),
+                 "use --set <node>.<parameter>=<value> with a node of this pipeline");
       continue;
     }
     ParamText p{param, false, value, {}, where, {}, where};
@@ -416,8 +427,10 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
       p.items = *items;
     }
     auto q = std::find_if(it->params.begin(), it->params.end(), [&](const ParamText& x) { return x.name == param; });
-    if (q == it->params.end()) it->params.push_back(p);
-    else *q = p;
+    if (q == it->params.end())
+      it->params.push_back(p);
+    else
+      *q = p;
   }
 
   for (auto& node : out.nodes)
@@ -428,7 +441,8 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
         p.items[i] = substitute(p.items[i], out.variables, i < p.item_where.size() ? p.item_where[i] : p.where, diag);
       p.unresolved = diag.size() != before;
     }
-  for (auto& dir : out.file.plugin_path) dir = substitute(dir, out.variables, SourceLocation{request.path.string(), 0, 0, "plugin_path"}, diag);
+  for (auto& dir : out.file.plugin_path)
+    dir = substitute(dir, out.variables, SourceLocation{request.path.string(), 0, 0, "plugin_path"}, diag);
   return out;
 }
 

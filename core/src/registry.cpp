@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <dlfcn.h>
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
-#include <dlfcn.h>
 
 #include <cstdlib>
 #include <set>
@@ -59,8 +59,7 @@ void Registry::load_from(const std::vector<fs::path>& dirs) {
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(dir, ec))
-      if (entry.path().extension() == ".so" && entry.path().filename().string().starts_with("libpercept_"))
-        files.push_back(entry.path());
+      if (entry.path().extension() == ".so" && entry.path().filename().string().starts_with("libpercept_")) files.push_back(entry.path());
     std::sort(files.begin(), files.end());  // load order decides which duplicate is refused
     for (const auto& f : files) load_library(f);
   }
@@ -86,8 +85,8 @@ bool Registry::load_library(const fs::path& file) {
   // made by a plugin may outlive any registry: RTLD_NODELETE keeps the code mapped until exit.
   ::dlopen(canonical.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
   if (!lib.has(kManifestEntryName))
-    return refuse(fmt::format("has no entry '{}': not a Percept plugin (one source file must use PERCEPT_PLUGIN_LIBRARY)",
-                              kManifestEntryName));
+    return refuse(
+        fmt::format("has no entry '{}': not a Percept plugin (one source file must use PERCEPT_PLUGIN_LIBRARY)", kManifestEntryName));
   const PluginManifest* manifest = nullptr;
   try {
     manifest = lib.get_alias<ManifestEntry>(kManifestEntryName)();
@@ -96,18 +95,19 @@ bool Registry::load_library(const fs::path& file) {
   }
   if (manifest == nullptr) return refuse("its manifest entry returned nothing");
   if (manifest->abi_version != PERCEPT_ABI_VERSION)
-    return refuse(fmt::format("was built for Percept ABI version {}, this runtime has ABI version {}; rebuild the plugin "
-                              "against this Percept",
-                              manifest->abi_version, PERCEPT_ABI_VERSION));
+    return refuse(
+        fmt::format("was built for Percept ABI version {}, this runtime has ABI version {}; rebuild the plugin "
+                    "against this Percept",
+                    manifest->abi_version, PERCEPT_ABI_VERSION));
   std::set<std::string> own;
   for (const auto& factory : manifest->nodes) {
     const std::string& type = factory.contract.type();
-    if (!own.insert(type).second)
-      return refuse(fmt::format("library '{}' declares node type '{}' twice", manifest->library, type));
+    if (!own.insert(type).second) return refuse(fmt::format("library '{}' declares node type '{}' twice", manifest->library, type));
     if (auto it = nodes_.find(type); it != nodes_.end())
-      return refuse(fmt::format("node type '{}' is already provided by library '{}' ({}); rename one of them, or "
-                                "remove one library from the plugin path",
-                                type, it->second.library->name, it->second.library->path.string()));
+      return refuse(
+          fmt::format("node type '{}' is already provided by library '{}' ({}); rename one of them, or "
+                      "remove one library from the plugin path",
+                      type, it->second.library->name, it->second.library->path.string()));
   }
   auto info = std::make_unique<LibraryInfo>(LibraryInfo{canonical, manifest->library, manifest->version, {}});
   for (const auto& factory : manifest->nodes) {

@@ -46,9 +46,10 @@ class DoaHistogram final : public Node {
       started_ = true;
     }
     if (t >= period_end_ + period_)
-      ctx.fail(fmt::format("no estimate for more than one period before t = {} s: the histogram of the period ending at {} s can no "
-                           "longer be stamped in order (the input must carry one estimate per window)",
-                           format_seconds(t), format_seconds(period_end_)));
+      ctx.fail(
+          fmt::format("no estimate for more than one period before t = {} s: the histogram of the period ending at {} s can no "
+                      "longer be stamped in order (the input must carry one estimate per window)",
+                      format_seconds(t), format_seconds(period_end_)));
     while (t >= period_end_) flush(ctx);
     const DirectionEstimate* d = ctx.get(kDirection);
     const Flag* voice = ctx.get(kVoice);

@@ -22,7 +22,10 @@ class EnergyGate final : public Node {
         .param(ParamSpec::choice("mode", {"relative", "absolute"}, "threshold above the calibrated floor, or a fixed level")
                    .defaults_to("relative"))
         .param(ParamSpec::real("calibration", "initial period that measures the noise floor").defaults_to(1.0).greater_than(0).in_unit("s"))
-        .param(ParamSpec::real("margin_db", "relative mode: energy above the floor that opens the gate").defaults_to(10.0).range(0, 80).in_unit("dB"))
+        .param(ParamSpec::real("margin_db", "relative mode: energy above the floor that opens the gate")
+                   .defaults_to(10.0)
+                   .range(0, 80)
+                   .in_unit("dB"))
         .param(ParamSpec::real("level_db", "absolute mode: energy that opens the gate").defaults_to(-40.0).range(-160, 0).in_unit("dBFS"));
   }
 

@@ -45,7 +45,8 @@ Gcc::Gcc(int window_samples, int sample_rate, GccOptions options)
 void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
   spectra_.resize(channels.size());
   for (std::size_t c = 0; c < channels.size(); ++c) {
-    for (int n = 0; n < window_; ++n) scratch_[static_cast<std::size_t>(n)] = channels[c][static_cast<std::size_t>(n)] * taper_[static_cast<std::size_t>(n)];
+    for (int n = 0; n < window_; ++n)
+      scratch_[static_cast<std::size_t>(n)] = channels[c][static_cast<std::size_t>(n)] * taper_[static_cast<std::size_t>(n)];
     spectra_[c].resize(fft_.bins());
     fft_.forward(scratch_, spectra_[c]);
   }
@@ -60,11 +61,21 @@ void Gcc::cross_spectrum(int i, int j, std::vector<std::complex<float>>& out) co
     const std::complex<double> cross = std::complex<double>(a[k]) * std::conj(std::complex<double>(b[k]));
     double weight = 1.0;
     switch (options_.weighting) {
-      case Weighting::kPhat: weight = 1.0 / (std::abs(cross) + kTiny); break;
-      case Weighting::kNone: weight = 1.0; break;
-      case Weighting::kScot: weight = 1.0 / (std::sqrt(std::norm(std::complex<double>(a[k])) * std::norm(std::complex<double>(b[k]))) + kTiny); break;
-      case Weighting::kRoth: weight = 1.0 / (std::norm(std::complex<double>(a[k])) + kTiny); break;
-      case Weighting::kPhatBeta: weight = 1.0 / (std::pow(std::abs(cross), options_.beta) + kTiny); break;
+      case Weighting::kPhat:
+        weight = 1.0 / (std::abs(cross) + kTiny);
+        break;
+      case Weighting::kNone:
+        weight = 1.0;
+        break;
+      case Weighting::kScot:
+        weight = 1.0 / (std::sqrt(std::norm(std::complex<double>(a[k])) * std::norm(std::complex<double>(b[k]))) + kTiny);
+        break;
+      case Weighting::kRoth:
+        weight = 1.0 / (std::norm(std::complex<double>(a[k])) + kTiny);
+        break;
+      case Weighting::kPhatBeta:
+        weight = 1.0 / (std::pow(std::abs(cross), options_.beta) + kTiny);
+        break;
     }
     out[k] = std::complex<float>(cross * weight);
   }

@@ -19,8 +19,8 @@ Weighting weighting_from_name(const std::string& name);
 
 struct GccOptions {
   Weighting weighting = Weighting::kPhat;
-  double beta = 0.7;             // PHAT-β exponent
-  double min_freq_hz = 0.0;      // band; max 0 means Nyquist
+  double beta = 0.7;         // PHAT-β exponent
+  double min_freq_hz = 0.0;  // band; max 0 means Nyquist
   double max_freq_hz = 0.0;
   int interpolation = 1;         // zero-padding factor of the inverse FFT
   double max_lag_samples = 0.0;  // search |lag| <= this (> 0)

@@ -23,7 +23,8 @@ class GccPhat final : public Node {
         .input(kFrames)
         .output(kDirection)
         .output(kTdoa)
-        .param(ParamSpec::choice("weighting", {"phat", "none", "scot", "roth", "phat_beta"}, "cross-spectrum weighting").defaults_to("phat"))
+        .param(
+            ParamSpec::choice("weighting", {"phat", "none", "scot", "roth", "phat_beta"}, "cross-spectrum weighting").defaults_to("phat"))
         .param(ParamSpec::real("beta", "PHAT-β exponent").defaults_to(0.7).range(0, 1))
         .param(ParamSpec::choice("window_function", {"hann", "hamming", "rect"}, "taper applied to each window").defaults_to("hann"))
         .param(ParamSpec::real("min_freq", "lowest frequency used").defaults_to(0.0).at_least(0).in_unit("Hz"))
@@ -33,7 +34,10 @@ class GccPhat final : public Node {
                    .range(1, 64))
         .param(ParamSpec::real("mic_distance", "distance between microphones 0 and 1").defaults_to(0.135).greater_than(0).in_unit("m"))
         .param(ParamSpec::real("speed_of_sound", "speed of sound").defaults_to(343.0).range(300, 400).in_unit("m/s"))
-        .param(ParamSpec::real("max_lag", "largest |lag| searched; 0: the physical limit d/c").defaults_to(0.0).at_least(0).in_unit("samples"));
+        .param(ParamSpec::real("max_lag", "largest |lag| searched; 0: the physical limit d/c")
+                   .defaults_to(0.0)
+                   .at_least(0)
+                   .in_unit("samples"));
   }
 
   void open(Context& ctx) override {

@@ -51,8 +51,7 @@ class WavSource final : public Node {
     }
     if (selection_.empty())
       for (int c = 0; c < file_channels_; ++c) selection_.push_back(c);
-    if (total_ < window_)
-      ctx.fail(fmt::format("'{}' has {} samples per channel, fewer than one window of {}", path_, total_, window_));
+    if (total_ < window_) ctx.fail(fmt::format("'{}' has {} samples per channel, fewer than one window of {}", path_, total_, window_));
   }
 
   void process(Context& ctx) override {
@@ -65,7 +64,8 @@ class WavSource final : public Node {
       chunk.resize(static_cast<std::size_t>(got) * static_cast<std::size_t>(file_channels_));
       for (std::size_t i = 0; i < chunk.size(); ++i)
         if (!std::isfinite(chunk[i]))
-          ctx.fail(fmt::format("'{}' holds a non-finite sample (channel {}, sample {})", path_, i % static_cast<std::size_t>(file_channels_),
+          ctx.fail(fmt::format("'{}' holds a non-finite sample (channel {}, sample {})", path_,
+                               i % static_cast<std::size_t>(file_channels_),
                                read_ + static_cast<std::int64_t>(i / static_cast<std::size_t>(file_channels_))));
       read_ += got;
       buffer_.insert(buffer_.end(), chunk.begin(), chunk.end());

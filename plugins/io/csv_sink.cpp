@@ -29,8 +29,8 @@ class CsvSink final : public Node {
     for (const Record& r : records_of(p)) {
       if (header_.empty()) write_header(r);
       if (r.size() != header_.size())
-        ctx.fail(fmt::format("a {} at t={} s has {} fields, the file's header has {}", p.type().name, format_seconds(p.timestamp()), r.size(),
-                             header_.size()));
+        ctx.fail(fmt::format("a {} at t={} s has {} fields, the file's header has {}", p.type().name, format_seconds(p.timestamp()),
+                             r.size(), header_.size()));
       std::string line = format_seconds(p.timestamp());
       if (!stream_.empty()) line += "," + csv_quote(stream_);
       for (const Cell& c : r) line += "," + c.text;

@@ -17,8 +17,10 @@ class RecordCollector final : public FieldWriter {
 
   void begin_record() override { records.emplace_back(); }
   void field(std::string_view name, double value) override {
-    if (std::isfinite(value)) add(name, number(value), number(value));
-    else add(name, "", "null");
+    if (std::isfinite(value))
+      add(name, number(value), number(value));
+    else
+      add(name, "", "null");
   }
   void field(std::string_view name, std::int64_t value) override { add(name, std::to_string(value), std::to_string(value)); }
   void field(std::string_view name, bool value) override { add(name, value ? "1" : "0", value ? "true" : "false"); }
@@ -37,8 +39,7 @@ class RecordCollector final : public FieldWriter {
 }  // namespace
 
 std::vector<Record> records_of(const Packet& packet) {
-  if (!packet.type().write_fields)
-    throw std::runtime_error(fmt::format("message type {} has no text form", packet.type().name));
+  if (!packet.type().write_fields) throw std::runtime_error(fmt::format("message type {} has no text form", packet.type().name));
   RecordCollector c;
   packet.type().write_fields(packet.raw(), c);
   return std::move(c.records);
@@ -48,14 +49,26 @@ std::string json_quote(std::string_view text) {
   std::string out = "\"";
   for (char ch : text) {
     switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
-        if (static_cast<unsigned char>(ch) < 0x20) out += fmt::format("\\u{:04x}", static_cast<int>(ch));
-        else out += ch;
+        if (static_cast<unsigned char>(ch) < 0x20)
+          out += fmt::format("\\u{:04x}", static_cast<int>(ch));
+        else
+          out += ch;
     }
   }
   return out + "\"";

@@ -20,7 +20,8 @@ class AudioNodes : public ::testing::Test {
 };
 
 // Writes interleaved float samples as a WAV file with libsndfile.
-std::filesystem::path write_wav(const std::string& name, int channels, int rate, const std::vector<float>& interleaved, int format = SF_FORMAT_FLOAT) {
+std::filesystem::path write_wav(const std::string& name, int channels, int rate, const std::vector<float>& interleaved,
+                                int format = SF_FORMAT_FLOAT) {
   auto path = testing::fresh_temp_dir("wav") / name;
   SF_INFO info{};
   info.samplerate = rate;
@@ -144,7 +145,7 @@ TEST_F(AudioNodes, DoaHistogramCountsGatedEstimatesPerSecondAndSaysNoEvidence) {
   NodeHarness h("doa_histogram");
   // Second 0: four windows at 95° (bin 9), two of them gated out, one at 180° (bin 17, closed edge).
   // Second 1: nothing passes the gate. Second 2: one estimate at 5° (bin 0).
-  const std::vector<std::tuple<double, double, bool>> windows{{0.0, 95, true},  {0.2, 95, false}, {0.4, 95, true}, {0.6, 95, false},
+  const std::vector<std::tuple<double, double, bool>> windows{{0.0, 95, true},  {0.2, 95, false}, {0.4, 95, true},  {0.6, 95, false},
                                                               {0.8, 180, true}, {1.1, 40, false}, {1.5, 40, false}, {2.5, 5, true}};
   for (const auto& [t, deg, voice] : windows) {
     h.feed("direction", seconds_to_ns(t), at_deg(deg));

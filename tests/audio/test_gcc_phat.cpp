@@ -55,7 +55,9 @@ NodeHarness run_gcc(const Audio& a, int window, int hop, std::map<std::string, s
     f.sample_rate = a.rate;
     f.channels = a.channels;
     f.first_sample = static_cast<std::int64_t>(start);
-    for (const auto& ch : a.samples) f.samples.insert(f.samples.end(), ch.begin() + static_cast<std::ptrdiff_t>(start), ch.begin() + static_cast<std::ptrdiff_t>(start) + window);
+    for (const auto& ch : a.samples)
+      f.samples.insert(f.samples.end(), ch.begin() + static_cast<std::ptrdiff_t>(start),
+                       ch.begin() + static_cast<std::ptrdiff_t>(start) + window);
     h.feed("frames", static_cast<Timestamp>(start) * kNanosPerSecond / a.rate, std::move(f));
   }
   h.run();
@@ -65,8 +67,8 @@ NodeHarness run_gcc(const Audio& a, int window, int hop, std::map<std::string, s
 std::vector<double> expected_tdoa(int channels) {
   if (channels == 2) return {0.6};
   if (channels == 4) return {-2.2, 1.3, 0.7, 3.5, 2.9, -0.6};
-  return {0.2, -2.4, -3.1, 2.7, 0.4, 0.9, -1.5, -2.6, -3.3, 2.5, 0.2, 0.7, -1.7, -0.7,
-          5.1, 2.8, 3.3, 0.9, 5.8, 3.5, 4.0, 1.6, -2.3, -1.8, -4.2, 0.5, -1.9, -2.4};
+  return {0.2, -2.4, -3.1, 2.7, 0.4, 0.9, -1.5, -2.6, -3.3, 2.5,  0.2,  0.7, -1.7, -0.7,
+          5.1, 2.8,  3.3,  0.9, 5.8, 3.5, 4.0,  1.6,  -2.3, -1.8, -4.2, 0.5, -1.9, -2.4};
 }
 
 // The peer's own test: frame 512, hop 256, GCC-PHAT with a 3-point parabola, every pair of every

@@ -16,8 +16,12 @@ using ::testing::HasSubstr;
 
 std::string two_sources_and_pair(const std::string& a_times, const std::string& b_times, const std::string& sync) {
   return "pipeline: pairing\nnodes:\n"
-         "  a: {type: number_source, params: {times: " + a_times + "}}\n"
-         "  b: {type: number_source, params: {times: " + b_times + "}}\n"
+         "  a: {type: number_source, params: {times: " +
+         a_times +
+         "}}\n"
+         "  b: {type: number_source, params: {times: " +
+         b_times +
+         "}}\n"
          "  pair:\n    type: pair\n    inputs: {a: a.out, b: b.out}\n" +
          (sync.empty() ? "" : "    sync: " + sync + "\n") +
          "  sink: {type: jsonl_sink, inputs: {in: pair.out}, params: {path: \"${out}/sets.jsonl\"}}\n";
@@ -25,8 +29,7 @@ std::string two_sources_and_pair(const std::string& a_times, const std::string& 
 
 TEST(Executor, ExactPolicyFormsOneSetPerTimestampWithMissingInputsEmpty) {
   auto run = run_yaml(two_sources_and_pair("[0, 1, 2, 3]", "[1, 3, 5]", ""));
-  EXPECT_THAT(event_details(run.files["sets.jsonl"]),
-              ElementsAre("0 1@0 -", "1 2@1 1@1", "2 3@2 -", "3 4@3 2@3", "5 - 3@5"));
+  EXPECT_THAT(event_details(run.files["sets.jsonl"]), ElementsAre("0 1@0 -", "1 2@1 1@1", "2 3@2 -", "3 4@3 2@3", "5 - 3@5"));
 }
 
 TEST(Executor, NearestPolicyPairsWithinToleranceAndLeavesTheRestEmpty) {
@@ -136,7 +139,8 @@ TEST(Executor, OutputsAreByteIdenticalForOneTwoAndEightThreads) {
   for (const auto& [name, content] : reference.files) EXPECT_FALSE(content.empty()) << name;
   for (int threads : {2, 8, 8}) {
     auto other = run_yaml(kDeterminismPipeline, threads, "det" + std::to_string(threads));
-    for (const auto& [name, content] : reference.files) EXPECT_EQ(other.files[name], content) << name << " differs with " << threads << " threads";
+    for (const auto& [name, content] : reference.files)
+      EXPECT_EQ(other.files[name], content) << name << " differs with " << threads << " threads";
   }
 }
 

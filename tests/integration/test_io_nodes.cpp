@@ -38,8 +38,7 @@ TEST_F(IoNodes, TeeSharesThePayloadWithoutCopying) {
 
 TEST_F(IoNodes, SyntheticSineHasTheRequestedFractionalDelayBetweenChannels) {
   const double delay = 0.000123;  // 1.968 samples at 16 kHz
-  NodeHarness h("synthetic_source",
-                {{"duration", "0.128"}, {"frequency", "250"}, {"amplitude", "1"}, {"channel_delays", "[0, 0.000123]"}});
+  NodeHarness h("synthetic_source", {{"duration", "0.128"}, {"frequency", "250"}, {"amplitude", "1"}, {"channel_delays", "[0, 0.000123]"}});
   h.run();
   ASSERT_EQ(h.outputs("frames").size(), 2u);  // 2048 samples in frames of 1024
   const Packet& second = h.outputs("frames")[1];

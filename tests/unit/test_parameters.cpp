@@ -82,7 +82,8 @@ struct Sample {
 };
 
 TEST(NodeContract, PortsCarryTheirMessageTypeNames) {
-  NodeContract c = NodeContract("sample", "a sample node").input(Sample::kAudio).output(Sample::kDirection).output(Sample::kEcho, Sample::kAudio);
+  NodeContract c =
+      NodeContract("sample", "a sample node").input(Sample::kAudio).output(Sample::kDirection).output(Sample::kEcho, Sample::kAudio);
   ASSERT_NE(c.find_input("audio"), nullptr);
   EXPECT_EQ(c.find_input("audio")->type, "AudioFrame");
   EXPECT_EQ(c.find_output("direction")->type, "DirectionEstimate");

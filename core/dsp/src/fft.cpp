@@ -26,10 +26,12 @@ struct RealFft::Impl {
 namespace {
 
 // OpenCV packs a real transform as CCS: Re X0, (Re Xk, Im Xk) for 0 < k < N/2, then Re X(N/2) when
-// N is even; unpacking and packing cost O(N) next to the O(N log N) transform.
+// N is even; unpacking and packing cost O(N) next to the O(N log N) transform. For odd N the forward
+// transform runs as a complex one and uses its destination as scratch: it writes 2N values, the CCS
+// starting at the second (as OpenCV's own row loop, which offsets odd rows by one, expects).
 class OpenCvFft final : public RealFft::Impl {
  public:
-  explicit OpenCvFft(std::size_t n) : n_(n), packed_(n), real_(n) {
+  explicit OpenCvFft(std::size_t n) : n_(n), offset_(n % 2 == 1 && n > 1 ? 1 : 0), packed_(2 * n + 2), real_(2 * n + 2) {
     const int len = static_cast<int>(n);
     forward_ = cv::hal::DFT1D::create(len, 1, CV_32F, CV_HAL_DFT_REAL_OUTPUT);
     inverse_ = cv::hal::DFT1D::create(len, 1, CV_32F, CV_HAL_DFT_INVERSE | CV_HAL_DFT_REAL_OUTPUT | CV_HAL_DFT_SCALE);
@@ -38,10 +40,10 @@ class OpenCvFft final : public RealFft::Impl {
   void forward(const float* in, std::complex<float>* out) override {
     std::memcpy(real_.data(), in, n_ * sizeof(float));
     forward_->apply(reinterpret_cast<const uchar*>(real_.data()), reinterpret_cast<uchar*>(packed_.data()));
-    out[0] = {packed_[0], 0.0f};
-    const std::size_t half = n_ / 2;
-    for (std::size_t k = 1; 2 * k < n_; ++k) out[k] = {packed_[2 * k - 1], packed_[2 * k]};
-    if (n_ % 2 == 0 && n_ > 1) out[half] = {packed_[n_ - 1], 0.0f};
+    const float* ccs = packed_.data() + offset_;
+    out[0] = {ccs[0], 0.0f};
+    for (std::size_t k = 1; 2 * k < n_; ++k) out[k] = {ccs[2 * k - 1], ccs[2 * k]};
+    if (n_ % 2 == 0 && n_ > 1) out[n_ / 2] = {ccs[n_ - 1], 0.0f};
   }
 
   void inverse(const std::complex<float>* in, float* out) override {
@@ -51,12 +53,13 @@ class OpenCvFft final : public RealFft::Impl {
       packed_[2 * k] = in[k].imag();
     }
     if (n_ % 2 == 0 && n_ > 1) packed_[n_ - 1] = in[n_ / 2].real();
-    inverse_->apply(reinterpret_cast<const uchar*>(packed_.data()), reinterpret_cast<uchar*>(out));
+    inverse_->apply(reinterpret_cast<const uchar*>(packed_.data()), reinterpret_cast<uchar*>(real_.data()));
+    std::memcpy(out, real_.data(), n_ * sizeof(float));
   }
 
  private:
-  std::size_t n_;
-  std::vector<float> packed_, real_;
+  std::size_t n_, offset_;
+  std::vector<float> packed_, real_;  // 2N + 2: room for the odd sizes' scratch
   cv::Ptr<cv::hal::DFT1D> forward_, inverse_;
 };
 

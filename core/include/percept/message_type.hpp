@@ -61,14 +61,13 @@ const MessageType& message_type() {
 
 // Declares T as a message type named NAME; T must have `void describe(percept::FieldWriter&) const`
 // and, when it is a list of records, `static constexpr bool kIsList = true;`.
-#define PERCEPT_MESSAGE_TYPE(T, NAME, DOC)                                                       \
-  template <>                                                                                    \
-  struct percept::MessageTraits<T> {                                                             \
-    static const ::percept::MessageType& type() {                                                \
-      static const ::percept::MessageType descriptor{                                            \
-          NAME, DOC,                                                                             \
-          [](const void* payload, ::percept::FieldWriter& w) { static_cast<const T*>(payload)->describe(w); }, \
-          ::percept::is_list_message<T>()};                                                             \
-      return descriptor;                                                                         \
-    }                                                                                            \
+#define PERCEPT_MESSAGE_TYPE(T, NAME, DOC)                                                                                \
+  template <>                                                                                                             \
+  struct percept::MessageTraits<T> {                                                                                      \
+    static const ::percept::MessageType& type() {                                                                         \
+      static const ::percept::MessageType descriptor{                                                                     \
+          NAME, DOC, [](const void* payload, ::percept::FieldWriter& w) { static_cast<const T*>(payload)->describe(w); }, \
+          ::percept::is_list_message<T>()};                                                                               \
+      return descriptor;                                                                                                  \
+    }                                                                                                                     \
   }

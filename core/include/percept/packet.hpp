@@ -50,8 +50,7 @@ class Packet {
   }
 
  private:
-  Packet(Timestamp t, std::shared_ptr<const void> data, const MessageType* type)
-      : timestamp_(t), data_(std::move(data)), type_(type) {}
+  Packet(Timestamp t, std::shared_ptr<const void> data, const MessageType* type) : timestamp_(t), data_(std::move(data)), type_(type) {}
   bool is_type(const MessageType& expected) const;
   void check_type(const MessageType& expected) const;
 

@@ -17,8 +17,8 @@ namespace percept {
 enum class ParamType { kBool, kInt, kDouble, kString, kChoice, kPath, kDoubleList, kIntList, kStringList };
 std::string_view to_string(ParamType type);
 
-using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
-                                std::vector<std::int64_t>, std::vector<std::string>>;
+using ParamValue =
+    std::variant<bool, std::int64_t, double, std::string, std::vector<double>, std::vector<std::int64_t>, std::vector<std::string>>;
 std::string format_value(const ParamValue& value);
 
 struct ParamSpec {
@@ -28,7 +28,7 @@ struct ParamSpec {
   std::optional<ParamValue> default_value;  // absent: the parameter is required
   std::optional<double> min, max;           // for numbers and every element of number lists
   bool min_exclusive = false;
-  std::vector<std::string> choices;         // for kChoice
+  std::vector<std::string> choices;  // for kChoice
   std::string unit;
 
   static ParamSpec boolean(std::string name, std::string doc) { return make(std::move(name), ParamType::kBool, std::move(doc)); }
@@ -48,17 +48,34 @@ struct ParamSpec {
   // Stored with the parameter's own type: an int default of a double parameter becomes a double.
   template <class T>
   ParamSpec& defaults_to(T v) {
-    if constexpr (std::is_same_v<T, bool>) default_value = v;
+    if constexpr (std::is_same_v<T, bool>)
+      default_value = v;
     else if constexpr (std::is_integral_v<T> || std::is_floating_point_v<T>)
       default_value = type == ParamType::kInt ? ParamValue(static_cast<std::int64_t>(v)) : ParamValue(static_cast<double>(v));
-    else if constexpr (std::is_convertible_v<T, std::string>) default_value = std::string(v);
-    else default_value.emplace(std::move(v));
+    else if constexpr (std::is_convertible_v<T, std::string>)
+      default_value = std::string(v);
+    else
+      default_value.emplace(std::move(v));
     return *this;
   }
-  ParamSpec& range(double lo, double hi) { min = lo; max = hi; return *this; }
-  ParamSpec& at_least(double lo) { min = lo; return *this; }
-  ParamSpec& greater_than(double lo) { min = lo; min_exclusive = true; return *this; }
-  ParamSpec& in_unit(std::string u) { unit = std::move(u); return *this; }
+  ParamSpec& range(double lo, double hi) {
+    min = lo;
+    max = hi;
+    return *this;
+  }
+  ParamSpec& at_least(double lo) {
+    min = lo;
+    return *this;
+  }
+  ParamSpec& greater_than(double lo) {
+    min = lo;
+    min_exclusive = true;
+    return *this;
+  }
+  ParamSpec& in_unit(std::string u) {
+    unit = std::move(u);
+    return *this;
+  }
 
   bool required() const { return !default_value.has_value(); }
   // "number in [0.01, 1]", "one of: hann, hamming", ...: what a valid value looks like.

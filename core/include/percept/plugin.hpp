@@ -61,12 +61,11 @@ struct NodeRegistrar {
 #define PERCEPT_REGISTER_NODE(N) \
   static const ::percept::detail::NodeRegistrar<N> PERCEPT_CONCAT(percept_registrar_, __LINE__) {}
 
-#define PERCEPT_PLUGIN_LIBRARY(NAME, VERSION)                                 \
-  namespace percept_plugin_entry {                                            \
-  const ::percept::PluginManifest* manifest() {                               \
-    static const ::percept::PluginManifest m{PERCEPT_ABI_VERSION, NAME, VERSION, \
-                                             ::percept::detail::library_nodes()}; \
-    return &m;                                                                \
-  }                                                                           \
-  }                                                                           \
+#define PERCEPT_PLUGIN_LIBRARY(NAME, VERSION)                                                                         \
+  namespace percept_plugin_entry {                                                                                    \
+  const ::percept::PluginManifest* manifest() {                                                                       \
+    static const ::percept::PluginManifest m{PERCEPT_ABI_VERSION, NAME, VERSION, ::percept::detail::library_nodes()}; \
+    return &m;                                                                                                        \
+  }                                                                                                                   \
+  }                                                                                                                   \
   BOOST_DLL_ALIAS(percept_plugin_entry::manifest, percept_plugin_manifest)

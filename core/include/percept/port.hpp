@@ -30,8 +30,8 @@ struct PortSpec {
   std::string name;
   std::string type;  // MessageType::name, or "Any"
   std::string doc;
-  bool optional = false;      // inputs: may be left unconnected
-  std::string type_follows;   // outputs: carries the type of this input (for Any outputs)
+  bool optional = false;     // inputs: may be left unconnected
+  std::string type_follows;  // outputs: carries the type of this input (for Any outputs)
   // Inputs on a back-edge: the value seen before the first packet arrives (conventions.md).
   std::function<Packet()> initial;
 };

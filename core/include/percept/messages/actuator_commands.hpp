@@ -7,7 +7,7 @@
 namespace percept {
 
 struct HeadCommand {
-  double pan_deg = 0.0;   // positive turns the head left
+  double pan_deg = 0.0;  // positive turns the head left
   double tilt_deg = 0.0;
   double max_rate_deg_s = 90.0;
 

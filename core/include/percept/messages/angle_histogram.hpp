@@ -13,9 +13,9 @@
 namespace percept {
 
 struct AngleHistogram {
-  std::vector<double> edges_deg;      // bins + 1 increasing edges
-  std::vector<double> probability;    // sums to 1 over observed bins when has_evidence
-  std::vector<std::uint8_t> observed; // 1 where this modality could have seen the bin
+  std::vector<double> edges_deg;       // bins + 1 increasing edges
+  std::vector<double> probability;     // sums to 1 over observed bins when has_evidence
+  std::vector<std::uint8_t> observed;  // 1 where this modality could have seen the bin
   bool has_evidence = false;
 
   // `bins` equal bins over [lo, hi]; bin i covers [edge_i, edge_{i+1}), the last one closed at hi.

@@ -20,9 +20,7 @@ struct AudioFrame {
   std::vector<float> samples;              // channels × frames, planar
 
   std::size_t frames() const { return channels > 0 ? samples.size() / static_cast<std::size_t>(channels) : 0; }
-  std::span<const float> channel(int c) const {
-    return {samples.data() + static_cast<std::size_t>(c) * frames(), frames()};
-  }
+  std::span<const float> channel(int c) const { return {samples.data() + static_cast<std::size_t>(c) * frames(), frames()}; }
   std::span<float> channel(int c) { return {samples.data() + static_cast<std::size_t>(c) * frames(), frames()}; }
 
   void describe(FieldWriter& w) const {

@@ -13,10 +13,10 @@ namespace percept {
 struct DirectionEstimate {
   double azimuth_head_deg = 90.0;
   std::optional<double> elevation_head_deg;
-  double confidence = 0.0;                  // 0..1
-  std::optional<double> head_pan_deg;       // the pan the estimate was made at
-  std::optional<double> azimuth_body_deg;   // head azimuth + pan, wrapped to (−180°, 180°]
-  std::string evidence = "audio";           // audio, vision, both, none
+  double confidence = 0.0;                 // 0..1
+  std::optional<double> head_pan_deg;      // the pan the estimate was made at
+  std::optional<double> azimuth_body_deg;  // head azimuth + pan, wrapped to (−180°, 180°]
+  std::string evidence = "audio";          // audio, vision, both, none
 
   static double wrap_deg(double deg) {
     double w = std::fmod(deg, 360.0);

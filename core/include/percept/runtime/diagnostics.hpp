@@ -9,8 +9,8 @@ namespace percept {
 
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based
+  int line = 0;           // 1-based; 0 when unknown
+  int column = 0;         // 1-based
   std::string yaml_path;  // e.g. nodes.doa.params.mic_distance
 };
 
@@ -44,8 +44,7 @@ class InvalidPipeline : public std::runtime_error {
 };
 
 // The closest candidates to `word` by edit distance (for "did you mean" hints).
-std::vector<std::string> nearest_names(const std::string& word, const std::vector<std::string>& candidates,
-                                       std::size_t max_results = 3);
+std::vector<std::string> nearest_names(const std::string& word, const std::vector<std::string>& candidates, std::size_t max_results = 3);
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace percept

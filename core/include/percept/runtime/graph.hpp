@@ -20,12 +20,12 @@ class Registry;
 struct ParamText {
   std::string name;
   bool is_list = false;
-  std::string text;                // scalar
-  std::vector<std::string> items;  // list
-  SourceLocation where;            // of the value
+  std::string text;                        // scalar
+  std::vector<std::string> items;          // list
+  SourceLocation where;                    // of the value
   std::vector<SourceLocation> item_where;  // of each list item
-  SourceLocation key_where;        // of the key
-  bool unresolved = false;         // an undefined variable was already reported
+  SourceLocation key_where;                // of the key
+  bool unresolved = false;                 // an undefined variable was already reported
 };
 
 struct Connection {

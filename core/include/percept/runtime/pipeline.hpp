@@ -66,7 +66,7 @@ struct PipelineRequest {
 
 struct LoadedPipeline {
   PipelineFile file;
-  std::vector<NodeSpec> nodes;  // variants applied, variables substituted
+  std::vector<NodeSpec> nodes;                   // variants applied, variables substituted
   std::map<std::string, std::string> variables;  // every variable as used
 };
 

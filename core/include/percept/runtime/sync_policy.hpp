@@ -22,9 +22,9 @@ namespace percept {
 
 // What a policy sees of one input.
 struct InputQueue {
-  std::deque<Packet> queue;          // delivered and not yet consumed, oldest first
+  std::deque<Packet> queue;                   // delivered and not yet consumed, oldest first
   Timestamp complete_before = kTimestampMin;  // every packet stamped before this has been delivered
-  Packet held;                       // the latest consumed packet (latest and nearest policies)
+  Packet held;                                // the latest consumed packet (latest and nearest policies)
 };
 
 struct InputSet {
