@@ -64,7 +64,7 @@ NodeHarness::~NodeHarness() = default;
 NodeHarness::NodeHarness(NodeHarness&&) noexcept = default;
 NodeHarness& NodeHarness::operator=(NodeHarness&&) noexcept = default;
 
-NodeHarness& NodeHarness::sync(SyncSpec spec) {
+NodeHarness& NodeHarness::sync(const SyncSpec& spec) {
   impl_->sync = spec;
   return *this;
 }

@@ -80,7 +80,7 @@ std::vector<int> solve_wide(int n, int m, const std::vector<LexCost>& a) {
 
 CostMatrix::CostMatrix(int rows, int cols, double fill) : rows_(rows), cols_(cols) {
   if (rows < 0 || cols < 0) throw std::invalid_argument("a cost matrix cannot have a negative size");
-  values_.assign(rows * cols, fill);
+  values_.assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), fill);
 }
 
 std::vector<int> min_cost_assignment(const CostMatrix& costs) {
@@ -90,7 +90,7 @@ std::vector<int> min_cost_assignment(const CostMatrix& costs) {
   // The solver wants at most as many rows as columns: solve the transpose of a tall matrix.
   const bool transpose = rows > cols;
   const int n = transpose ? cols : rows, m = transpose ? rows : cols;
-  std::vector<LexCost> a(n * m);
+  std::vector<LexCost> a(static_cast<std::size_t>(n) * static_cast<std::size_t>(m));
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < m; ++j) {
       const double c = transpose ? costs(j, i) : costs(i, j);

@@ -30,7 +30,7 @@ class NodeHarness {
   NodeHarness(NodeHarness&&) noexcept;
   NodeHarness& operator=(NodeHarness&&) noexcept;
 
-  NodeHarness& sync(SyncSpec spec);
+  NodeHarness& sync(const SyncSpec& spec);
   // Marks an input as fed through a back-edge (it sees the latest packet strictly before each set).
   NodeHarness& back_edge(const std::string& input);
 
