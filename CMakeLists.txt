@@ -14,6 +14,7 @@ option(PERCEPT_WERROR "Treat warnings as errors" ON)
 option(PERCEPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PERCEPT_BUILD_TESTS "Build the tests" ON)
 option(PERCEPT_BUILD_BENCH "Build the benchmarks" ON)
+option(PERCEPT_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports false maybe-uninitialized positives inside std::variant/std::optional copies at -O2
@@ -42,6 +43,9 @@ set(PERCEPT_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/percept)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(PERCEPT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/percept)
+# Installed programs find libpercept_core relative to themselves, so an install tree can move
+# (plugins set their own: percept_add_plugin).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -62,3 +66,7 @@ endif()
 if(PERCEPT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+if(PERCEPT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+include(cmake/PerceptInstall.cmake)

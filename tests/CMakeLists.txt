@@ -38,12 +38,13 @@ percept_test(test_pipelines unit
 percept_test(test_runtime integration
   integration/test_registry.cpp
   integration/test_executor.cpp
-  integration/test_io_nodes.cpp)
+  integration/test_io_nodes.cpp
+  integration/test_live_execution.cpp)
 percept_test(test_cli integration
   integration/test_cli.cpp)
 
 # One folder of tests per plugin family, using percept_test() above.
-foreach(family tracking sim audio)
+foreach(family tracking sim audio recording)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
     add_subdirectory(${family})
   endif()

@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(percept main.cpp prepare.cpp listing.cpp run.cpp)
+add_executable(percept main.cpp prepare.cpp listing.cpp run.cpp recording.cpp)
 target_link_libraries(percept PRIVATE percept::core CLI11::CLI11)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE PERCEPT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -7,4 +7,8 @@ if(NOT PERCEPT_REVISION)
   set(PERCEPT_REVISION "unknown")
 endif()
 target_compile_definitions(percept PRIVATE PERCEPT_REVISION="${PERCEPT_REVISION}")
+# `percept simulate`: the scene simulator (plugins/sim/scene) and where its data set finds the shared data.
+target_sources(percept PRIVATE simulate.cpp)
+target_link_libraries(percept PRIVATE percept_scene)
+target_compile_definitions(percept PRIVATE PERCEPT_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 install(TARGETS percept RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

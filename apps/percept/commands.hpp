@@ -2,6 +2,7 @@
 // (0 success, 2 invalid input or configuration, 1 failure while running).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,12 +20,16 @@ struct PipelineArgs {
   std::vector<std::string> sets;  // name=value or node.param=value
   std::string variant;
   std::string out;
+  // A last change to the loaded pipeline before it is validated (`percept record` attaches a recorder).
+  std::function<void(LoadedPipeline&)> amend;
 };
 
 struct RunArgs {
   PipelineArgs pipeline;
   int threads = 1;
   bool quiet = false;
+  bool live = false;   // bounded queues everywhere (devices)
+  double rate = 0.0;   // > 0: pace sources at this multiple of real time
 };
 
 int run_pipeline(const RunArgs& args);

@@ -4,6 +4,8 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "simulate.hpp"
+#include "recording.hpp"
 
 int main(int argc, char** argv) {
   using namespace percept::cli;
@@ -23,6 +25,9 @@ int main(int argc, char** argv) {
   add_pipeline_options(run_cmd, run.pipeline);
   run_cmd->add_option("--threads", run.threads, "worker threads (outputs are identical for any number)")->check(CLI::Range(1, 256));
   run_cmd->add_flag("--quiet", run.quiet, "no progress and no summary table");
+  run_cmd->add_flag("--live", run.live, "live devices: every edge gets a bounded queue (see `queue:` and `policy:` of an input)");
+  run_cmd->add_option("--rate", run.rate, "replay files paced at this multiple of real time (1 = real time); default as fast as possible")
+      ->check(CLI::PositiveNumber);
 
   PipelineArgs validate;
   auto* validate_cmd = app.add_subcommand("validate", "check a pipeline without running it");
@@ -41,6 +46,8 @@ int main(int argc, char** argv) {
   auto* inspect_cmd = app.add_subcommand("inspect", "describe a node type: ports, parameters, library");
   inspect_cmd->add_option("node_type", node_type, "a node type, e.g. throttle")->required();
   auto* docs_cmd = app.add_subcommand("docs", "print the Markdown reference of every node type");
+  SimulateCommand simulate(app);
+  RecordingCommands recording(app, add_pipeline_options, run.threads);
 
   try {
     app.parse(argc, argv);
@@ -60,6 +67,8 @@ int main(int argc, char** argv) {
     if (*plugins_cmd) return list_plugins();
     if (*inspect_cmd) return inspect_node(node_type);
     if (*docs_cmd) return print_node_docs();
+    if (auto code = simulate.dispatch()) return *code;
+    if (auto code = recording.dispatch()) return *code;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitFailure;

@@ -22,6 +22,7 @@ bool prepare(const PipelineArgs& args, PreparedPipeline& out, int& exit_code) {
   if (!args.out.empty()) request.variables["out"] = args.out;
   Diagnostics diag;
   out.loaded = load_pipeline(request, diag);
+  if (args.amend) args.amend(out.loaded);
   Registry& registry = Registry::global();
   std::vector<std::filesystem::path> extra(out.loaded.file.plugin_path.begin(), out.loaded.file.plugin_path.end());
   registry.load_from(extra);

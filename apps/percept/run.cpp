@@ -56,6 +56,10 @@ class Progress {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+double latency_mean_ms(const NodeStats& n) {
+  return n.latency_samples ? 1e3 * n.latency_total_seconds / static_cast<double>(n.latency_samples) : 0.0;
+}
+
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
@@ -78,8 +82,15 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
     const auto& n = s.nodes[i];
     out << (i ? "," : "") << "\n    {\"name\": " << json_string(n.name) << ", \"type\": " << json_string(n.type)
         << ", \"packets_in\": " << n.packets_in << ", \"packets_out\": " << n.packets_out << ", \"calls\": " << n.calls
-        << fmt::format(", \"mean_ms\": {:.6f}, \"max_ms\": {:.6f}}}", n.calls ? 1e3 * n.total_seconds / static_cast<double>(n.calls) : 0.0,
-                       1e3 * n.max_seconds);
+        << fmt::format(", \"mean_ms\": {:.6f}, \"max_ms\": {:.6f}, \"latency_mean_ms\": {:.6f}, \"latency_max_ms\": {:.6f}}}",
+                       n.calls ? 1e3 * n.total_seconds / static_cast<double>(n.calls) : 0.0, 1e3 * n.max_seconds, latency_mean_ms(n),
+                       1e3 * n.latency_max_seconds);
+  }
+  out << "\n  ],\n  \"edges\": [";
+  for (std::size_t i = 0; i < s.edges.size(); ++i) {
+    const auto& e = s.edges[i];
+    out << (i ? "," : "") << "\n    {\"from\": " << json_string(e.from) << ", \"to\": " << json_string(e.to) << ", \"capacity\": " << e.capacity
+        << ", \"policy\": " << json_string(e.policy) << ", \"drops\": " << e.drops << ", \"max_queued\": " << e.max_queued << "}";
   }
   out << "\n  ]\n}\n";
 }
@@ -101,6 +112,8 @@ int run_pipeline(const RunArgs& args) {
   Progress progress(args.quiet);
   ExecutorOptions options;
   options.threads = args.threads;
+  options.live = args.live;
+  options.rate = args.rate;
   options.on_progress = [&](double f) { progress.update(f); };
   Executor executor(p.graph, options);
   g_executor = &executor;
@@ -121,10 +134,13 @@ int run_pipeline(const RunArgs& args) {
   write_summary(out_dir / "summary.json", p, args.pipeline.variant, summary);
 
   if (!args.quiet) {
-    fmt::print("{:<20} {:<20} {:>10} {:>10} {:>10} {:>10}\n", "node", "type", "in", "out", "mean ms", "max ms");
+    fmt::print("{:<20} {:<20} {:>9} {:>9} {:>9} {:>9} {:>12}\n", "node", "type", "in", "out", "mean ms", "max ms", "latency ms");
     for (const auto& n : summary.nodes)
-      fmt::print("{:<20} {:<20} {:>10} {:>10} {:>10.3f} {:>10.3f}\n", n.name, n.type, n.packets_in, n.packets_out,
-                 n.calls ? 1e3 * n.total_seconds / static_cast<double>(n.calls) : 0.0, 1e3 * n.max_seconds);
+      fmt::print("{:<20} {:<20} {:>9} {:>9} {:>9.3f} {:>9.3f} {:>12}\n", n.name, n.type, n.packets_in, n.packets_out,
+                 n.calls ? 1e3 * n.total_seconds / static_cast<double>(n.calls) : 0.0, 1e3 * n.max_seconds,
+                 n.latency_samples ? fmt::format("{:.3f}", latency_mean_ms(n)) : "-");
+    for (const auto& e : summary.edges)
+      if (e.drops > 0) fmt::print("dropped {} packets on {} -> {} (queue {}, drop_oldest)\n", e.drops, e.from, e.to, e.capacity);
     fmt::print("{} in {:.2f} s{}; outputs in {}\n", p.loaded.file.name, summary.wall_seconds, summary.interrupted ? " (interrupted)" : "",
                out_dir.string());
   }

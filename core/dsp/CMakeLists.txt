@@ -4,7 +4,9 @@ add_library(percept_dsp STATIC
   src/convolution.cpp
   src/fft.cpp)
 add_library(percept::dsp ALIAS percept_dsp)
-target_include_directories(percept_dsp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+add_library(Percept::dsp ALIAS percept_dsp)
+target_include_directories(percept_dsp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(percept_dsp PRIVATE opencv_core)
 set_target_properties(percept_dsp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -33,3 +35,12 @@ if(PERCEPT_USE_FFTW)
   endif()
 endif()
 message(STATUS "percept_dsp: FFT backend ${PERCEPT_FFT_BACKEND}")
+# Installed with the SDK (cmake/PerceptInstall.cmake) for out-of-tree plugins; PerceptConfig.cmake
+# recreates the FFTW target this static library links.
+set_target_properties(percept_dsp PROPERTIES EXPORT_NAME dsp)
+install(TARGETS percept_dsp EXPORT PerceptTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/percept/dsp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/percept)
+set(PERCEPT_DSP_USES_FFTW OFF CACHE INTERNAL "percept_dsp links PkgConfig::FFTW3F" FORCE)
+if(FFTW3F_FOUND)
+  set_property(CACHE PERCEPT_DSP_USES_FFTW PROPERTY VALUE ON)
+endif()

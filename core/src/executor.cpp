@@ -41,6 +41,9 @@ struct NodeRuntime {
   std::vector<BackInput> backs;
   std::vector<int> slot_of_port;  // declared input index -> index in inputs (or -1)
   std::vector<int> back_of_port;  // declared input index -> index in backs (or -1)
+  std::vector<std::size_t> capacity;   // per declared input; 0: unbounded
+  std::vector<QueuePolicy> policy_of;  // per declared input
+  std::vector<EdgeStats> edge_stats;   // per declared input
   std::vector<Stream> outputs;
   Phase phase = Phase::kNew;
   bool running = false;
@@ -119,6 +122,10 @@ struct Task {
   InputSet set;
 };
 
+Timestamp steady_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 std::string who(const NodeRuntime& n) { return fmt::format("node '{}' ({})", n.spec->name, n.spec->contract().type()); }
 
 }  // namespace
@@ -133,6 +140,7 @@ struct Executor::State {
   int running = 0;
   std::string error;
   bool interrupted = false;
+  const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
   State(const Graph& g, const ExecutorOptions& o, const std::atomic<bool>& stop) : graph(g), options(o), stop_requested(stop) {
     nodes.resize(g.nodes.size());
@@ -146,9 +154,20 @@ struct Executor::State {
       for (std::size_t o = 0; o < spec.output_types.size(); ++o) n.outputs[o].type = spec.output_types[o];
       n.slot_of_port.assign(spec.inputs.size(), -1);
       n.back_of_port.assign(spec.inputs.size(), -1);
+      n.capacity.assign(spec.inputs.size(), 0);
+      n.policy_of.assign(spec.inputs.size(), QueuePolicy::kBlock);
+      n.edge_stats.resize(spec.inputs.size());
       for (std::size_t p = 0; p < spec.inputs.size(); ++p) {
         const auto& edge = spec.inputs[p];
         if (!edge) continue;
+        n.capacity[p] = edge->capacity != 0 ? edge->capacity : (o.live ? o.live_queue_capacity : 0);
+        n.policy_of[p] = edge->policy;
+        EdgeStats& es = n.edge_stats[p];
+        const GraphNode& producer = g.nodes[static_cast<std::size_t>(edge->from_node)];
+        es.from = producer.name + "." + producer.contract().outputs()[static_cast<std::size_t>(edge->from_port)].name;
+        es.to = spec.name + "." + spec.contract().inputs()[p].name;
+        es.capacity = n.capacity[p];
+        es.policy = edge->policy == QueuePolicy::kDropOldest ? "drop_oldest" : "block";
         if (edge->back_edge) {
           BackInput b;
           b.port = static_cast<int>(p);
@@ -200,16 +219,33 @@ struct Executor::State {
 
   static Timestamp source_bound(const NodeRuntime& n) { return n.outputs.empty() ? kTimestampMin : n.outputs.front().bound; }
 
-  bool source_throttled(const NodeRuntime& n) const {
+  std::deque<Packet>& queue_of(int node, int port) {
+    NodeRuntime& consumer = nodes[static_cast<std::size_t>(node)];
+    const int slot = consumer.slot_of_port[static_cast<std::size_t>(port)];
+    if (slot >= 0) return consumer.inputs[static_cast<std::size_t>(slot)].queue;
+    return consumer.backs[static_cast<std::size_t>(consumer.back_of_port[static_cast<std::size_t>(port)])].input.queue;
+  }
+
+  bool full_blocking_queue(int node, int port) {
+    const NodeRuntime& consumer = nodes[static_cast<std::size_t>(node)];
+    const std::size_t cap = consumer.capacity[static_cast<std::size_t>(port)];
+    return cap > 0 && consumer.policy_of[static_cast<std::size_t>(port)] == QueuePolicy::kBlock && queue_of(node, port).size() >= cap;
+  }
+
+  // A producer waits while one of its bounded, blocking consumer queues is full.
+  bool blocked(const NodeRuntime& n) {
     for (const auto& out : n.outputs)
-      for (auto [c, p] : out.consumers) {
-        const NodeRuntime& consumer = nodes[static_cast<std::size_t>(c)];
-        int slot = consumer.slot_of_port[static_cast<std::size_t>(p)];
-        std::size_t size =
-            slot >= 0 ? consumer.inputs[static_cast<std::size_t>(slot)].queue.size()
-                      : consumer.backs[static_cast<std::size_t>(consumer.back_of_port[static_cast<std::size_t>(p)])].input.queue.size();
-        if (size >= options.source_queue_limit) return true;
-      }
+      for (auto [c, p] : out.consumers)
+        if (full_blocking_queue(c, p)) return true;
+    return false;
+  }
+
+  // Unbounded edges of a file run: a source far ahead of its consumers waits, unless nothing else can run.
+  bool source_throttled(const NodeRuntime& n) {
+    for (const auto& out : n.outputs)
+      for (auto [c, p] : out.consumers)
+        if (nodes[static_cast<std::size_t>(c)].capacity[static_cast<std::size_t>(p)] == 0 && queue_of(c, p).size() >= options.source_queue_limit)
+          return true;
     return false;
   }
 
@@ -240,6 +276,7 @@ struct Executor::State {
       NodeRuntime& n = nodes[static_cast<std::size_t>(*it)];
       if (n.running || n.phase != Phase::kOpen || n.is_source()) continue;
       if (!error.empty()) continue;
+      if (blocked(n)) continue;
       if (!n.pending) n.pending = n.policy->next(n.inputs);
       if (n.pending) {
         Task task{TaskKind::kProcess, *it, {}};
@@ -258,6 +295,7 @@ struct Executor::State {
         if (!n.stopped) interrupted = true;
         return Task{TaskKind::kClose, static_cast<int>(i), {}};
       }
+      if (blocked(n)) continue;
       const bool throttled = source_throttled(n);
       if (best < 0 || (best_throttled && !throttled) ||
           (throttled == best_throttled && source_bound(n) < source_bound(nodes[static_cast<std::size_t>(best)]))) {
@@ -275,19 +313,29 @@ struct Executor::State {
     return true;
   }
 
-  std::string stall_report() const {
-    std::string waiting;
-    for (const auto& n : nodes)
+  std::string stall_report() {
+    std::string waiting, full;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const NodeRuntime& n = nodes[i];
       if (n.phase == Phase::kOpen) waiting += (waiting.empty() ? "" : ", ") + ("'" + n.spec->name + "'");
-    return fmt::format(
-        "the graph stalled: nodes {} wait for inputs that can never complete. A back-edge needs every node "
-        "on its cycle to propagate timestamps (an output lag on the cycle prevents that)",
-        waiting);
+      for (std::size_t p = 0; p < n.capacity.size(); ++p)
+        if (n.spec->inputs[p] && full_blocking_queue(static_cast<int>(i), static_cast<int>(p)))
+          full += (full.empty() ? "" : ", ") + ("'" + n.edge_stats[p].from + " -> " + n.edge_stats[p].to + "'");
+    }
+    if (!full.empty())
+      return fmt::format("the graph stalled: nodes {} wait, and these blocking queues are full: {}; give them a larger `queue:` "
+                         "or `policy: drop_oldest`",
+                         waiting, full);
+    return fmt::format("the graph stalled: nodes {} wait for inputs that can never complete. A back-edge needs every node "
+                       "on its cycle to propagate timestamps (an output lag on the cycle prevents that)",
+                       waiting);
   }
 
   // Applies what a task produced; returns an error message or empty.
-  std::string publish(NodeRuntime& n, TaskContext& ctx) {
+  std::string publish(NodeRuntime& n, TaskContext& ctx, Timestamp set_origin) {
+    const Timestamp now = steady_now_ns();
     for (auto& e : ctx.emissions) {
+      if (e.packet.origin() == kTimestampMin) e.packet = e.packet.with_origin(n.is_source() || set_origin == kTimestampMin ? now : set_origin);
       Stream& out = n.outputs[static_cast<std::size_t>(e.port)];
       const std::string& port = n.spec->contract().outputs()[static_cast<std::size_t>(e.port)].name;
       if (e.packet.empty()) return fmt::format("{} emitted an empty packet on '{}'", who(n), port);
@@ -301,11 +349,15 @@ struct Executor::State {
       out.bound = e.packet.timestamp() == kTimestampMax ? kTimestampMax : e.packet.timestamp() + 1;
       for (auto [c, p] : out.consumers) {
         NodeRuntime& consumer = nodes[static_cast<std::size_t>(c)];
-        int slot = consumer.slot_of_port[static_cast<std::size_t>(p)];
-        if (slot >= 0)
-          consumer.inputs[static_cast<std::size_t>(slot)].queue.push_back(e.packet);
-        else
-          consumer.backs[static_cast<std::size_t>(consumer.back_of_port[static_cast<std::size_t>(p)])].input.queue.push_back(e.packet);
+        std::deque<Packet>& queue = queue_of(c, p);
+        EdgeStats& stats = consumer.edge_stats[static_cast<std::size_t>(p)];
+        const std::size_t cap = consumer.capacity[static_cast<std::size_t>(p)];
+        if (cap > 0 && consumer.policy_of[static_cast<std::size_t>(p)] == QueuePolicy::kDropOldest && queue.size() >= cap) {
+          queue.pop_front();
+          ++stats.drops;
+        }
+        queue.push_back(e.packet);
+        stats.max_queued = std::max(stats.max_queued, queue.size());
       }
       ++n.stats.packets_out;
     }
@@ -336,12 +388,17 @@ struct Executor::State {
     ++running;
     if (task.kind == TaskKind::kProcess) n.in_flight = task.set.timestamp;
     std::int64_t packets_in = 0;
-    for (const auto& p : task.set.packets) packets_in += p.empty() ? 0 : 1;
+    Timestamp set_origin = kTimestampMin;
+    for (const auto& p : task.set.packets) {
+      if (p.empty()) continue;
+      ++packets_in;
+      if (p.origin() != kTimestampMin && (set_origin == kTimestampMin || p.origin() < set_origin)) set_origin = p.origin();
+    }
     TaskContext ctx(n, task.set.timestamp, std::move(task.set.packets), false);
     if (interrupted) ctx.reason = CloseReason::kStopped;
     lock.unlock();
     std::string failure;
-    const auto start = std::chrono::steady_clock::now();
+    const auto started = std::chrono::steady_clock::now();
     try {
       if (task.kind == TaskKind::kClose)
         n.node->close(ctx);
@@ -350,8 +407,21 @@ struct Executor::State {
     } catch (const std::exception& e) {
       failure = fmt::format("{} failed in {}: {}", who(n), task.kind == TaskKind::kClose ? "close()" : "process()", e.what());
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (options.rate > 0 && task.kind == TaskKind::kSourceStep && failure.empty()) {
+      // Paced replay: a packet stamped t leaves t / rate after the start of the run.
+      Timestamp latest = kTimestampMin;
+      for (const auto& e : ctx.emissions) latest = std::max(latest, e.packet.timestamp());
+      if (latest != kTimestampMin)
+        std::this_thread::sleep_until(start + std::chrono::nanoseconds(static_cast<Timestamp>(static_cast<double>(latest) / options.rate)));
+    }
     lock.lock();
+    if (set_origin != kTimestampMin) {
+      const double latency = static_cast<double>(steady_now_ns() - set_origin) * 1e-9;
+      ++n.stats.latency_samples;
+      n.stats.latency_total_seconds += latency;
+      n.stats.latency_max_seconds = std::max(n.stats.latency_max_seconds, latency);
+    }
     n.running = false;
     --running;
     n.in_flight = kTimestampMax;
@@ -361,7 +431,7 @@ struct Executor::State {
       n.stats.total_seconds += seconds;
       n.stats.max_seconds = std::max(n.stats.max_seconds, seconds);
     }
-    if (failure.empty()) failure = publish(n, ctx);
+    if (failure.empty()) failure = publish(n, ctx, set_origin);
     if (task.kind == TaskKind::kClose) {
       n.phase = Phase::kClosed;
       for (auto& out : n.outputs) {
@@ -435,7 +505,11 @@ RunSummary Executor::run() {
   }
   if (!error.empty()) throw RunError(error);
   RunSummary summary;
-  for (const auto& n : state.nodes) summary.nodes.push_back(n.stats);
+  for (const auto& n : state.nodes) {
+    summary.nodes.push_back(n.stats);
+    for (std::size_t p = 0; p < n.edge_stats.size(); ++p)
+      if (n.spec->inputs[p]) summary.edges.push_back(n.edge_stats[p]);
+  }
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.interrupted = state.interrupted;
   return summary;

@@ -159,7 +159,18 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
                    fmt::format("outputs of {} are {}", producer.contract().type(), list_or_none(outputs)));
         continue;
       }
-      node.inputs[static_cast<std::size_t>(to_port)] = GraphEdge{from, from_port, to_port, c.back_edge};
+      GraphEdge edge{from, from_port, to_port, c.back_edge, 0, QueuePolicy::kBlock};
+      if (c.queue < 0)
+        diag.error(c.where, fmt::format("queue capacity of input '{}' of node {} is negative ({})", c.to_port, describe_node(node), c.queue),
+                   "give a capacity >= 1, or leave it out for the executor's default");
+      edge.capacity = static_cast<std::size_t>(std::max<std::int64_t>(0, c.queue));
+      if (c.policy == "drop_oldest") {
+        edge.policy = QueuePolicy::kDropOldest;
+      } else if (!c.policy.empty() && c.policy != "block") {
+        diag.error(c.where, fmt::format("unknown queue policy '{}' for input '{}' of node {}", c.policy, c.to_port, describe_node(node)),
+                   "use `policy: block` (the producer waits) or `policy: drop_oldest`");
+      }
+      node.inputs[static_cast<std::size_t>(to_port)] = edge;
     }
     for (std::size_t i = 0; i < contract.inputs().size(); ++i) {
       const PortSpec& port = contract.inputs()[i];

@@ -117,7 +117,7 @@ RunSummary NodeHarness::run(int threads) {
     feeder.name = "feed_" + port.name;
     feeder.type = feeder_type;
     specs.push_back(feeder);
-    tested.inputs.push_back(Connection{port.name, feeder.name, "out", im.back_edges.count(port.name) > 0, {}, {}});
+    tested.inputs.push_back(Connection{port.name, feeder.name, "out", im.back_edges.count(port.name) > 0, 0, {}, {}, {}});
   }
   specs.push_back(tested);
   for (const auto& port : contract.outputs()) {
@@ -129,7 +129,7 @@ RunSummary NodeHarness::run(int threads) {
     NodeSpec collector;
     collector.name = "collect_" + port.name;
     collector.type = collector_type;
-    collector.inputs.push_back(Connection{"in", "node", port.name, false, {}, {}});
+    collector.inputs.push_back(Connection{"in", "node", port.name, false, 0, {}, {}, {}});
     specs.push_back(collector);
   }
   Graph graph = build_graph("harness", specs, *im.registry);

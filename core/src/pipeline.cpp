@@ -6,6 +6,8 @@
 #include <optional>
 #include <set>
 
+#include "percept/runtime/yaml_reader.hpp"
+
 namespace percept {
 
 namespace {
@@ -32,46 +34,10 @@ struct ParsedFile {
   SourceLocation variants_where;
 };
 
-class Parser {
+// The pipeline's structure on top of the shared YAML helpers (yaml_reader.hpp).
+class Parser : public YamlReader {
  public:
-  Parser(std::string file, Diagnostics& diag) : file_(std::move(file)), diag_(diag) {}
-
-  SourceLocation at(const YAML::Mark& mark, const std::string& path) const {
-    if (mark.is_null()) return SourceLocation{file_, 0, 0, path};
-    return SourceLocation{file_, mark.line + 1, mark.column + 1, path};
-  }
-  SourceLocation at(Yaml& node, const std::string& path) const { return at(node.Mark(), path); }
-
-  // Reports duplicate and unknown keys of a map; returns false when `node` is not a map.
-  bool check_map(Yaml& node, const std::string& path, const std::set<std::string>& allowed, const std::string& what) {
-    if (!node.IsMap()) {
-      diag_.error(at(node, path), fmt::format("{} must be a map", what), fmt::format("write {} as `key: value` lines", path));
-      return false;
-    }
-    std::set<std::string> seen;
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      const std::string key_path = path.empty() ? key : path + "." + key;
-      if (!seen.insert(key).second)
-        diag_.error(at(it->first, key_path), fmt::format("duplicate key '{}' in {}", key, what),
-                    "remove one of them (YAML would silently keep only the first)");
-      if (!allowed.empty() && !allowed.count(key)) {
-        std::vector<std::string> names(allowed.begin(), allowed.end());
-        std::string hint = did_you_mean(key, names);
-        diag_.error(at(it->first, key_path), fmt::format("unknown key '{}' in {}{}", key, what, hint.empty() ? "" : "; " + hint),
-                    fmt::format("allowed keys are {}", fmt::join(names, ", ")));
-      }
-    }
-    return true;
-  }
-
-  std::optional<std::string> scalar(Yaml& node, const std::string& path, const std::string& what) {
-    if (!node.IsScalar()) {
-      diag_.error(at(node, path), fmt::format("{} must be a single value", what));
-      return std::nullopt;
-    }
-    return node.Scalar();
-  }
+  Parser(std::string file, Diagnostics& diag) : YamlReader(std::move(file), diag), diag_(diag) {}
 
   std::optional<Connection> connection(Yaml& key, Yaml& value, const std::string& port, const std::string& path) {
     Connection c;
@@ -80,7 +46,7 @@ class Parser {
     c.port_where = at(key, path);
     std::string from;
     if (value.IsMap()) {
-      if (!check_map(value, path, {"from", "back_edge"}, "an input connection")) return std::nullopt;
+      if (!check_map(value, path, {"from", "back_edge", "queue", "policy"}, "an input connection")) return std::nullopt;
       Yaml f = value["from"];
       if (!f) {
         diag_.error(at(value, path), fmt::format("input '{}' has no `from`", port), "write `{from: <node>.<port>, back_edge: true}`");
@@ -97,6 +63,18 @@ class Parser {
         else if (text)
           diag_.error(at(b, path + ".back_edge"), fmt::format("back_edge must be true or false, got '{}'", *text));
       }
+      if (Yaml q = value["queue"]) {
+        auto text = scalar(q, path + ".queue", "`queue`");
+        try {
+          std::size_t used = 0;
+          if (text) c.queue = std::stoll(*text, &used);
+          if (text && used != text->size()) throw std::invalid_argument("trailing text");
+        } catch (const std::exception&) {
+          diag_.error(at(q, path + ".queue"), fmt::format("queue must be a number of packets, got '{}'", text.value_or("")),
+                      "give the queue's capacity, e.g. `queue: 8`");
+        }
+      }
+      if (Yaml pol = value["policy"]) c.policy = scalar(pol, path + ".policy", "`policy`").value_or("");
     } else if (value.IsScalar()) {
       from = value.Scalar();
     } else {
@@ -256,25 +234,15 @@ class Parser {
   }
 
  private:
-  std::string file_;
   Diagnostics& diag_;
 };
 
 ParsedFile parse_file(const std::filesystem::path& path, Diagnostics& diag) {
   const std::string file = path.string();
   Parser parser(file, diag);
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    diag.error(SourceLocation{file, 0, 0, ""}, "cannot open the pipeline file",
-               "check the path (run from the project root, or give an absolute path)");
-    return {};
-  } catch (const YAML::ParserException& e) {
-    diag.error(parser.at(e.mark, ""), fmt::format("YAML syntax error: {}", e.msg), "fix the YAML syntax at this position");
-    return {};
-  }
-  return parser.file(root, path);
+  const std::optional<YAML::Node> root = parser.load("pipeline file");
+  if (!root) return {};
+  return parser.file(*root, path);
 }
 
 void apply_variant(const ParsedVariant& v, std::vector<NodeSpec>& nodes, Diagnostics& diag) {

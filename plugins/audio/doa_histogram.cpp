@@ -5,6 +5,8 @@
 // gives an explicit "no evidence" histogram.
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "percept/node.hpp"
 #include "percept/plugin.hpp"
 
@@ -55,6 +57,8 @@ class DoaHistogram final : public Node {
     const Flag* voice = ctx.get(kVoice);
     const bool accepted = d != nullptr && (!ctx.connected(kVoice.name) || (voice != nullptr && voice->value));
     if (!accepted) return;
+    if (!std::isfinite(d->azimuth_head_deg))
+      ctx.fail(fmt::format("the direction estimate at t = {} s has a non-finite azimuth ({})", format_seconds(t), d->azimuth_head_deg));
     const int bin = current_.bin_of(d->azimuth_head_deg);
     if (bin < 0) return;
     current_.probability[static_cast<std::size_t>(bin)] += by_confidence_ ? d->confidence : 1.0;

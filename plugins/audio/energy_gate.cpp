@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "frame_checks.hpp"
 #include "percept/node.hpp"
 #include "percept/plugin.hpp"
 
@@ -38,6 +39,7 @@ class EnergyGate final : public Node {
 
   void process(Context& ctx) override {
     const AudioFrame& f = *ctx.get(kFrames);
+    check_finite(ctx, f);  // one NaN would make the floor NaN and close the gate for good
     const double db = energy_db(f);
     bool open = false;
     if (absolute_) {

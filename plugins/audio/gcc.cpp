@@ -1,7 +1,7 @@
 #include "gcc.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace percept::audio {
@@ -16,6 +16,7 @@ Weighting weighting_from_name(const std::string& name) {
 }
 
 namespace {
+
 std::vector<float> make_taper(const std::string& name, int n) {
   std::vector<float> w(static_cast<std::size_t>(n), 1.0f);
   if (name == "rect") return w;
@@ -23,6 +24,12 @@ std::vector<float> make_taper(const std::string& name, int n) {
   for (int i = 0; i < n; ++i) w[static_cast<std::size_t>(i)] = static_cast<float>(a0 - (1 - a0) * std::cos(2 * M_PI * i / n));
   return w;
 }
+
+// A one-sided spectrum counts every bin twice except DC and (even N) Nyquist.
+double bin_count(std::size_t k, std::size_t n) { return (k == 0 || 2 * k == n) ? 1.0 : 2.0; }
+
+constexpr float kTiny = 1e-20f;  // keeps silent bins finite under PHAT-like weightings
+
 }  // namespace
 
 Gcc::Gcc(int window_samples, int sample_rate, GccOptions options)
@@ -30,25 +37,60 @@ Gcc::Gcc(int window_samples, int sample_rate, GccOptions options)
       rate_(sample_rate),
       options_(std::move(options)),
       fft_(static_cast<std::size_t>(window_samples)),
-      inverse_(static_cast<std::size_t>(window_samples) * static_cast<std::size_t>(std::max(1, options_.interpolation))),
       taper_(make_taper(options_.window, window_samples)),
       scratch_(static_cast<std::size_t>(window_samples)),
-      padded_(inverse_.bins()),
-      correlation_(inverse_.size()) {
+      coarse_(static_cast<std::size_t>(window_samples)) {
   const double bin_hz = static_cast<double>(rate_) / window_;
   first_bin_ = static_cast<std::size_t>(std::ceil(options_.min_freq_hz / bin_hz));
   last_bin_ = options_.max_freq_hz > 0 ? static_cast<std::size_t>(std::floor(options_.max_freq_hz / bin_hz)) : fft_.bins() - 1;
   last_bin_ = std::min(last_bin_, fft_.bins() - 1);
   if (first_bin_ > last_bin_) throw std::invalid_argument("the frequency band holds no FFT bin");
+  const std::size_t n = fft_.size(), bins = fft_.bins();
+  turn_re_.resize(n);
+  turn_im_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    turn_re_[i] = static_cast<float>(std::cos(2 * M_PI * static_cast<double>(i) / static_cast<double>(n)));
+    turn_im_[i] = static_cast<float>(std::sin(2 * M_PI * static_cast<double>(i) / static_cast<double>(n)));
+  }
+  const int factor = interpolation();
+  if (factor > 1) {
+    const std::size_t rows = 2 * static_cast<std::size_t>(factor) + 3;
+    zoom_re_.resize(rows * bins);
+    zoom_im_.resize(rows * bins);
+    for (std::size_t r = 0; r < rows; ++r) {
+      const double offset = (static_cast<double>(r) - factor - 1) / factor;  // in samples
+      for (std::size_t k = 0; k < bins; ++k) {
+        const double phase = 2 * M_PI * static_cast<double>(k) * offset / static_cast<double>(n);
+        zoom_re_[r * bins + k] = static_cast<float>(bin_count(k, n) * std::cos(phase));
+        zoom_im_[r * bins + k] = static_cast<float>(bin_count(k, n) * std::sin(phase));
+      }
+    }
+    h_re_.resize(bins);
+    h_im_.resize(bins);
+    fine_.resize(rows);
+  }
 }
+
+Gcc::~Gcc() = default;
 
 void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
   spectra_.resize(channels.size());
+  const bool smoothed = options_.weighting == Weighting::kScot || options_.weighting == Weighting::kRoth;
+  if (smoothed && psd_.size() != channels.size()) psd_.assign(channels.size(), {});
+  const auto alpha = static_cast<float>(options_.psd_smoothing);
   for (std::size_t c = 0; c < channels.size(); ++c) {
-    for (int n = 0; n < window_; ++n)
-      scratch_[static_cast<std::size_t>(n)] = channels[c][static_cast<std::size_t>(n)] * taper_[static_cast<std::size_t>(n)];
+    const float* x = channels[c].data();
+    for (std::size_t i = 0; i < scratch_.size(); ++i) scratch_[i] = x[i] * taper_[i];
     spectra_[c].resize(fft_.bins());
     fft_.forward(scratch_, spectra_[c]);
+    if (!smoothed) continue;
+    auto& g = psd_[c];
+    if (g.empty()) {
+      g.resize(fft_.bins());
+      for (std::size_t k = 0; k < g.size(); ++k) g[k] = std::norm(spectra_[c][k]);
+    } else {
+      for (std::size_t k = 0; k < g.size(); ++k) g[k] = alpha * g[k] + (1.0f - alpha) * std::norm(spectra_[c][k]);
+    }
   }
 }
 
@@ -56,64 +98,157 @@ void Gcc::cross_spectrum(int i, int j, std::vector<std::complex<float>>& out) co
   const auto& a = spectra_[static_cast<std::size_t>(i)];
   const auto& b = spectra_[static_cast<std::size_t>(j)];
   out.assign(fft_.bins(), {0.0f, 0.0f});
-  constexpr double kTiny = 1e-20;  // keeps silent bins finite under PHAT-like weightings
-  for (std::size_t k = first_bin_; k <= last_bin_; ++k) {
-    const std::complex<double> cross = std::complex<double>(a[k]) * std::conj(std::complex<double>(b[k]));
-    double weight = 1.0;
-    switch (options_.weighting) {
-      case Weighting::kPhat:
-        weight = 1.0 / (std::abs(cross) + kTiny);
-        break;
-      case Weighting::kNone:
-        weight = 1.0;
-        break;
-      case Weighting::kScot:
-        weight = 1.0 / (std::sqrt(std::norm(std::complex<double>(a[k])) * std::norm(std::complex<double>(b[k]))) + kTiny);
-        break;
-      case Weighting::kRoth:
-        weight = 1.0 / (std::norm(std::complex<double>(a[k])) + kTiny);
-        break;
-      case Weighting::kPhatBeta:
-        weight = 1.0 / (std::pow(std::abs(cross), options_.beta) + kTiny);
-        break;
+  // One loop per weighting, so that each is a straight loop the compiler can vectorize.
+  auto fill = [&](auto weight) {
+    for (std::size_t k = first_bin_; k <= last_bin_; ++k) {
+      const float re = a[k].real() * b[k].real() + a[k].imag() * b[k].imag();
+      const float im = a[k].imag() * b[k].real() - a[k].real() * b[k].imag();
+      const float w = weight(k, re, im);
+      out[k] = {re * w, im * w};
     }
-    out[k] = std::complex<float>(cross * weight);
+  };
+  switch (options_.weighting) {
+    case Weighting::kPhat:
+      fill([](std::size_t, float re, float im) { return 1.0f / (std::sqrt(re * re + im * im) + kTiny); });
+      break;
+    case Weighting::kNone:
+      fill([](std::size_t, float, float) { return 1.0f; });
+      break;
+    case Weighting::kScot: {
+      const auto& gi = psd_[static_cast<std::size_t>(i)];
+      const auto& gj = psd_[static_cast<std::size_t>(j)];
+      fill([&](std::size_t k, float, float) { return 1.0f / (std::sqrt(gi[k] * gj[k]) + kTiny); });
+      break;
+    }
+    case Weighting::kRoth: {
+      const auto& gi = psd_[static_cast<std::size_t>(i)];
+      fill([&](std::size_t k, float, float) { return 1.0f / (gi[k] + kTiny); });
+      break;
+    }
+    case Weighting::kPhatBeta: {
+      const auto half_beta = static_cast<float>(0.5 * options_.beta);
+      fill([half_beta](std::size_t, float re, float im) { return 1.0f / (std::pow(re * re + im * im, half_beta) + kTiny); });
+      break;
+    }
   }
 }
 
-LagEstimate Gcc::lag_of(const std::vector<std::complex<float>>& cross) {
+double Gcc::total_power(const std::vector<std::complex<float>>& cross) const {
+  const std::size_t n = fft_.size();
+  double total = 0.0;
+  for (std::size_t k = 0; k < cross.size(); ++k)
+    total += bin_count(k, n) * std::sqrt(static_cast<double>(cross[k].real()) * cross[k].real() +
+                                         static_cast<double>(cross[k].imag()) * cross[k].imag());
+  return std::max(total, 1e-30);
+}
+
+void Gcc::correlate(const std::vector<std::complex<float>>& cross) {
   // Zero-pad the spectrum: the inverse of length N·L samples the correlation every 1/L sample.
   const std::size_t n = fft_.size();
-  std::fill(padded_.begin(), padded_.end(), std::complex<float>(0.0f, 0.0f));
-  double total = 0.0;
-  for (std::size_t k = 0; k < cross.size(); ++k) {
-    padded_[k] = cross[k];
-    total += (k == 0 || k == n / 2 ? 1.0 : 2.0) * std::abs(cross[k]);
+  if (!padded_fft_) {
+    padded_fft_ = std::make_unique<dsp::RealFft>(n * static_cast<std::size_t>(interpolation()));
+    padded_.assign(padded_fft_->bins(), {0.0f, 0.0f});
+    correlation_.resize(padded_fft_->size());
   }
-  if (n % 2 == 0 && inverse_.size() > n) padded_[n / 2] *= 0.5f;  // the Nyquist bin is shared by ±N/2 once padded
-  inverse_.inverse(padded_, correlation_);
-  const int factor = std::max(1, options_.interpolation);
-  const double scale = static_cast<double>(inverse_.size()) / std::max(total, 1e-30);  // inverse() divides by N·L
+  std::copy(cross.begin(), cross.end(), padded_.begin());
+  if (n % 2 == 0 && padded_fft_->size() > n) padded_[n / 2] *= 0.5f;  // the Nyquist bin is shared by ±N/2 once padded
+  padded_fft_->inverse(padded_, correlation_);
+  scale_ = static_cast<double>(padded_fft_->size()) / total_power(cross);  // inverse() divides by N·L
+}
+
+double Gcc::correlation_at(double lag_samples) const {
   const auto m = static_cast<long>(correlation_.size());
-  const long reach = std::min<long>(static_cast<long>(std::floor(options_.max_lag_samples * factor)), m / 2 - 1);
-  auto at = [&](long lag) { return static_cast<double>(correlation_[static_cast<std::size_t>((lag % m + m) % m)]); };
-  long best = -reach;
-  for (long lag = -reach; lag <= reach; ++lag)
-    if (at(lag) > at(best)) best = lag;
-  double offset = 0.0;
-  if (best > -reach && best < reach) {
-    const double l = at(best - 1), c = at(best), r = at(best + 1);
-    const double denominator = l - 2 * c + r;
-    if (denominator < 0) offset = std::clamp(0.5 * (l - r) / denominator, -0.5, 0.5);
+  const double x = lag_samples * interpolation();
+  const double below = std::floor(x);
+  const double frac = x - below;
+  auto at = [&](long i) { return static_cast<double>(correlation_[static_cast<std::size_t>((i % m + m) % m)]); };
+  const long i0 = static_cast<long>(below);
+  return ((1.0 - frac) * at(i0) + frac * at(i0 + 1)) * scale_;
+}
+
+double Gcc::exact_correlation(const std::vector<std::complex<float>>& cross, double lag_samples) const {
+  const std::size_t n = fft_.size();
+  const double phase = 2.0 * M_PI * lag_samples / static_cast<double>(n);
+  const std::complex<double> step(std::cos(phase), std::sin(phase));
+  std::complex<double> turn(1.0, 0.0);
+  double sum = 0.0, total = 0.0;
+  for (std::size_t k = 0; k < cross.size(); ++k) {
+    const double c = bin_count(k, n);
+    const std::complex<double> g(cross[k]);
+    sum += c * (g * turn).real();
+    total += c * std::abs(g);
+    turn *= step;
   }
+  return sum / std::max(total, 1e-30);
+}
+
+LagEstimate Gcc::lag_of(const std::vector<std::complex<float>>& cross) {
+  const std::size_t n = fft_.size(), bins = fft_.bins();
+  const auto m = static_cast<long>(n);
+  const int factor = interpolation();
+  fft_.inverse(cross, coarse_);  // coarse_[lag] = (1/N)·Σ c_k·Re(G_k·e^{2πik·lag/N})
+  const double norm = static_cast<double>(n) / total_power(cross);
+  auto at = [&](long lag) { return static_cast<double>(coarse_[static_cast<std::size_t>((lag % m + m) % m)]); };
+  // Fine lags are in units of 1/factor sample; the search covers |lag| ≤ max_lag.
+  const long reach = std::min<long>(static_cast<long>(std::floor(options_.max_lag_samples * factor)), m * factor / 2 - 1);
+  const long coarse_reach = std::min<long>((reach + factor - 1) / factor, m / 2 - 1);
+  long best = -coarse_reach;
+  for (long lag = -coarse_reach; lag <= coarse_reach; ++lag)
+    if (at(lag) > at(best) && std::abs(lag * factor) <= reach + factor - 1) best = lag;
+
   LagEstimate e;
-  e.lag_samples = (static_cast<double>(best) + offset) / factor;
-  e.peak = at(best) * scale;
   // Sharpness: against the highest correlation more than one sample (the main lobe) away.
-  double second = 0.0;
-  for (long lag = -reach; lag <= reach; ++lag)
-    if (std::abs(lag - best) > factor) second = std::max(second, at(lag));
-  e.sharpness = at(best) > 0 ? std::clamp(1.0 - second / at(best), 0.0, 1.0) : 0.0;
+  double second = -std::numeric_limits<double>::infinity();
+  for (long lag = -coarse_reach; lag <= coarse_reach; ++lag)
+    if (std::abs(lag - best) > 1) second = std::max(second, at(lag));
+  double peak = 0.0, fine_lag = 0.0;
+  if (factor == 1) {
+    double offset = 0.0;
+    if (best > -reach && best < reach) {
+      const double l = at(best - 1), c = at(best), r = at(best + 1);
+      const double denominator = l - 2 * c + r;
+      if (denominator < 0) offset = std::clamp(0.5 * (l - r) / denominator, -0.5, 0.5);
+    }
+    peak = at(best);
+    fine_lag = static_cast<double>(best) + offset;
+  } else {
+    // The interpolant at best + r/factor, r = −factor − 1 … factor + 1: rotate the spectrum to the
+    // coarse peak, then one dot product per fine lag with the precomputed twiddles.
+    const std::size_t rotation = static_cast<std::size_t>(((best % m) + m) % m);
+    for (std::size_t k = 0; k < bins; ++k) {
+      const std::size_t t = (k * rotation) % n;
+      const float gr = cross[k].real(), gi = cross[k].imag();
+      h_re_[k] = gr * turn_re_[t] - gi * turn_im_[t];
+      h_im_[k] = gr * turn_im_[t] + gi * turn_re_[t];
+    }
+    const std::size_t rows = fine_.size();
+    long best_row = -1;
+    for (std::size_t r = 0; r < rows; ++r) {
+      const long fine = best * factor + static_cast<long>(r) - factor - 1;
+      if (std::abs(fine) > reach) {
+        fine_[r] = -std::numeric_limits<float>::infinity();
+        continue;
+      }
+      const float* zr = zoom_re_.data() + r * bins;
+      const float* zi = zoom_im_.data() + r * bins;
+      float sum = 0.0f;
+      for (std::size_t k = 0; k < bins; ++k) sum += h_re_[k] * zr[k] - h_im_[k] * zi[k];
+      fine_[r] = sum / static_cast<float>(n);
+      if (best_row < 0 || fine_[r] > fine_[static_cast<std::size_t>(best_row)]) best_row = static_cast<long>(r);
+    }
+    const auto br = static_cast<std::size_t>(best_row);
+    double offset = 0.0;
+    if (br > 0 && br + 1 < rows && std::isfinite(fine_[br - 1]) && std::isfinite(fine_[br + 1])) {
+      const double l = fine_[br - 1], c = fine_[br], r = fine_[br + 1];
+      const double denominator = l - 2 * c + r;
+      if (denominator < 0) offset = std::clamp(0.5 * (l - r) / denominator, -0.5, 0.5);
+    }
+    peak = fine_[br];
+    fine_lag = (static_cast<double>(best * factor + best_row - factor - 1) + offset) / factor;
+  }
+  e.lag_samples = fine_lag;
+  e.peak = peak * norm;
+  e.sharpness = peak > 0 ? std::clamp(1.0 - std::max(second, 0.0) / peak, 0.0, 1.0) : 0.0;
   return e;
 }
 

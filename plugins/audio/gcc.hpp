@@ -1,12 +1,27 @@
 // Generalized cross-correlation of microphone pairs (algorithms.md §A1; seed 000 §4.1, eqs. 1–3):
 // per window, the spectra of every channel, the weighted cross-power spectrum X_i·conj(X_j) of each
-// pair, and its inverse FFT, zero-padded by an interpolation factor. The lag of the maximum within
-// the physically possible range, refined by a parabola through the three samples around it, is the
-// time difference: positive when channel i lags channel j (conventions.md). Shared by `gcc_phat`,
-// the block-accumulating variant and the benchmarks.
+// pair, and its inverse FFT, interpolated by a factor. The lag of the maximum within the physically
+// possible range, refined by a parabola through the three samples around it, is the time difference:
+// positive when channel i lags channel j (conventions.md). Shared by `gcc_phat`, `gcc_block`,
+// `srp_phat` and the benchmarks.
+//
+// Interpolation. A factor L samples the correlation every 1/L sample, as zero-padding the spectrum
+// to N·L bins would. Only the lags around the peak matter, so lag_of() computes the N-point inverse,
+// finds the best integer lag, and evaluates the band-limited interpolant at the 2L + 3 fine lags
+// around it directly (a small DFT with precomputed twiddles): the same values as the zero-padded
+// inverse, at a fraction of its cost for L = 16. correlate() still computes the whole padded inverse
+// for callers that read the correlation everywhere (the steered response).
+//
+// Weightings ψ(f) of the cross-spectrum: PHAT 1/|X_i·X_j*|, none 1, SCOT 1/sqrt(G_ii·G_jj), ROTH
+// 1/G_ii, PHAT-β 1/|X_i·X_j*|^β. SCOT and ROTH use auto-spectra G smoothed over successive windows
+// (`psd_smoothing`), as their definitions ask for: with the window's own |X|² SCOT would equal PHAT
+// exactly, since |X_i·X_j*| = |X_i|·|X_j|.
 #pragma once
 
+#include <algorithm>
 #include <complex>
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,10 +34,11 @@ Weighting weighting_from_name(const std::string& name);
 
 struct GccOptions {
   Weighting weighting = Weighting::kPhat;
-  double beta = 0.7;         // PHAT-β exponent
-  double min_freq_hz = 0.0;  // band; max 0 means Nyquist
+  double beta = 0.7;           // PHAT-β exponent
+  double psd_smoothing = 0.9;  // SCOT/ROTH: G ← α·G + (1 − α)·|X|² per window; 0: this window only
+  double min_freq_hz = 0.0;    // band; max 0 means Nyquist
   double max_freq_hz = 0.0;
-  int interpolation = 1;         // zero-padding factor of the inverse FFT
+  int interpolation = 1;         // lag resolution 1/interpolation sample
   double max_lag_samples = 0.0;  // search |lag| <= this (> 0)
   std::string window = "hann";   // hann, hamming, rect
 };
@@ -36,6 +52,9 @@ struct LagEstimate {
 class Gcc {
  public:
   Gcc(int window_samples, int sample_rate, GccOptions options);
+  ~Gcc();
+  Gcc(const Gcc&) = delete;
+  Gcc& operator=(const Gcc&) = delete;
 
   // Spectra of every channel of one window (planar channels × window samples).
   void analyze(const std::vector<std::span<const float>>& channels);
@@ -45,18 +64,36 @@ class Gcc {
   LagEstimate lag_of(const std::vector<std::complex<float>>& cross);
   LagEstimate lag(int i, int j);
 
+  // The whole correlation of `cross`, zero-padded to every 1/interpolation sample and normalized like
+  // LagEstimate::peak (1 for a perfect PHAT peak). Afterwards correlation_at() reads it at any lag
+  // within ±window/2 by linear interpolation.
+  void correlate(const std::vector<std::complex<float>>& cross);
+  double correlation_at(double lag_samples) const;
+  // The same correlation evaluated exactly at one lag: the band-limited (trigonometric) interpolant
+  // Σ_k c_k·Re(G_k·e^{2πik·lag/N}) / Σ_k c_k·|G_k| that zero padding samples.
+  double exact_correlation(const std::vector<std::complex<float>>& cross, double lag_samples) const;
+
   int window() const { return window_; }
+  int sample_rate() const { return rate_; }
+  int interpolation() const { return std::max(1, options_.interpolation); }
   std::size_t bins() const { return fft_.bins(); }
 
  private:
+  double total_power(const std::vector<std::complex<float>>& cross) const;
+
   int window_, rate_;
   GccOptions options_;
   dsp::RealFft fft_;
-  dsp::RealFft inverse_;  // window × interpolation
+  std::unique_ptr<dsp::RealFft> padded_fft_;  // window × interpolation, made by the first correlate()
   std::vector<float> taper_, scratch_;
   std::vector<std::vector<std::complex<float>>> spectra_;
+  std::vector<std::vector<float>> psd_;  // smoothed |X|² per channel (SCOT, ROTH)
   std::vector<std::complex<float>> cross_, padded_;
-  std::vector<float> correlation_;
+  std::vector<float> coarse_, correlation_;
+  std::vector<float> turn_re_, turn_im_;  // e^{2πi·n/N}, n = 0 … N − 1
+  std::vector<float> zoom_re_, zoom_im_;  // row r: e^{2πi·k·(r − L − 1)/(L·N)} × c_k, k over the bins
+  std::vector<float> h_re_, h_im_, fine_;
+  double scale_ = 0.0;  // normalizes correlation_ by the total weighted power
   std::size_t first_bin_ = 0, last_bin_ = 0;
 };
 

@@ -1,3 +1,14 @@
-percept_test(test_audio integration test_audio_nodes.cpp test_gcc_phat.cpp)
-target_link_libraries(test_audio PRIVATE PkgConfig::SNDFILE percept::dsp)
+percept_test(test_audio integration
+  test_audio_nodes.cpp
+  test_gcc_phat.cpp
+  test_srp_phat.cpp
+  test_gcc_block.cpp
+  test_energy_gate.cpp
+  test_alsa_source.cpp
+  test_bad_input.cpp
+  test_audio_doa_pipeline.cpp
+  # alsa_source is built in as well, to drive it through a scripted PcmCapture.
+  ${PROJECT_SOURCE_DIR}/plugins/audio/alsa_source.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/audio/pcm_capture_alsa.cpp)
+target_link_libraries(test_audio PRIVATE PkgConfig::SNDFILE PkgConfig::ALSA percept::dsp percept_audio_dsp)
 add_dependencies(test_audio percept_audio)

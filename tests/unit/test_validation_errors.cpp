@@ -460,7 +460,7 @@ nodes:
     type: throttle
     inputs: {in: src.frames}
 )yaml");
-  ExpectOnly(diag, 4, 11, {"unknown node type 'synthetic_sourse'", "did you mean 'synthetic_source'?"});
+  ExpectOnly(diag, 4, 11, {"unknown node type 'synthetic_sourse'", "did you mean 'synthetic_source'"});
 }
 
 TEST_F(Validation, UndefinedVariableInAListIsReportedAtTheItem) {

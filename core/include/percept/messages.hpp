@@ -12,3 +12,4 @@
 #include "percept/messages/pose.hpp"
 #include "percept/messages/time_differences.hpp"
 #include "percept/messages/tracks.hpp"
+#include "percept/messages/truth.hpp"

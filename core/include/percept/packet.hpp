@@ -49,12 +49,22 @@ class Packet {
     return p;
   }
 
+  // Steady-clock time (ns) at which the source packet this one derives from was emitted; set by the
+  // runtime for latency measurements, kTimestampMin until then. Never part of any output.
+  Timestamp origin() const { return origin_; }
+  Packet with_origin(Timestamp wall_ns) const {
+    Packet p = *this;
+    p.origin_ = wall_ns;
+    return p;
+  }
+
  private:
   Packet(Timestamp t, std::shared_ptr<const void> data, const MessageType* type) : timestamp_(t), data_(std::move(data)), type_(type) {}
   bool is_type(const MessageType& expected) const;
   void check_type(const MessageType& expected) const;
 
   Timestamp timestamp_ = 0;
+  Timestamp origin_ = kTimestampMin;
   std::shared_ptr<const void> data_;
   const MessageType* type_ = nullptr;
 };

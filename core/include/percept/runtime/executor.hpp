@@ -19,10 +19,25 @@ struct NodeStats {
   std::int64_t calls = 0;
   double total_seconds = 0.0;
   double max_seconds = 0.0;
+  // From the emission of the source packets an input set derives from to the end of its process():
+  // at a sink, the end-to-end latency.
+  std::int64_t latency_samples = 0;
+  double latency_total_seconds = 0.0;
+  double latency_max_seconds = 0.0;
+};
+
+struct EdgeStats {
+  std::string from;  // node.port
+  std::string to;    // node.port
+  std::size_t capacity = 0;  // 0: unbounded
+  std::string policy;
+  std::int64_t drops = 0;
+  std::size_t max_queued = 0;
 };
 
 struct RunSummary {
   std::vector<NodeStats> nodes;  // in graph order
+  std::vector<EdgeStats> edges;
   double wall_seconds = 0.0;
   bool interrupted = false;
 };
@@ -31,6 +46,12 @@ struct ExecutorOptions {
   int threads = 1;
   // A source whose consumers already hold this many packets waits (unless nothing else can run).
   std::size_t source_queue_limit = 64;
+  // Live runs (devices): every edge without its own capacity gets this one.
+  bool live = false;
+  std::size_t live_queue_capacity = 32;
+  // > 0: sources are paced so that a packet stamped t is released at t / rate after the start
+  // (1 = real time, 2 = twice as fast); 0: as fast as possible.
+  double rate = 0.0;
   std::function<void(double fraction)> on_progress;  // called from the scheduler, throttled by caller
 };
 

@@ -33,6 +33,8 @@ struct Connection {
   std::string from_node;
   std::string from_port;
   bool back_edge = false;
+  std::int64_t queue = 0;    // capacity of the edge's queue; 0: the executor's default
+  std::string policy;        // "block" or "drop_oldest"; empty: block
   SourceLocation where;       // of the connection (`node.port`)
   SourceLocation port_where;  // of the input port's key
 };
@@ -54,11 +56,17 @@ struct NodeSpec {
   SourceLocation type_where;  // of its type value
 };
 
+// What a full queue does: the producer waits (block), or the oldest queued packet is dropped and
+// counted. Dropping makes outputs depend on timing, so it belongs to live pipelines.
+enum class QueuePolicy { kBlock, kDropOldest };
+
 struct GraphEdge {
   int from_node = -1;
   int from_port = -1;
   int to_port = -1;
   bool back_edge = false;
+  std::size_t capacity = 0;  // 0: the executor's default (unbounded for files, bounded live)
+  QueuePolicy policy = QueuePolicy::kBlock;
 };
 
 struct GraphNode {

@@ -28,7 +28,9 @@
 // and inputs are merged, and `port: null` disconnects an input. `--variant a+b` applies a then b.
 // Variables `${name}` come from --set name=value, then from `defaults:`; `${out}` is the run's
 // output folder. `--set node.param=value` overrides one parameter of one node.
-// An input on a back-edge is written `{from: node.port, back_edge: true}`.
+// An input on a back-edge is written `{from: node.port, back_edge: true}`; an input with a bounded
+// queue `{from: node.port, queue: 8, policy: drop_oldest}` (policy block, the default, makes the
+// producer wait; drop_oldest drops and counts, and makes outputs depend on timing).
 #pragma once
 
 #include <filesystem>

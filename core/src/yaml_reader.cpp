@@ -1,0 +1,130 @@
+#include "percept/runtime/yaml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace percept {
+
+std::optional<YAML::Node> YamlReader::load(const std::string& what) const {
+  try {
+    return YAML::LoadFile(file_);
+  } catch (const YAML::BadFile&) {
+    diag_.error(SourceLocation{file_, 0, 0, ""}, fmt::format("cannot open the {}", what),
+                "check the path (run from the project root, or give an absolute path)");
+  } catch (const YAML::ParserException& e) {
+    diag_.error(at(e.mark, ""), fmt::format("YAML syntax error: {}", e.msg), "fix the YAML syntax at this position");
+  }
+  return std::nullopt;
+}
+
+SourceLocation YamlReader::at(const YAML::Mark& mark, const std::string& path) const {
+  if (mark.is_null()) return SourceLocation{file_, 0, 0, path};
+  return SourceLocation{file_, mark.line + 1, mark.column + 1, path};
+}
+
+bool YamlReader::check_map(const YAML::Node& node, const std::string& path, const std::set<std::string>& allowed,
+                           const std::string& what) const {
+  if (!node.IsMap()) {
+    diag_.error(at(node, path), fmt::format("{} must be a map", what),
+                fmt::format("write {} as `key: value` lines", path.empty() ? "it" : path));
+    return false;
+  }
+  std::set<std::string> seen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    // A copy: the iterator's proxy dies at the end of this expression (an ASan finding).
+    const YAML::Node key = it->first;
+    const std::string name = key.Scalar();
+    const std::string key_path = join(path, name);
+    if (!seen.insert(name).second)
+      diag_.error(at(key, key_path), fmt::format("duplicate key '{}' in {}", name, what),
+                  "remove one of them (YAML would silently keep only the first)");
+    if (!allowed.empty() && !allowed.count(name)) {
+      std::vector<std::string> names(allowed.begin(), allowed.end());
+      std::string hint = did_you_mean(name, names);
+      diag_.error(at(key, key_path), fmt::format("unknown key '{}' in {}{}", name, what, hint.empty() ? "" : "; " + hint),
+                  fmt::format("allowed keys are {}", fmt::join(names, ", ")));
+    }
+  }
+  return true;
+}
+
+std::vector<std::pair<YAML::Node, YAML::Node>> YamlReader::entries(const YAML::Node& map) {
+  std::vector<std::pair<YAML::Node, YAML::Node>> out;
+  if (!map.IsMap()) return out;
+  std::set<std::string> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const YAML::Node key = it->first;
+    const YAML::Node value = it->second;
+    if (seen.insert(key.Scalar()).second) out.emplace_back(key, value);
+  }
+  return out;
+}
+
+std::optional<std::string> YamlReader::scalar(const YAML::Node& node, const std::string& path, const std::string& what) const {
+  if (!node.IsScalar()) {
+    diag_.error(at(node, path), fmt::format("{} must be a single value", what));
+    return std::nullopt;
+  }
+  return node.Scalar();
+}
+
+std::optional<double> YamlReader::real(const YAML::Node& node, const std::string& path, const std::string& what) const {
+  if (!node.IsScalar()) {
+    diag_.error(at(node, path), fmt::format("{} must be a number", what));
+    return std::nullopt;
+  }
+  try {
+    const double v = node.as<double>();
+    if (std::isfinite(v)) return v;
+  } catch (const YAML::Exception&) {
+  }
+  diag_.error(at(node, path), fmt::format("{} must be a finite number, got '{}'", what, node.Scalar()));
+  return std::nullopt;
+}
+
+std::optional<std::int64_t> YamlReader::integer(const YAML::Node& node, const std::string& path, const std::string& what) const {
+  if (node.IsScalar()) {
+    try {
+      return node.as<std::int64_t>();
+    } catch (const YAML::Exception&) {
+    }
+  }
+  diag_.error(at(node, path), fmt::format("{} must be a whole number, got '{}'", what, node.IsScalar() ? node.Scalar() : "a collection"));
+  return std::nullopt;
+}
+
+std::optional<bool> YamlReader::boolean(const YAML::Node& node, const std::string& path, const std::string& what) const {
+  if (node.IsScalar()) {
+    const std::string& s = node.Scalar();
+    if (s == "true") return true;
+    if (s == "false") return false;
+  }
+  diag_.error(at(node, path), fmt::format("{} must be true or false, got '{}'", what, node.IsScalar() ? node.Scalar() : "a collection"));
+  return std::nullopt;
+}
+
+std::optional<std::vector<double>> YamlReader::reals(const YAML::Node& node, const std::string& path, const std::string& what,
+                                                     std::size_t count) const {
+  const std::string shape = count > 0 ? fmt::format("a list of {} numbers", count) : "a list of numbers";
+  if (!node.IsSequence()) {
+    diag_.error(at(node, path), fmt::format("{} must be {}", what, shape), count == 3 ? "write it as [x, y, z] in metres" : "");
+    return std::nullopt;
+  }
+  if (count > 0 && node.size() != count) {
+    diag_.error(at(node, path), fmt::format("{} must be {}, got {}", what, shape, node.size()));
+    return std::nullopt;
+  }
+  std::vector<double> out;
+  bool ok = true;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node item = node[i];
+    auto v = real(item, join(path, i), fmt::format("element {} of {}", i, what));
+    ok = ok && v.has_value();
+    out.push_back(v.value_or(0.0));
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+}  // namespace percept

@@ -1,0 +1,144 @@
+#include "scene/recording.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "acoustics/renderer.hpp"
+#include "scene/audio_file.hpp"
+#include "scene/json_writer.hpp"
+#include "scene/scene_parser.hpp"
+#include "scene/truth.hpp"
+
+namespace percept::scene {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
+}
+
+// Four decimals: measured values carry no more meaning, and the text stays short.
+double round4(double v) { return std::isfinite(v) ? std::round(v * 1e4) / 1e4 : v; }
+std::vector<double> round4(std::vector<double> v) {
+  for (double& x : v) x = round4(x);
+  return v;
+}
+
+std::string yaml_number(double v) {
+  const double x = std::fabs(v) < 5e-10 ? 0.0 : v;
+  return fmt::format("{}", std::round(x * 1e9) / 1e9);
+}
+std::string yaml_vec(const Vec3& v) { return fmt::format("[{}, {}, {}]", yaml_number(v.x), yaml_number(v.y), yaml_number(v.z)); }
+
+}  // namespace
+
+std::string microphones_yaml(const Scene& scene, const Simulation& sim) {
+  const auto& m = scene.microphones;
+  std::string out =
+      "# Microphone geometry of this recording, written by `percept simulate`. Positions are in the head frame\n"
+      "# (conventions.md: x to the right, y ahead, z up; metres from the head centre); room_position in the room frame.\n";
+  out += fmt::format("sample_rate: {}\nspeed_of_sound: {}\nchannels: {}\n", sim.sample_rate, yaml_number(scene.speed_of_sound), m.positions.size());
+  if (m.positions.size() >= 2) out += fmt::format("distance: {}  # between channels 0 and 1\n", yaml_number(acoustics::distance(m.positions[0], m.positions[1])));
+  out += fmt::format("preset: {}\n", m.preset.empty() ? "custom" : m.preset);
+  out += fmt::format("head: {{position: {}, yaw_deg: {}}}\n", yaml_vec(scene.head.position), yaml_number(scene.head.yaw_deg));
+  out += "microphones:\n";
+  for (std::size_t i = 0; i < m.positions.size(); ++i)
+    out += fmt::format("  - {{channel: {}, name: {}, position: {}, room_position: {}}}\n", i, m.names[i], yaml_vec(m.positions[i]),
+                       yaml_vec(sim.microphones[i]));
+  return out;
+}
+
+std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint64_t seed) {
+  JsonWriter j;
+  j.begin_object();
+  j.value("scene", scene.name);
+  if (!scene.doc.empty()) j.value("doc", scene.doc);
+  j.value("seed", seed);
+  j.value("duration_s", sim.duration);
+  j.value("sample_rate", sim.sample_rate);
+  j.value("channels", static_cast<int>(sim.microphones.size()));
+  j.value("sample_format", to_string(scene.format));
+  j.value("microphones", scene.microphones.preset.empty() ? "custom" : scene.microphones.preset);
+  const double lattice = sim.room.predicted_t60(acoustics::T60Formula::kImageLattice, scene.speed_of_sound);
+  j.value("t60_s", scene.room.t60 ? *scene.room.t60 : round4(lattice));
+  if (const auto snr = requested_snr_db(scene))
+    j.value("snr_db", round4(*snr));
+  else
+    j.null("snr_db");
+  j.numbers("snr_measured_db", round4(sim.snr_measured_db()));
+  j.begin_object("room");
+  j.numbers("size_m", {sim.room.size.x, sim.room.size.y, sim.room.size.z});
+  if (scene.room.t60) j.value("t60_formula", to_string(scene.room.formula));
+  std::vector<double> absorption;
+  for (int w = 0; w < 6; ++w) absorption.push_back(round4(sim.room.absorption(static_cast<acoustics::Wall>(w))));
+  j.numbers("absorption", absorption);
+  j.begin_object("t60_predicted_s");
+  for (auto f : {acoustics::T60Formula::kSabine, acoustics::T60Formula::kEyring, acoustics::T60Formula::kImageLattice})
+    j.value(to_string(f), round4(sim.room.predicted_t60(f, scene.speed_of_sound)));
+  j.end_object();
+  j.value("max_order", scene.room.max_order);
+  j.end_object();
+  if (const Person* target = scene.target()) {
+    j.begin_object("speaker");
+    j.value("name", target->name);
+    const Vec3 first = scene.head.to_head(target->trajectory.front().position);
+    j.value("azimuth_head_deg", round4(azimuth_deg(first)));
+    j.value("elevation_head_deg", round4(elevation_deg(first)));
+    j.value("distance_m", round4(std::sqrt(first.x * first.x + first.y * first.y + first.z * first.z)));
+    j.value("moving", target->trajectory.size() > 1);
+    j.value("level_db", target->level_db);
+    double speaking = 0;
+    for (const auto& i : sim.speaking) speaking += i.end - i.begin;
+    j.value("utterances", static_cast<int>(sim.speaking.size()));
+    j.value("speaking_s", round4(speaking));
+    j.end_object();
+  }
+  j.value("people", static_cast<int>(scene.people.size()));
+  j.begin_array("noise");
+  for (const auto& n : sim.noise) {
+    j.begin_object();
+    j.value("name", n.name);
+    j.value("type", to_string(n.kind));
+    if (n.snr_db) j.value("snr_db", *n.snr_db);
+    if (n.level_db) j.value("level_db", *n.level_db);
+    if (n.offset_s) j.value("offset_s", round4(*n.offset_s));
+    j.numbers("snr_measured_db", round4(n.snr_measured_db));
+    j.end_object();
+  }
+  j.end_array();
+  j.begin_object("conditions");
+  for (const auto& [k, v] : scene.conditions) j.value(k, v);
+  j.end_object();
+  j.strings("not_rendered", scene.not_rendered);
+  j.end_object();
+  return j.str();
+}
+
+void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t seed, const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create the output folder '{}': {}", dir.string(), ec.message()));
+  write_wav(dir / "audio.wav", sim.audio, sim.sample_rate, scene.format);
+  write_file(dir / "microphones.yaml", microphones_yaml(scene, sim));
+  write_file(dir / "truth.csv", format_truth_csv(truth_rows(scene, sim)));
+  write_file(dir / "conditions.json", conditions_json(scene, sim, seed));
+  write_file(dir / "scene.yaml", scene.text);
+}
+
+Simulation simulate_recording(const fs::path& scene_file, const fs::path& dir, std::optional<std::uint64_t> seed) {
+  const Scene scene = read_scene(scene_file);
+  const std::uint64_t s = seed.value_or(scene.seed);
+  Simulation sim = simulate(scene, s);
+  write_recording(scene, sim, s, dir);
+  return sim;
+}
+
+}  // namespace percept::scene

@@ -1,0 +1,27 @@
+// A recording folder as conventions.md lays it out, from a simulated scene: audio.wav (channel order
+// of the scene's microphones: ch0 left, ch1 right for the robot head), microphones.yaml, truth.csv
+// at 30 Hz, conditions.json and scene.yaml (the scene file's bytes). Nothing in these files depends
+// on the output folder, the time or the machine's load: the same scene and seed give the same bytes.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "scene/scene.hpp"
+#include "scene/simulation.hpp"
+
+namespace percept::scene {
+
+// Writes every file into `dir` (created). Throws std::runtime_error naming a file it cannot write.
+void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t seed, const std::filesystem::path& dir);
+
+// Reads, simulates and writes in one go (the `percept simulate SCENE` command); `seed` overrides the
+// scene's. Throws InvalidScene for a scene with problems, std::runtime_error otherwise.
+Simulation simulate_recording(const std::filesystem::path& scene_file, const std::filesystem::path& dir, std::optional<std::uint64_t> seed);
+
+// The texts of the small files.
+std::string microphones_yaml(const Scene& scene, const Simulation& sim);
+std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint64_t seed);
+
+}  // namespace percept::scene

@@ -1,0 +1,629 @@
+#include "scene/scene_parser.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "percept/runtime/yaml_reader.hpp"
+
+namespace percept::scene {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// yaml-cpp's non-const operator[] mutates documents (platform-facts.md): every node here is const.
+using Yaml = const YAML::Node;
+
+const std::set<std::string> kPlaceholders = {"cameras", "lighting", "backgrounds", "robot"};
+
+class SceneParser {
+ public:
+  SceneParser(const fs::path& path, Diagnostics& diag) : r_(path.string(), diag), diag_(diag), base_(path.parent_path()) {}
+
+  Scene parse(Scene scene) {
+    const std::optional<YAML::Node> root = r_.load("scene file");
+    if (!root) return scene;
+    std::set<std::string> allowed = {"scene",       "doc",  "seed", "duration", "sample_rate", "speed_of_sound", "sample_format", "room",
+                                     "head",        "microphones", "people", "noise", "conditions"};
+    allowed.insert(kPlaceholders.begin(), kPlaceholders.end());
+    if (!r_.check_map(*root, "", allowed, "the scene")) return scene;
+    Yaml& top = *root;
+    scene.name = scene.path.stem().string();
+    if (Yaml n = top["scene"]) scene.name = r_.scalar(n, "scene", "`scene`").value_or(scene.name);
+    if (Yaml d = top["doc"]) scene.doc = r_.scalar(d, "doc", "`doc`").value_or("");
+    if (Yaml s = top["seed"]) {
+      if (auto v = r_.integer(s, "seed", "`seed`")) {
+        if (*v < 0)
+          r_.error(s, "seed", fmt::format("seed must be 0 or more, got {}", *v));
+        else
+          scene.seed = static_cast<std::uint64_t>(*v);
+      }
+    }
+    if (Yaml d = top["duration"]) {
+      scene.duration = positive(d, "duration", "the duration (s)");
+      if (scene.duration && *scene.duration > 3600) r_.error(d, "duration", "a scene may last at most 3600 s", "split it into several scenes");
+    }
+    if (Yaml s = top["sample_rate"]) {
+      if (auto v = r_.integer(s, "sample_rate", "the sample rate (Hz)")) {
+        if (*v < 8000 || *v > 96000)
+          r_.error(s, "sample_rate", fmt::format("the sample rate must be within 8000-96000 Hz, got {}", *v));
+        else
+          scene.sample_rate = static_cast<int>(*v);
+      }
+    }
+    if (Yaml c = top["speed_of_sound"]) scene.speed_of_sound = positive(c, "speed_of_sound", "the speed of sound (m/s)").value_or(343.0);
+    if (Yaml f = top["sample_format"]) {
+      auto v = choice(f, "sample_format", "the sample format", {"float32", "pcm16"});
+      if (v) scene.format = *v == "pcm16" ? SampleFormat::kPcm16 : SampleFormat::kFloat32;
+    }
+    for (const auto& [key, value] : YamlReader::entries(top))
+      if (kPlaceholders.count(key.Scalar())) scene.not_rendered.push_back(key.Scalar());
+
+    Yaml room = top["room"];
+    if (!room)
+      r_.error(top, "", "the scene has no `room`", "add `room: {size: [6, 5, 3], t60: 0.4}`");
+    else
+      room_ok_ = parse_room(room, scene.room);
+    Yaml head = top["head"];
+    if (!head)
+      r_.error(top, "", "the scene has no `head`", "add `head: {position: [x, y, z], yaw: 0}`: the robot head the microphones sit on");
+    else
+      head_ok_ = parse_head(head, scene.head);
+    head_ = scene.head;
+    scene.microphones.preset = "robot_head";
+    scene.microphones.where = r_.at(top, "");
+    if (Yaml m = top["microphones"]) parse_microphones(m, scene.microphones);
+    if (scene.microphones.positions.empty() && scene.microphones.preset == "robot_head") apply_preset(scene.microphones, 0.135);
+    if (head_ok_) check_microphones(scene);
+
+    if (Yaml people = top["people"]) parse_people(people, scene);
+    if (Yaml noise = top["noise"]) parse_noise(noise, scene);
+    if (Yaml c = top["conditions"]; c && r_.check_map(c, "conditions", {}, "`conditions`"))
+      for (const auto& [key, value] : YamlReader::entries(c))
+        if (auto v = r_.scalar(value, "conditions." + key.Scalar(), "a condition")) scene.conditions[key.Scalar()] = *v;
+    check_speakers(scene, top);
+    return scene;
+  }
+
+ private:
+  std::optional<double> positive(Yaml& node, const std::string& path, const std::string& what) {
+    auto v = r_.real(node, path, what);
+    if (v && *v <= 0) {
+      r_.error(node, path, fmt::format("{} must be greater than 0, got {}", what, *v));
+      return std::nullopt;
+    }
+    return v;
+  }
+  std::optional<double> at_least(Yaml& node, const std::string& path, const std::string& what, double lo) {
+    auto v = r_.real(node, path, what);
+    if (v && *v < lo) {
+      r_.error(node, path, fmt::format("{} must be {} or more, got {}", what, lo, *v));
+      return std::nullopt;
+    }
+    return v;
+  }
+  std::optional<std::string> choice(Yaml& node, const std::string& path, const std::string& what, const std::vector<std::string>& options) {
+    auto v = r_.scalar(node, path, what);
+    if (!v) return std::nullopt;
+    if (std::find(options.begin(), options.end(), *v) != options.end()) return v;
+    std::string hint = did_you_mean(*v, options);
+    r_.error(node, path, fmt::format("unknown {} '{}'{}", what, *v, hint.empty() ? "" : "; " + hint),
+             fmt::format("use one of: {}", fmt::join(options, ", ")));
+    return std::nullopt;
+  }
+  std::optional<Vec3> vec3(Yaml& node, const std::string& path, const std::string& what) {
+    auto v = r_.reals(node, path, what, 3);
+    if (!v) return std::nullopt;
+    return Vec3{(*v)[0], (*v)[1], (*v)[2]};
+  }
+  fs::path file(Yaml& node, const std::string& path, const std::string& what) {
+    auto v = r_.scalar(node, path, what);
+    if (!v || v->empty()) return {};
+    fs::path p(*v);
+    return p.is_absolute() ? p : base_ / p;
+  }
+
+  bool inside(const Vec3& p) const {
+    return p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x <= room_size_.x && p.y <= room_size_.y && p.z <= room_size_.z;
+  }
+  void require_inside(const Vec3& p, Yaml& node, const std::string& path, const std::string& what) {
+    if (!room_ok_ || inside(p)) return;
+    r_.error(node, path,
+             fmt::format("{} at ({:.3f}, {:.3f}, {:.3f}) m is outside the room of {} × {} × {} m", what, p.x, p.y, p.z, room_size_.x,
+                         room_size_.y, room_size_.z),
+             what == "the head" ? std::string("room coordinates run from a corner at the origin to `room.size`")
+                                : "room coordinates run from a corner at the origin to `room.size`; or place it relative to the head "
+                                  "with {azimuth: <deg>, distance: <m>}");
+  }
+
+  bool parse_room(Yaml& room, RoomSpec& out) {
+    out.where = r_.at(room, "room");
+    if (!r_.check_map(room, "room", {"size", "t60", "absorption", "t60_formula", "max_order", "high_pass"}, "`room`")) return false;
+    bool ok = true;
+    Yaml size = room["size"];
+    if (!size) {
+      r_.error(room, "room", "the room has no `size`", "add `size: [Lx, Ly, Lz]` in metres");
+      ok = false;
+    } else if (auto v = vec3(size, "room.size", "the room size")) {
+      out.size = *v;
+      if (v->x <= 0 || v->y <= 0 || v->z <= 0) {
+        r_.error(size, "room.size", "every room dimension must be greater than 0");
+        ok = false;
+      }
+    } else {
+      ok = false;
+    }
+    Yaml t60 = room["t60"], absorption = room["absorption"];
+    if (t60 && absorption) {
+      r_.error(absorption, "room.absorption", "give either `t60` or `absorption`, not both",
+               "keep `t60` to have the walls' absorption computed from it, or `absorption` to set it");
+    } else if (t60) {
+      auto v = r_.real(t60, "room.t60", "the T60 (s)");
+      if (v && (*v < 0 || *v > 5)) r_.error(t60, "room.t60", fmt::format("the T60 must be within 0-5 s, got {}", *v), "0 is anechoic");
+      else if (v) out.t60 = *v;
+    } else if (absorption) {
+      out.absorption = parse_absorption(absorption);
+    } else {
+      r_.error(room, "room", "the room has neither `t60` nor `absorption`",
+               "add `t60: 0.4` (seconds; 0 is anechoic) or `absorption: 0.3` (energy absorbed per reflection)");
+    }
+    if (Yaml f = room["t60_formula"]) {
+      if (!t60) r_.error(f, "room.t60_formula", "`t60_formula` applies only with `t60`");
+      if (auto v = choice(f, "room.t60_formula", "T60 formula", {"sabine", "eyring", "image_lattice"}))
+        out.formula = *v == "sabine"   ? acoustics::T60Formula::kSabine
+                      : *v == "eyring" ? acoustics::T60Formula::kEyring
+                                       : acoustics::T60Formula::kImageLattice;
+    }
+    if (Yaml m = room["max_order"]) {
+      if (auto v = r_.integer(m, "room.max_order", "the maximum reflection order")) {
+        if (*v < -1 || *v > 200)
+          r_.error(m, "room.max_order", fmt::format("max_order must be within -1-200, got {}", *v), "-1 means every image within the RIR");
+        else
+          out.max_order = static_cast<int>(*v);
+      }
+    }
+    if (Yaml h = room["high_pass"]) out.high_pass = r_.boolean(h, "room.high_pass", "`high_pass`").value_or(true);
+    if (ok) room_size_ = out.size;
+    if (ok && out.t60 && *out.t60 > 0) {
+      try {
+        (void)out.shoebox(343.0);
+      } catch (const std::invalid_argument& e) {
+        r_.error(t60, "room.t60", e.what(), "choose a longer T60 or t60_formula: image_lattice");
+      }
+    }
+    return ok;
+  }
+
+  std::optional<std::array<double, 6>> parse_absorption(Yaml& node) {
+    const std::string path = "room.absorption";
+    std::array<double, 6> a{};
+    auto check = [&](Yaml& n, const std::string& p) -> std::optional<double> {
+      auto v = r_.real(n, p, "an absorption");
+      if (v && (*v < 0 || *v > 1)) {
+        r_.error(n, p, fmt::format("an absorption must be within 0-1 (the fraction of energy a wall absorbs), got {}", *v));
+        return std::nullopt;
+      }
+      return v;
+    };
+    if (node.IsScalar()) {
+      auto v = check(node, path);
+      if (!v) return std::nullopt;
+      a.fill(*v);
+      return a;
+    }
+    const std::vector<std::string> walls = {"x0", "x1", "y0", "y1", "floor", "ceiling"};
+    if (node.IsMap()) {
+      if (!r_.check_map(node, path, {walls.begin(), walls.end()}, "`absorption`")) return std::nullopt;
+      bool ok = true;
+      for (std::size_t w = 0; w < walls.size(); ++w) {
+        Yaml v = node[walls[w]];
+        if (!v) {
+          r_.error(node, path, fmt::format("the absorption of wall '{}' is missing", walls[w]), "give all six: x0, x1, y0, y1, floor, ceiling");
+          ok = false;
+          continue;
+        }
+        auto x = check(v, path + "." + walls[w]);
+        ok = ok && x.has_value();
+        a[w] = x.value_or(0);
+      }
+      if (!ok) return std::nullopt;
+      return a;
+    }
+    r_.error(node, path, "`absorption` must be a number or a map of the six walls (x0, x1, y0, y1, floor, ceiling)");
+    return std::nullopt;
+  }
+
+  bool parse_head(Yaml& head, HeadPose& out) {
+    if (!r_.check_map(head, "head", {"position", "yaw"}, "`head`")) return false;
+    Yaml p = head["position"];
+    bool ok = true;
+    if (!p) {
+      r_.error(head, "head", "the head has no `position`", "add `position: [x, y, z]`, the head centre in the room");
+      ok = false;
+    } else if (auto v = vec3(p, "head.position", "the head position")) {
+      out.position = *v;
+      require_inside(*v, p, "head.position", "the head");
+      ok = !room_ok_ || inside(*v);
+    } else {
+      ok = false;
+    }
+    if (Yaml y = head["yaw"]) out.yaw_deg = r_.real(y, "head.yaw", "the head yaw (deg)").value_or(0.0);
+    return ok;
+  }
+
+  static void apply_preset(MicrophoneSpec& m, double spacing) {
+    const double h = spacing / 2;
+    if (m.preset == "robot_head") {
+      m.positions = {{-h, 0, 0}, {h, 0, 0}};  // conventions.md: channel 0 is the left microphone
+      m.names = {"left", "right"};
+    } else {
+      // Channels 0 and 1 are the front pair (left, right), so two-microphone estimators work on them.
+      m.positions = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+      m.names = {"front_left", "front_right", "back_right", "back_left"};
+    }
+  }
+
+  void parse_microphones(Yaml& node, MicrophoneSpec& out) {
+    out.where = r_.at(node, "microphones");
+    if (!r_.check_map(node, "microphones", {"preset", "spacing", "positions", "names"}, "`microphones`")) return;
+    Yaml preset = node["preset"], positions = node["positions"];
+    if (preset && positions) {
+      r_.error(positions, "microphones.positions", "give either a `preset` or `positions`, not both");
+      return;
+    }
+    if (positions) {
+      out.preset.clear();
+      if (!positions.IsSequence() || positions.size() == 0) {
+        r_.error(positions, "microphones.positions", "`positions` must be a list of [x, y, z] in the head frame (m)");
+        return;
+      }
+      for (std::size_t i = 0; i < positions.size(); ++i) {
+        Yaml item = positions[i];
+        if (auto v = vec3(item, YamlReader::join("microphones.positions", i), "a microphone position")) out.positions.push_back(*v);
+      }
+      if (Yaml names = node["names"]) {
+        if (!names.IsSequence() || names.size() != positions.size())
+          r_.error(names, "microphones.names", fmt::format("`names` must be a list of {} names, one per position", positions.size()));
+        else
+          for (std::size_t i = 0; i < names.size(); ++i) {
+            Yaml n = names[i];
+            out.names.push_back(r_.scalar(n, YamlReader::join("microphones.names", i), "a microphone name").value_or(""));
+          }
+      }
+      if (out.names.empty())
+        for (std::size_t i = 0; i < out.positions.size(); ++i)
+          out.names.push_back(out.positions.size() == 2 ? (i == 0 ? "left" : "right") : fmt::format("ch{}", i));
+      if (Yaml s = node["spacing"]) r_.error(s, "microphones.spacing", "`spacing` applies only to a preset");
+      return;
+    }
+    if (Yaml n = node["names"]) r_.error(n, "microphones.names", "`names` applies only to explicit `positions`");
+    if (preset) out.preset = choice(preset, "microphones.preset", "microphone preset", {"robot_head", "square_4"}).value_or("robot_head");
+    double spacing = 0.135;
+    if (Yaml s = node["spacing"]) spacing = positive(s, "microphones.spacing", "the microphone spacing (m)").value_or(spacing);
+    apply_preset(out, spacing);
+  }
+
+  void check_microphones(const Scene& scene) {
+    const auto& m = scene.microphones;
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+      const Vec3 p = scene.head.to_room(m.positions[i]);
+      if (room_ok_ && !inside(p))
+        diag_.error(m.where, fmt::format("microphone {} ('{}') at ({:.3f}, {:.3f}, {:.3f}) m is outside the room", i, m.names[i], p.x, p.y, p.z),
+                    "move the head further from the walls");
+      for (std::size_t j = 0; j < i; ++j)
+        if (acoustics::distance(m.positions[i], m.positions[j]) < 1e-3)
+          diag_.error(m.where, fmt::format("microphones {} and {} are at the same place", j, i));
+    }
+  }
+
+  // A room position, or {azimuth, distance, height} relative to the head (mouth at the
+  // microphones' height unless `height` says otherwise).
+  std::optional<Vec3> placement(Yaml& node, const std::string& path, const std::string& what) {
+    if (node.IsMap()) {
+      if (!r_.check_map(node, path, {"azimuth", "distance", "height"}, what)) return std::nullopt;
+      Yaml az = node["azimuth"], dist = node["distance"];
+      if (!az || !dist) {
+        r_.error(node, path, fmt::format("{} relative to the head needs `azimuth` (deg) and `distance` (m)", what));
+        return std::nullopt;
+      }
+      auto a = r_.real(az, path + ".azimuth", "the azimuth (deg)");
+      auto d = positive(dist, path + ".distance", "the distance (m)");
+      double h = 0;
+      if (Yaml hh = node["height"]) h = r_.real(hh, path + ".height", "the height above the head centre (m)").value_or(0.0);
+      if (!a || !d || !head_ok_) return std::nullopt;
+      const Vec3 p = head_.to_room(head_point(*a, *d, h));
+      require_inside(p, node, path, what);
+      return p;
+    }
+    auto v = vec3(node, path, what);
+    if (v) require_inside(*v, node, path, what);
+    return v;
+  }
+
+  void parse_people(Yaml& people, Scene& scene) {
+    if (!people.IsSequence()) {
+      r_.error(people, "people", "`people` must be a list of people", "write each person as `- name: ...` under `people:`");
+      return;
+    }
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      Yaml node = people[i];
+      const std::string path = YamlReader::join("people", i);
+      Person p;
+      p.where = r_.at(node, path);
+      p.name = fmt::format("person{}", i);
+      if (!r_.check_map(node, path, {"name", "target", "position", "trajectory", "utterances", "level_db", "espeak"}, "a person")) continue;
+      if (Yaml n = node["name"]) p.name = r_.scalar(n, path + ".name", "`name`").value_or(p.name);
+      if (Yaml t = node["target"]) p.target = r_.boolean(t, path + ".target", "`target`").value_or(false);
+      if (Yaml l = node["level_db"]) p.level_db = r_.real(l, path + ".level_db", "the speech level (dB)").value_or(p.level_db);
+      Yaml position = node["position"], trajectory = node["trajectory"];
+      if (position && trajectory) {
+        r_.error(trajectory, path + ".trajectory", "give either `position` (standing still) or `trajectory`, not both");
+      } else if (position) {
+        if (auto v = placement(position, path + ".position", "the person's mouth")) p.trajectory.push_back({0.0, *v, r_.at(position, path)});
+      } else if (trajectory) {
+        parse_trajectory(trajectory, path + ".trajectory", p);
+      } else {
+        r_.error(node, path, fmt::format("person '{}' has neither `position` nor `trajectory`", p.name),
+                 "add `position: [x, y, z]` or `position: {azimuth: 60, distance: 1.5}`");
+      }
+      Voice defaults;
+      if (Yaml e = node["espeak"]) parse_espeak(e, path + ".espeak", defaults);
+      if (Yaml u = node["utterances"]) parse_utterances(u, path + ".utterances", defaults, p);
+      scene.people.push_back(std::move(p));
+    }
+  }
+
+  void parse_trajectory(Yaml& node, const std::string& path, Person& p) {
+    if (!node.IsSequence() || node.size() == 0) {
+      r_.error(node, path, "`trajectory` must be a list of timed waypoints", "write `- {t: 0, position: [x, y, z]}` for each");
+      return;
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      Yaml w = node[i];
+      const std::string wpath = YamlReader::join(path, i);
+      if (!r_.check_map(w, wpath, {"t", "position"}, "a waypoint")) continue;
+      Yaml t = w["t"], pos = w["position"];
+      if (!t || !pos) {
+        r_.error(w, wpath, "a waypoint needs `t` (s) and `position`");
+        continue;
+      }
+      auto tv = at_least(t, wpath + ".t", "the waypoint time (s)", 0.0);
+      auto pv = placement(pos, wpath + ".position", "the waypoint");
+      if (!tv || !pv) continue;
+      if (!p.trajectory.empty() && !(*tv > p.trajectory.back().t)) {
+        r_.error(t, wpath + ".t", fmt::format("waypoint times must increase, but {} s follows {} s", *tv, p.trajectory.back().t));
+        continue;
+      }
+      p.trajectory.push_back({*tv, *pv, r_.at(w, wpath)});
+    }
+  }
+
+  void parse_espeak(Yaml& node, const std::string& path, Voice& v) {
+    if (r_.check_map(node, path, {"voice", "speed", "pitch"}, "espeak-ng settings")) espeak_keys(node, path, v);
+  }
+  // `voice`, `speed` and `pitch` of espeak-ng, in a person's `espeak:` map or in an utterance.
+  void espeak_keys(Yaml& node, const std::string& path, Voice& v) {
+    if (Yaml x = node["voice"]) v.espeak_voice = r_.scalar(x, path + ".voice", "the espeak-ng voice").value_or(v.espeak_voice);
+    if (Yaml x = node["speed"]) v.espeak_speed = bounded_int(x, path + ".speed", "the speaking rate (words per minute)", 80, 450, v.espeak_speed);
+    if (Yaml x = node["pitch"]) v.espeak_pitch = bounded_int(x, path + ".pitch", "the pitch", 0, 99, v.espeak_pitch);
+  }
+
+  int bounded_int(Yaml& node, const std::string& path, const std::string& what, int lo, int hi, int fallback) {
+    auto v = r_.integer(node, path, what);
+    if (!v) return fallback;
+    if (*v < lo || *v > hi) {
+      r_.error(node, path, fmt::format("{} must be within {}-{}, got {}", what, lo, hi, *v));
+      return fallback;
+    }
+    return static_cast<int>(*v);
+  }
+
+  void parse_utterances(Yaml& node, const std::string& path, const Voice& defaults, Person& p) {
+    if (!node.IsSequence()) {
+      r_.error(node, path, "`utterances` must be a list", "write `- {start: 1.5, file: speech.wav}` or `- {start: 1.5, text: \"Hello\"}`");
+      return;
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      Yaml u = node[i];
+      const std::string upath = YamlReader::join(path, i);
+      if (!r_.check_map(u, upath, {"start", "duration", "file", "text", "voice", "speed", "pitch"}, "an utterance")) continue;
+      Utterance out;
+      out.where = r_.at(u, upath);
+      out.voice = defaults;
+      out.voice.where = out.where;
+      Yaml start = u["start"], f = u["file"], text = u["text"];
+      if (!start) {
+        r_.error(u, upath, "an utterance needs `start` (s)", "the time of its first voiced sample");
+        continue;
+      }
+      auto s = at_least(start, upath + ".start", "the start (s)", 0.0);
+      if (!s) continue;
+      out.start = *s;
+      if (Yaml d = u["duration"]) out.duration = positive(d, upath + ".duration", "the duration (s)");
+      if (f && text) {
+        r_.error(text, upath + ".text", "give either `file` or `text`, not both");
+        continue;
+      }
+      if (f) {
+        out.voice.file = file(f, upath + ".file", "the voice file");
+        for (const char* key : {"voice", "speed", "pitch"})
+          if (Yaml x = u[key]) r_.error(x, upath + "." + key, fmt::format("`{}` applies only to `text` (espeak-ng)", key));
+      } else if (text) {
+        out.voice.text = r_.scalar(text, upath + ".text", "the text").value_or("");
+        if (out.voice.text.empty()) r_.error(text, upath + ".text", "the text is empty");
+        espeak_keys(u, upath, out.voice);
+      } else {
+        r_.error(u, upath, "an utterance needs `file` (a mono recording) or `text` (spoken by espeak-ng)");
+        continue;
+      }
+      out.voice.where = out.where;
+      p.utterances.push_back(std::move(out));
+    }
+    for (std::size_t i = 1; i < p.utterances.size(); ++i)
+      if (p.utterances[i].start <= p.utterances[i - 1].start)
+        diag_.error(p.utterances[i].where,
+                    fmt::format("utterances of '{}' must be in time order, but {} s follows {} s", p.name, p.utterances[i].start,
+                                p.utterances[i - 1].start));
+  }
+
+  void parse_noise(Yaml& noise, Scene& scene) {
+    if (!noise.IsSequence()) {
+      r_.error(noise, "noise", "`noise` must be a list of noise sources", "write each as `- {type: sensor, snr_db: 30}`");
+      return;
+    }
+    for (std::size_t i = 0; i < noise.size(); ++i) {
+      Yaml node = noise[i];
+      const std::string path = YamlReader::join("noise", i);
+      NoiseSpec n;
+      n.where = r_.at(node, path);
+      if (!node.IsMap()) {
+        r_.error(node, path, "a noise source must be a map", "write it as `- {type: sensor, snr_db: 30}`");
+        continue;
+      }
+      Yaml type = node["type"];
+      if (!type) {
+        r_.error(node, path, "a noise source needs a `type`", "one of: point, diffuse, sensor, babble");
+        continue;
+      }
+      auto kind = choice(type, path + ".type", "noise type", {"point", "diffuse", "sensor", "babble"});
+      if (!kind) continue;
+      std::set<std::string> allowed = {"type", "name", "snr_db", "level_db"};
+      if (*kind == "point") {
+        n.kind = NoiseKind::kPoint;
+        allowed.insert({"file", "position", "offset"});
+      } else if (*kind == "diffuse") {
+        n.kind = NoiseKind::kDiffuse;
+        allowed.insert({"spectrum", "field"});
+      } else if (*kind == "babble") {
+        n.kind = NoiseKind::kBabble;
+        allowed.insert({"talkers", "files"});
+      } else {
+        n.kind = NoiseKind::kSensor;
+      }
+      if (!r_.check_map(node, path, allowed, fmt::format("a {} noise source", *kind))) continue;
+      n.name = fmt::format("{}{}", *kind, i);
+      if (Yaml x = node["name"]) n.name = r_.scalar(x, path + ".name", "`name`").value_or(n.name);
+      Yaml snr = node["snr_db"], level = node["level_db"];
+      if (snr && level)
+        r_.error(level, path + ".level_db", "give either `snr_db` or `level_db`, not both");
+      else if (snr)
+        n.snr_db = r_.real(snr, path + ".snr_db", "the SNR (dB)");
+      else if (level)
+        n.level_db = r_.real(level, path + ".level_db", "the level (dB re full scale)");
+      else
+        r_.error(node, path, fmt::format("noise source '{}' needs `snr_db` or `level_db`", n.name),
+                 "`snr_db` sets its level against the target's speech at the microphones (conventions.md)");
+      if (n.kind == NoiseKind::kPoint) {
+        Yaml f = node["file"], pos = node["position"];
+        if (!f) r_.error(node, path, "a point noise source needs `file`", "e.g. `file: ../../../shared/data/audio/noise/doing_the_dishes.wav`");
+        else n.file = file(f, path + ".file", "the noise recording");
+        if (!pos) r_.error(node, path, "a point noise source needs `position`");
+        else if (auto v = placement(pos, path + ".position", "the noise source")) n.position = *v;
+        if (Yaml o = node["offset"]) {
+          if (o.IsScalar() && o.Scalar() == "random")
+            n.random_offset = true;
+          else
+            n.offset = at_least(o, path + ".offset", "the offset into the recording (s)", 0.0).value_or(0.0);
+        }
+      } else if (n.kind == NoiseKind::kDiffuse) {
+        if (Yaml s = node["spectrum"]) n.spectrum = choice(s, path + ".spectrum", "noise spectrum", {"white", "pink"}).value_or(n.spectrum);
+        if (Yaml f = node["field"]) n.field = choice(f, path + ".field", "diffuse field", {"spherical", "cylindrical"}).value_or(n.field);
+      } else if (n.kind == NoiseKind::kBabble) {
+        if (Yaml t = node["talkers"]) n.talkers = bounded_int(t, path + ".talkers", "the number of talkers", 1, 64, n.talkers);
+        Yaml files = node["files"];
+        if (!files || !files.IsSequence() || files.size() == 0) {
+          r_.error(files ? files : node, path + ".files", "babble needs `files`: a list of speech recordings the talkers say");
+        } else {
+          for (std::size_t k = 0; k < files.size(); ++k) {
+            Yaml item = files[k];
+            fs::path f = file(item, YamlReader::join(path + ".files", k), "a speech recording");
+            if (!f.empty()) n.files.push_back(f);
+          }
+        }
+      }
+      scene.noise.push_back(std::move(n));
+    }
+  }
+
+  void check_speakers(const Scene& scene, Yaml& top) {
+    int targets = 0;
+    for (const auto& p : scene.people) targets += p.target ? 1 : 0;
+    if (targets > 1)
+      for (const auto& p : scene.people)
+        if (p.target) diag_.error(p.where, fmt::format("more than one person is the `target` ('{}')", p.name), "mark exactly one person");
+    const Person* target = scene.target();
+    if (target != nullptr && !target->utterances.empty() && target->utterances.front().start < kLeadingSilence)
+      diag_.error(target->utterances.front().where,
+                  fmt::format("the target speaker '{}' starts speaking at {} s; every recording opens with at least {} s in which the "
+                              "target is silent (conventions.md)",
+                              target->name, target->utterances.front().start, kLeadingSilence),
+                  fmt::format("start the first utterance at {} s or later", kLeadingSilence));
+    const bool speaks = target != nullptr && !target->utterances.empty();
+    for (const auto& n : scene.noise)
+      if (n.snr_db && !speaks)
+        diag_.error(n.where, fmt::format("noise source '{}' sets `snr_db`, but no target speaker speaks in this scene", n.name),
+                    "an SNR is relative to the target's speech: add a person with utterances, or use `level_db`");
+    if (!head_ok_ || !room_ok_) return;
+    const auto mics = scene.microphone_positions();
+    auto too_close = [&](const Vec3& a, const Vec3& b) {
+      for (const auto& m : mics) {
+        // The distance from m to the segment a-b.
+        const Vec3 ab{b.x - a.x, b.y - a.y, b.z - a.z}, am{m.x - a.x, m.y - a.y, m.z - a.z};
+        const double len2 = ab.x * ab.x + ab.y * ab.y + ab.z * ab.z;
+        const double u = len2 > 0 ? std::clamp((am.x * ab.x + am.y * ab.y + am.z * ab.z) / len2, 0.0, 1.0) : 0.0;
+        const Vec3 q{a.x + u * ab.x, a.y + u * ab.y, a.z + u * ab.z};
+        if (acoustics::distance(q, m) < kMinDistance) return true;
+      }
+      return false;
+    };
+    for (const auto& p : scene.people)
+      for (std::size_t i = 0; i < p.trajectory.size(); ++i) {
+        const Vec3& a = p.trajectory[i].position;
+        const Vec3& b = i + 1 < p.trajectory.size() ? p.trajectory[i + 1].position : a;
+        if (too_close(a, b))
+          diag_.error(p.trajectory[i].where, fmt::format("'{}' comes closer than {} m to a microphone", p.name, kMinDistance),
+                      "keep people and sources away from the head");
+      }
+    for (const auto& n : scene.noise)
+      if (n.kind == NoiseKind::kPoint && too_close(n.position, n.position))
+        diag_.error(n.where, fmt::format("noise source '{}' is closer than {} m to a microphone", n.name, kMinDistance));
+    (void)top;
+  }
+
+  static constexpr double kMinDistance = 0.1;
+
+  YamlReader r_;
+  Diagnostics& diag_;
+  fs::path base_;
+  bool room_ok_ = false, head_ok_ = false;
+  Vec3 room_size_;
+  HeadPose head_;
+};
+
+}  // namespace
+
+Scene read_scene(const fs::path& path, Diagnostics& diag) {
+  Scene scene;
+  scene.path = path;
+  std::ifstream in(path, std::ios::binary);
+  if (in) {
+    std::stringstream ss;
+    ss << in.rdbuf();
+    scene.text = ss.str();
+  }
+  return SceneParser(path, diag).parse(std::move(scene));
+}
+
+Scene read_scene(const fs::path& path) {
+  Diagnostics diag;
+  Scene scene = read_scene(path, diag);
+  if (!diag.empty()) throw InvalidScene(std::move(diag));
+  return scene;
+}
+
+}  // namespace percept::scene

@@ -1,0 +1,44 @@
+#include "scene/truth.hpp"
+
+#include <optional>
+
+#include "acoustics/renderer.hpp"
+
+namespace percept::scene {
+
+std::vector<TruthSample> truth_rows(const Scene& scene, const Simulation& sim) {
+  const Person* target = scene.target();
+  std::vector<double> times;
+  std::vector<Vec3> points;
+  if (target != nullptr)
+    for (const auto& w : target->trajectory) {
+      times.push_back(w.t);
+      points.push_back(w.position);
+    }
+  std::optional<acoustics::Trajectory> path;
+  if (!points.empty()) path.emplace(times, points);
+  const double pan = 0.0;
+  std::vector<TruthSample> rows;
+  const auto end = static_cast<Timestamp>(std::llround(sim.duration * 1e9));
+  for (std::int64_t k = 0;; ++k) {
+    // k/30 s exactly, rounded to the nanosecond, in integers.
+    const Timestamp t = (k * kNanosPerSecond * 2 + kTruthRate) / (2 * kTruthRate);
+    if (t >= end) break;
+    const double seconds = ns_to_seconds(t);
+    TruthSample s;
+    s.t = t;
+    s.row.head_pan_deg = pan;
+    s.row.speaking = false;
+    if (path) {
+      const Vec3 v = scene.head.to_head(path->at(seconds));
+      s.row.speaker_azimuth_head_deg = azimuth_deg(v);
+      s.row.speaker_elevation_head_deg = elevation_deg(v);
+      s.row.speaker_azimuth_body_deg = wrap_deg(*s.row.speaker_azimuth_head_deg + pan);
+      for (const auto& i : sim.speaking) s.row.speaking = *s.row.speaking || (seconds >= i.begin && seconds < i.end);
+    }
+    rows.push_back(s);
+  }
+  return rows;
+}
+
+}  // namespace percept::scene

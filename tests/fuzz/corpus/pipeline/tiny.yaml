@@ -1,0 +1,2 @@
+pipeline: tiny
+nodes: {a: {type: tee}}
