@@ -9,3 +9,18 @@ add_executable(bench_executor bench_executor.cpp)
 target_link_libraries(bench_executor PRIVATE percept::core benchmark::benchmark)
 target_compile_definitions(bench_executor PRIVATE PERCEPT_PLUGIN_DIR="${PERCEPT_PLUGIN_OUTPUT_DIR}")
 add_dependencies(bench_executor percept_io)
+
+# GCC-PHAT windows per second and the audio branch's real-time factor (bench/run_gcc_bench.sh).
+if(TARGET percept_audio_dsp)
+  add_executable(bench_gcc bench_gcc.cpp)
+  target_link_libraries(bench_gcc PRIVATE percept_audio_dsp percept::core PkgConfig::SNDFILE benchmark::benchmark)
+  target_compile_definitions(bench_gcc PRIVATE PERCEPT_PLUGIN_DIR="${PERCEPT_PLUGIN_OUTPUT_DIR}")
+  add_dependencies(bench_gcc percept_audio)
+endif()
+
+# The issue's measurement for whole scenes (parse, render, write a recording folder).
+if(TARGET percept_scene)
+  add_executable(bench_scene bench_scene.cpp)
+  target_link_libraries(bench_scene PRIVATE percept_scene benchmark::benchmark)
+  target_compile_definitions(bench_scene PRIVATE PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

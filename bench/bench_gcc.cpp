@@ -25,8 +25,8 @@ using namespace percept;
 
 constexpr int kRate = 16000, kWindow = 1024, kHop = 512;
 constexpr std::int64_t kFrames = 60LL * 60 * kRate;
-constexpr int kDelay = 3;                // samples channel 0 lags channel 1: a source at ≈ 61.6°
-constexpr std::size_t kWindows = 4096;   // distinct windows cycled through by the GCC benchmark
+constexpr int kDelay = 3;             // samples channel 0 lags channel 1: a source at ≈ 61.6°
+constexpr std::size_t kWindows = 64;  // distinct windows cycled through (512 kB: in cache, as a frame just read is)
 
 std::string long_file() {
   const char* env = std::getenv("PERCEPT_BENCH_WAV");
@@ -83,7 +83,8 @@ const std::vector<std::vector<float>>& windows() {
     for (std::size_t k = 0; k < kWindows; ++k)
       for (int c = 0; c < 2; ++c)
         for (int i = 0; i < kWindow; ++i)
-          out[k][static_cast<std::size_t>(c * kWindow + i)] = data[2 * (k * kHop + static_cast<std::size_t>(i)) + static_cast<std::size_t>(c)];
+          out[k][static_cast<std::size_t>(c * kWindow + i)] =
+              data[2 * (k * kHop + static_cast<std::size_t>(i)) + static_cast<std::size_t>(c)];
     return out;
   }();
   return w;

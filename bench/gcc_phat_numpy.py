@@ -70,36 +70,40 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("wav")
     p.add_argument("--factor", type=int, default=1)
-    p.add_argument("--windows", type=int, default=4096)
-    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--windows", type=int, default=64)
+    p.add_argument("--repeats", type=int, default=50)
     p.add_argument("--batch", action="store_true")
     a = p.parse_args()
     x0, x1 = read_windows(a.wav, a.windows)
     n = np.arange(WINDOW)
     taper = (0.5 - 0.5 * np.cos(2 * np.pi * n / WINDOW)).astype(np.float32)
     reach = int(np.floor(MAX_LAG * a.factor))
-    best = float("inf")
+    # CPU time, as Google Benchmark reports it, so that the ratio holds on a machine others share;
+    # wall time beside it. The best of `repeats` passes over the windows.
+    cpu = wall = float("inf")
     lags = []
     for _ in range(a.repeats):
         lags = []
-        start = time.perf_counter()
+        start_cpu, start_wall = time.process_time(), time.perf_counter()
         for k in range(a.windows):
             lags.append(gcc_phat(x0[k], x1[k], taper, a.factor, reach)[0])
-        best = min(best, time.perf_counter() - start)
+        cpu = min(cpu, time.process_time() - start_cpu)
+        wall = min(wall, time.perf_counter() - start_wall)
     out = {
         "implementation": "numpy " + np.__version__,
         "factor": a.factor,
         "windows": a.windows,
-        "us_per_window": best / a.windows * 1e6,
-        "windows_per_s": a.windows / best,
+        "us_per_window": cpu / a.windows * 1e6,
+        "windows_per_s": a.windows / cpu,
+        "wall_us_per_window": wall / a.windows * 1e6,
         "mean_lag": float(np.mean(lags)),
     }
     if a.batch:
         batch = float("inf")
         for _ in range(a.repeats):
-            start = time.perf_counter()
+            start = time.process_time()
             gcc_phat_batch(x0, x1, taper, a.factor, reach)
-            batch = min(batch, time.perf_counter() - start)
+            batch = min(batch, time.process_time() - start)
         out["batch_us_per_window"] = batch / a.windows * 1e6
     print(json.dumps(out))
 

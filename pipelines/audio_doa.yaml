@@ -101,11 +101,11 @@ variants:
     nodes:
       doa: {params: {weighting: none}}
   scot:
-    doc: SCOT weighting 1/sqrt(|X0|²·|X1|²)
+    doc: SCOT weighting 1/sqrt(G00·G11), auto-spectra averaged over windows (psd_smoothing)
     nodes:
       doa: {params: {weighting: scot}}
   roth:
-    doc: ROTH weighting 1/|X0|²
+    doc: ROTH weighting 1/G00, the left channel's auto-spectrum averaged over windows
     nodes:
       doa: {params: {weighting: roth}}
   phat_beta:

@@ -11,6 +11,7 @@ build_dir=${1:-build}
 start=$(date +%s)
 work=$(mktemp -d "${TMPDIR:-/tmp}/percept_install.XXXXXX")
 trap 'rm -rf "$work"' EXIT
+trap 'echo "check_install: failed at line $LINENO: $BASH_COMMAND" >&2' ERR
 prefix=$work/prefix
 
 cmake --build "$build_dir" -j "${JOBS:-$(nproc)}" > /dev/null

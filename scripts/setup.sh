@@ -10,6 +10,9 @@ packages=(
   libopencv-dev opencv-data libeigen3-dev
   libsndfile1-dev libfftw3-dev libasound2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev            # libFuzzer targets (scripts/fuzz.sh)
+  espeak-ng                           # synthesized voices for simulated scenes
+  python3-numpy gstreamer1.0-tools bc # the peers the benchmarks run beside
 )
 
 missing=()

@@ -150,7 +150,8 @@ int recording_info(const std::string& path) {
   if (reader->end() == RecordingEnd::kEndRecord && !reader->problem().empty()) fmt::print("  {}\n", reader->problem());
   if (reader->unknown_records() > 0) fmt::print("  {} records of kinds this build does not know were skipped\n", reader->unknown_records());
   fmt::print("  {} stream{}, {} packets", reader->streams().size(), reader->streams().size() == 1 ? "" : "s", all.packets);
-  if (all.first) fmt::print(", {} s to {} s ({} s)", format_seconds(*all.first), format_seconds(*all.last), format_seconds(*all.last - *all.first));
+  if (all.first)
+    fmt::print(", {} s to {} s ({} s)", format_seconds(*all.first), format_seconds(*all.last), format_seconds(*all.last - *all.first));
   fmt::print("\n");
   if (reader->streams().empty()) return kExitOk;
 
@@ -163,8 +164,9 @@ int recording_info(const std::string& path) {
              "packets", "first (s)", "last (s)", "bytes");
   for (const auto& s : reader->streams()) {
     const Counts& c = counts[s.id];
-    fmt::print("  {:>3}  {:<{}}  {:<{}}  {:>7}  {:>8}  {:>12}  {:>12}  {:>12}\n", s.id, s.name, name_width, s.type.empty() ? "(none)" : s.type,
-               type_width, s.type_version, c.packets, seconds_or_dash(c.first), seconds_or_dash(c.last), c.bytes);
+    fmt::print("  {:>3}  {:<{}}  {:<{}}  {:>7}  {:>8}  {:>12}  {:>12}  {:>12}\n", s.id, s.name, name_width,
+               s.type.empty() ? "(none)" : s.type, type_width, s.type_version, c.packets, seconds_or_dash(c.first), seconds_or_dash(c.last),
+               c.bytes);
   }
   return kExitOk;
 }

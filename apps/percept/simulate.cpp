@@ -28,7 +28,8 @@ SimulateCommand::SimulateCommand(CLI::App& app) {
   cmd_->add_option("--dataset", dataset_, "build a data set instead of one scene")->check(CLI::IsMember({"audio"}));
   cmd_->add_flag("--quick", quick_, "with --dataset: a small subset of every cell, for CI tests");
   jobs_ = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  cmd_->add_option("--jobs", jobs_, "with --dataset: recordings simulated at once (the files do not depend on it)")->check(CLI::Range(1, 256));
+  cmd_->add_option("--jobs", jobs_, "with --dataset: recordings simulated at once (the files do not depend on it)")
+      ->check(CLI::Range(1, 256));
   const char* env = std::getenv("PERCEPT_DATA_DIR");
   data_ = env != nullptr && *env != '\0' ? env : PERCEPT_DEFAULT_DATA_DIR;
   cmd_->add_option("--data", data_, "with --dataset: the shared data folder (default $PERCEPT_DATA_DIR or the project's ../shared/data)");
@@ -84,8 +85,9 @@ int SimulateCommand::run() const {
   try {
     const auto summary = scene::make_audio_dataset(options);
     const double wall = std::chrono::duration<double>(clock::now() - begin).count();
-    fmt::print("audio data set{}: {} recordings, {:.1f} s of audio in {:.1f} s ({:.1f}x real time, {} jobs); in {}\n", quick_ ? " (quick)" : "",
-               summary.recordings, summary.audio_seconds, wall, summary.audio_seconds / std::max(wall, 1e-9), jobs_, out_);
+    fmt::print("audio data set{}: {} recordings, {:.1f} s of audio in {:.1f} s ({:.1f}x real time, {} jobs); in {}\n",
+               quick_ ? " (quick)" : "", summary.recordings, summary.audio_seconds, wall, summary.audio_seconds / std::max(wall, 1e-9),
+               jobs_, out_);
     return kExitOk;
   } catch (const scene::InvalidScene& e) {
     fmt::print(stderr, "{}", e.diagnostics().format());

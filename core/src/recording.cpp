@@ -165,7 +165,9 @@ RecordingReader::RecordingReader(const std::string& path) : name_(path) {
   open();
 }
 
-RecordingReader::RecordingReader(std::unique_ptr<std::istream> in, std::string name) : in_(std::move(in)), name_(std::move(name)) { open(); }
+RecordingReader::RecordingReader(std::unique_ptr<std::istream> in, std::string name) : in_(std::move(in)), name_(std::move(name)) {
+  open();
+}
 
 void RecordingReader::open() {
   in_->seekg(0, std::ios::end);
@@ -207,9 +209,11 @@ bool RecordingReader::next(RecordedPacket& packet, bool with_payload) {
                               "still writing)",
                               name_, records_));
     if (left < kFrameSize)
-      return fail(RecordingEnd::kCutShort, fmt::format("'{}' is cut short in the record at byte {} ({} of its bytes are there)", name_, at, left));
+      return fail(RecordingEnd::kCutShort,
+                  fmt::format("'{}' is cut short in the record at byte {} ({} of its bytes are there)", name_, at, left));
     std::string frame(5, '\0');
-    in_->seekg(static_cast<std::streamoff>(at));
+    if (seek_) in_->seekg(static_cast<std::streamoff>(at));  // seeking drops the stream's buffer: only after a skip
+    seek_ = false;
     in_->read(frame.data(), 5);
     if (in_->gcount() != 5) return fail(RecordingEnd::kDamaged, fmt::format("'{}' cannot be read at byte {}", name_, at));
     ByteReader fr(frame);
@@ -221,11 +225,13 @@ bool RecordingReader::next(RecordedPacket& packet, bool with_payload) {
     const std::uint64_t next_record = at + kFrameSize + body_size;
 
     if (kind == kPacketRecord && !with_payload) {
-      if (body_size < kPacketHead) return fail(RecordingEnd::kDamaged, fmt::format("'{}' has a packet record too short at byte {}", name_, at));
+      if (body_size < kPacketHead)
+        return fail(RecordingEnd::kDamaged, fmt::format("'{}' has a packet record too short at byte {}", name_, at));
       packet.body_.resize(kPacketHead);
       in_->read(packet.body_.data(), kPacketHead);
       if (in_->gcount() != static_cast<std::streamsize>(kPacketHead))
         return fail(RecordingEnd::kDamaged, fmt::format("'{}' cannot be read at byte {}", name_, at));
+      seek_ = true;
     } else {
       packet.body_.resize(static_cast<std::size_t>(body_size) + 4);
       in_->read(packet.body_.data(), static_cast<std::streamsize>(packet.body_.size()));
@@ -235,7 +241,8 @@ bool RecordingReader::next(RecordedPacket& packet, bool with_payload) {
       const std::uint32_t stored = crc_reader.u32();
       packet.body_.resize(static_cast<std::size_t>(body_size));
       if (crc32(packet.body_, crc32(frame)) != stored)
-        return fail(RecordingEnd::kDamaged, fmt::format("'{}' is damaged: the checksum of the record at byte {} does not match", name_, at));
+        return fail(RecordingEnd::kDamaged,
+                    fmt::format("'{}' is damaged: the checksum of the record at byte {} does not match", name_, at));
     }
 
     ByteReader r(packet.body_);
@@ -280,9 +287,9 @@ bool RecordingReader::next(RecordedPacket& packet, bool with_payload) {
         position_ = next_record;
         ++records_;
         end_reason_ = static_cast<CloseReason>(reason);
-        return fail(RecordingEnd::kEndRecord,
-                    position_ == size_ ? std::string()
-                                       : fmt::format("'{}' has {} bytes after its end record; they were ignored", name_, size_ - position_));
+        return fail(RecordingEnd::kEndRecord, position_ == size_ ? std::string()
+                                                                 : fmt::format("'{}' has {} bytes after its end record; they were ignored",
+                                                                               name_, size_ - position_));
       } else {
         ++unknown_;
       }

@@ -106,8 +106,8 @@ std::size_t ByteReader::count(std::size_t min_element_bytes) {
   const std::size_t at = position_;
   const std::size_t n = u32();
   if (min_element_bytes > 0 && n > remaining() / min_element_bytes)
-    throw SerializationError(fmt::format("byte {} counts {} elements of at least {} bytes, but only {} bytes are left", at, n,
-                                         min_element_bytes, remaining()));
+    throw SerializationError(
+        fmt::format("byte {} counts {} elements of at least {} bytes, but only {} bytes are left", at, n, min_element_bytes, remaining()));
   return n;
 }
 
@@ -204,9 +204,10 @@ std::string serialize(const Packet& packet) {
   if (packet.empty()) throw SerializationError("cannot serialize an empty packet");
   const Serializer* s = find_serializer(packet.type().name);
   if (s == nullptr)
-    throw SerializationError(fmt::format("message type {} has no serializer; the library defining it must register one with "
-                                         "PERCEPT_REGISTER_SERIALIZER (percept/serialization.hpp)",
-                                         packet.type().name));
+    throw SerializationError(
+        fmt::format("message type {} has no serializer; the library defining it must register one with "
+                    "PERCEPT_REGISTER_SERIALIZER (percept/serialization.hpp)",
+                    packet.type().name));
   std::string out;
   ByteWriter w(out);
   s->write(packet, w);

@@ -93,13 +93,16 @@ Image read_image(ByteReader& r, std::uint32_t) {
   // rows, cols < 2^31 and channels * element <= 4096, so this product cannot overflow 64 bits.
   const std::uint64_t values = static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(cols) * static_cast<std::uint64_t>(channels);
   if (values > r.remaining() / element)
-    throw SerializationError(fmt::format("an image of {} x {} x {} needs {} bytes, {} are left", cols, rows, channels, values * element,
-                                         r.remaining()));
+    throw SerializationError(
+        fmt::format("an image of {} x {} x {} needs {} bytes, {} are left", cols, rows, channels, values * element, r.remaining()));
   const std::string_view data = r.bytes(static_cast<std::size_t>(values) * element);
   cv::Mat m(rows, cols, type);
   const std::size_t per_row = static_cast<std::size_t>(cols) * static_cast<std::size_t>(channels);
-  for (int y = 0; y < rows; ++y)
-    copy_little_endian(reinterpret_cast<char*>(m.ptr(y)), data.data() + static_cast<std::size_t>(y) * per_row * element, per_row, element);
+  // An image without pixels has nothing to copy, however many rows it claims (2^31 - 1 would take long).
+  if (values > 0)
+    for (int y = 0; y < rows; ++y)
+      copy_little_endian(reinterpret_cast<char*>(m.ptr(y)), data.data() + static_cast<std::size_t>(y) * per_row * element, per_row,
+                         element);
   image.pixels = ReadOnlyMat(std::move(m));
   return image;
 }

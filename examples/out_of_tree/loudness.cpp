@@ -49,7 +49,9 @@ PERCEPT_REGISTER_SERIALIZER(
       w.f64(m.rms_dbfs);
       w.f64(m.peak);
     },
-    [](ByteReader& r, std::uint32_t /*version*/) { return Loudness{r.f64(), r.f64()}; });
+    [](ByteReader& r, std::uint32_t /*version*/) {
+      return Loudness{r.f64(), r.f64()};
+    });
 
 }  // namespace loudness
 

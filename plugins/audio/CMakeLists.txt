@@ -13,3 +13,8 @@ percept_add_plugin(percept_audio
   SOURCES library.cpp wav_source.cpp alsa_source.cpp pcm_capture_alsa.cpp energy_gate.cpp doa_histogram.cpp
           gcc_phat.cpp gcc_block.cpp srp_phat.cpp
   LIBRARIES PkgConfig::SNDFILE PkgConfig::ALSA percept_audio_dsp)
+# The per-sample and per-bin loops run for every window; GCC 12's -O2 cost model leaves them scalar,
+# and sqrt vectorizes only without errno. Neither option changes a result: every sum keeps its order.
+set(PERCEPT_AUDIO_FAST $<$<NOT:$<CONFIG:Debug>>:-O3 -fno-math-errno>)
+target_compile_options(percept_audio_dsp PRIVATE ${PERCEPT_AUDIO_FAST})
+target_compile_options(percept_audio PRIVATE ${PERCEPT_AUDIO_FAST})

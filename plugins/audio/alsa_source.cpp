@@ -81,7 +81,7 @@ void AlsaSource::read_period(Context& ctx) {
       const std::size_t n = static_cast<std::size_t>(got) * static_cast<std::size_t>(config_.channels);
       for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(period_[i]))
-          ctx.fail(fmt::format("{} delivered a non-finite sample (channel {}, sample {})", config_.device,
+          ctx.fail(fmt::format("capture device '{}' delivered a non-finite sample (channel {}, sample {})", config_.device,
                                i % static_cast<std::size_t>(config_.channels),
                                captured_ + static_cast<std::int64_t>(i / static_cast<std::size_t>(config_.channels))));
       // A hop longer than the window skips samples: they are read and discarded.
@@ -98,14 +98,15 @@ void AlsaSource::read_period(Context& ctx) {
     }
     const std::string at = fmt::format("at sample {} (t = {} s)", captured_, format_seconds(stamp(captured_)));
     if (device_lost(got))
-      ctx.fail(fmt::format("capture device '{}' disappeared {}: {}; the run ends here", config_.device, at, std::strerror(static_cast<int>(-got))));
+      ctx.fail(fmt::format("capture device '{}' disappeared {}: {}; the run ends here", config_.device, at,
+                           std::strerror(static_cast<int>(-got))));
     if (got != -EPIPE && got != -ESTRPIPE)
       ctx.fail(fmt::format("reading from capture device '{}' failed {}: {}", config_.device, at, std::strerror(static_cast<int>(-got))));
     std::int64_t lost = 0;
     const int r = pcm_->recover(static_cast<int>(got), lost);
     if (r < 0)
-      ctx.fail(fmt::format("capture device '{}' could not recover from {} {}: {}", config_.device, got == -EPIPE ? "an overrun" : "a suspend",
-                           at, std::strerror(-r)));
+      ctx.fail(fmt::format("capture device '{}' could not recover from {} {}: {}", config_.device,
+                           got == -EPIPE ? "an overrun" : "a suspend", at, std::strerror(-r)));
     ++overruns_;
     lost = std::max<std::int64_t>(lost, 0);
     lost_ += lost;
@@ -118,8 +119,8 @@ void AlsaSource::read_period(Context& ctx) {
     next_first_ = captured_;
     Timestamp t = std::max(stamp(captured_), last_event_ + 1);
     ctx.emit(kEvents, t,
-             Event{got == -EPIPE ? "overrun" : "suspend",
-                   fmt::format("{} {}: about {} samples lost, {} dropped", got == -EPIPE ? "overrun" : "suspend", overruns_, lost, dropped)});
+             Event{got == -EPIPE ? "overrun" : "suspend", fmt::format("{} {}: about {} samples lost, {} dropped",
+                                                                      got == -EPIPE ? "overrun" : "suspend", overruns_, lost, dropped)});
     last_event_ = t;
     return;
   }

@@ -27,14 +27,12 @@ class AlsaSource final : public Node {
   static constexpr Output<Event> kEvents{"events", "an `overrun` event at each gap, stamped at the first sample after it"};
   static NodeContract contract();
 
-  AlsaSource();                             // the real ALSA device
-  explicit AlsaSource(PcmOpener opener);    // another implementation of the thin layer (tests)
+  AlsaSource();                           // the real ALSA device
+  explicit AlsaSource(PcmOpener opener);  // another implementation of the thin layer (tests)
 
   void open(Context& ctx) override;
   void process(Context& ctx) override;
   void close(Context& ctx) override;
-
-  std::int64_t overruns() const { return overruns_; }
 
  private:
   void read_period(Context& ctx);
@@ -44,12 +42,12 @@ class AlsaSource final : public Node {
   std::unique_ptr<PcmCapture> pcm_;
   PcmConfig config_;
   int window_ = 1024, hop_ = 512;
-  std::int64_t limit_ = 0;           // samples to capture; 0: no limit
-  std::int64_t captured_ = 0;        // index of the next sample the device will deliver (lost ones counted)
-  std::int64_t next_first_ = 0;      // first sample of the next frame
-  std::int64_t skip_ = 0;            // samples still to discard before next_first_ (hop > window)
-  std::vector<float> buffer_;        // interleaved samples from next_first_ to captured_
-  std::vector<float> period_;        // one read
+  std::int64_t limit_ = 0;       // samples to capture; 0: no limit
+  std::int64_t captured_ = 0;    // index of the next sample the device will deliver (lost ones counted)
+  std::int64_t next_first_ = 0;  // first sample of the next frame
+  std::int64_t skip_ = 0;        // samples still to discard before next_first_ (hop > window)
+  std::vector<float> buffer_;    // interleaved samples from next_first_ to captured_
+  std::vector<float> period_;    // one read
   std::int64_t overruns_ = 0, lost_ = 0;
   Timestamp last_event_ = kTimestampMin;
 };

@@ -58,10 +58,20 @@ class EnergyGate final : public Node {
   }
 
   // Mean square over every channel, in dB relative to full scale (a full-scale square wave is 0 dB).
+  // Summed in eight double lanes: the loop runs on every window, and one running sum would keep it
+  // scalar and latency-bound.
   static double energy_db(const AudioFrame& f) {
+    constexpr std::size_t kLanes = 8;
+    double lane[kLanes] = {};
+    const float* x = f.samples.data();
+    const std::size_t n = f.samples.size();
+    std::size_t i = 0;
+    for (; i + kLanes <= n; i += kLanes)
+      for (std::size_t j = 0; j < kLanes; ++j) lane[j] += static_cast<double>(x[i + j]) * x[i + j];
     double sum = 0;
-    for (float s : f.samples) sum += static_cast<double>(s) * s;
-    const double mean = sum / static_cast<double>(std::max<std::size_t>(1, f.samples.size()));
+    for (; i < n; ++i) sum += static_cast<double>(x[i]) * x[i];
+    for (double v : lane) sum += v;
+    const double mean = sum / static_cast<double>(std::max<std::size_t>(1, n));
     return 10.0 * std::log10(mean + 1e-20);
   }
 

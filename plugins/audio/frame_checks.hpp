@@ -17,15 +17,25 @@ namespace percept::audio {
 
 // Fails on the first NaN or infinite sample, naming its channel and its index in the stream.
 inline void check_finite(Context& ctx, const AudioFrame& f) {
-  double sum = 0.0;
-  for (float s : f.samples) sum += static_cast<double>(s);
-  if (std::isfinite(sum)) return;  // a double sum of floats never overflows: non-finite only with a NaN or Inf in it
+  // x − x is 0 for every finite x and NaN otherwise, so the sum is 0 exactly when all are finite,
+  // whatever their size; eight lanes keep the loop vectorizable (it runs on every window twice).
+  constexpr std::size_t kLanes = 8;
+  float lane[kLanes] = {};
+  const float* x = f.samples.data();
+  const std::size_t n = f.samples.size();
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes)
+    for (std::size_t j = 0; j < kLanes; ++j) lane[j] += x[i + j] - x[i + j];
+  float sum = 0.0f;
+  for (; i < n; ++i) sum += x[i] - x[i];
+  for (float v : lane) sum += v;
+  if (sum == 0.0f) return;
   for (int c = 0; c < f.channels; ++c) {
     const auto ch = f.channel(c);
-    for (std::size_t n = 0; n < ch.size(); ++n)
-      if (!std::isfinite(ch[n]))
-        ctx.fail(fmt::format("non-finite sample ({}) in channel {} at sample {} of the stream (t = {} s)", ch[n], c,
-                             f.first_sample + static_cast<std::int64_t>(n), format_seconds(ctx.timestamp())));
+    for (std::size_t k = 0; k < ch.size(); ++k)
+      if (!std::isfinite(ch[k]))
+        ctx.fail(fmt::format("non-finite sample ({}) in channel {} at sample {} of the stream (t = {} s)", ch[k], c,
+                             f.first_sample + static_cast<std::int64_t>(k), format_seconds(ctx.timestamp())));
   }
 }
 
@@ -41,9 +51,10 @@ class FrameFormat {
       return;
     }
     if (f.sample_rate != rate_)
-      ctx.fail(fmt::format("a frame at t = {} s is sampled at {} Hz, the stream's first frame at {} Hz: every frame of a stream must have "
-                           "the same rate (resample the source, or run one pipeline per rate)",
-                           format_seconds(ctx.timestamp()), f.sample_rate, rate_));
+      ctx.fail(
+          fmt::format("a frame at t = {} s is sampled at {} Hz, the stream's first frame at {} Hz: every frame of a stream must have "
+                      "the same rate (resample the source, or run one pipeline per rate)",
+                      format_seconds(ctx.timestamp()), f.sample_rate, rate_));
     if (f.frames() != frames_ || f.channels != channels_)
       ctx.fail(fmt::format("a frame at t = {} s has {} channels × {} samples, the stream's first frame {} × {}",
                            format_seconds(ctx.timestamp()), f.channels, f.frames(), channels_, frames_));

@@ -30,6 +30,21 @@ double bin_count(std::size_t k, std::size_t n) { return (k == 0 || 2 * k == n) ?
 
 constexpr float kTiny = 1e-20f;  // keeps silent bins finite under PHAT-like weightings
 
+// Σ_k Re((ar + i·ai)·(br + i·bi)) in eight fixed lanes: the compiler may not reorder a float sum, so
+// one accumulator would leave the loop scalar and latency-bound; eight give the same result on
+// every run and vectorize.
+float dot(const float* ar, const float* ai, const float* br, const float* bi, std::size_t n) {
+  constexpr std::size_t kLanes = 8;
+  float lane[kLanes] = {};
+  std::size_t k = 0;
+  for (; k + kLanes <= n; k += kLanes)
+    for (std::size_t j = 0; j < kLanes; ++j) lane[j] += ar[k + j] * br[k + j] - ai[k + j] * bi[k + j];
+  float sum = 0.0f;
+  for (; k < n; ++k) sum += ar[k] * br[k] - ai[k] * bi[k];
+  for (float v : lane) sum += v;
+  return sum;
+}
+
 }  // namespace
 
 Gcc::Gcc(int window_samples, int sample_rate, GccOptions options)
@@ -134,11 +149,23 @@ void Gcc::cross_spectrum(int i, int j, std::vector<std::complex<float>>& out) co
 }
 
 double Gcc::total_power(const std::vector<std::complex<float>>& cross) const {
-  const std::size_t n = fft_.size();
+  // Every bin twice, then DC and Nyquist once: c_k·|G_k| summed in eight lanes (see dot()).
+  const std::size_t n = fft_.size(), bins = cross.size();
+  const float* g = reinterpret_cast<const float*>(cross.data());  // re, im pairs (std::complex layout)
+  constexpr std::size_t kLanes = 8;
+  float lane[kLanes] = {};
+  std::size_t k = 0;
+  for (; k + kLanes <= bins; k += kLanes)
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      const float re = g[2 * (k + j)], im = g[2 * (k + j) + 1];
+      lane[j] += std::sqrt(re * re + im * im);
+    }
   double total = 0.0;
-  for (std::size_t k = 0; k < cross.size(); ++k)
-    total += bin_count(k, n) * std::sqrt(static_cast<double>(cross[k].real()) * cross[k].real() +
-                                         static_cast<double>(cross[k].imag()) * cross[k].imag());
+  for (; k < bins; ++k) total += std::abs(cross[k]);
+  for (float v : lane) total += v;
+  total *= 2.0;
+  total -= std::abs(cross[0]);
+  if (n % 2 == 0 && bins == n / 2 + 1) total -= std::abs(cross[n / 2]);
   return std::max(total, 1e-30);
 }
 
@@ -188,13 +215,15 @@ LagEstimate Gcc::lag_of(const std::vector<std::complex<float>>& cross) {
   const int factor = interpolation();
   fft_.inverse(cross, coarse_);  // coarse_[lag] = (1/N)·Σ c_k·Re(G_k·e^{2πik·lag/N})
   const double norm = static_cast<double>(n) / total_power(cross);
-  auto at = [&](long lag) { return static_cast<double>(coarse_[static_cast<std::size_t>((lag % m + m) % m)]); };
+  // |lag| < N/2 here, so negative lags wrap once.
+  auto at = [&](long lag) { return static_cast<double>(coarse_[static_cast<std::size_t>(lag < 0 ? lag + m : lag)]); };
   // Fine lags are in units of 1/factor sample; the search covers |lag| ≤ max_lag.
   const long reach = std::min<long>(static_cast<long>(std::floor(options_.max_lag_samples * factor)), m * factor / 2 - 1);
-  const long coarse_reach = std::min<long>((reach + factor - 1) / factor, m / 2 - 1);
+  // Integer lags within reach; the fine lags around the best one reach out to the fractional limit.
+  const long coarse_reach = std::min<long>(reach / factor, m / 2 - 1);
   long best = -coarse_reach;
   for (long lag = -coarse_reach; lag <= coarse_reach; ++lag)
-    if (at(lag) > at(best) && std::abs(lag * factor) <= reach + factor - 1) best = lag;
+    if (at(lag) > at(best)) best = lag;
 
   LagEstimate e;
   // Sharpness: against the highest correlation more than one sample (the main lobe) away.
@@ -215,8 +244,8 @@ LagEstimate Gcc::lag_of(const std::vector<std::complex<float>>& cross) {
     // The interpolant at best + r/factor, r = −factor − 1 … factor + 1: rotate the spectrum to the
     // coarse peak, then one dot product per fine lag with the precomputed twiddles.
     const std::size_t rotation = static_cast<std::size_t>(((best % m) + m) % m);
-    for (std::size_t k = 0; k < bins; ++k) {
-      const std::size_t t = (k * rotation) % n;
+    std::size_t t = 0;  // k·rotation mod N
+    for (std::size_t k = 0; k < bins; ++k, t = t + rotation >= n ? t + rotation - n : t + rotation) {
       const float gr = cross[k].real(), gi = cross[k].imag();
       h_re_[k] = gr * turn_re_[t] - gi * turn_im_[t];
       h_im_[k] = gr * turn_im_[t] + gi * turn_re_[t];
@@ -229,11 +258,7 @@ LagEstimate Gcc::lag_of(const std::vector<std::complex<float>>& cross) {
         fine_[r] = -std::numeric_limits<float>::infinity();
         continue;
       }
-      const float* zr = zoom_re_.data() + r * bins;
-      const float* zi = zoom_im_.data() + r * bins;
-      float sum = 0.0f;
-      for (std::size_t k = 0; k < bins; ++k) sum += h_re_[k] * zr[k] - h_im_[k] * zi[k];
-      fine_[r] = sum / static_cast<float>(n);
+      fine_[r] = dot(h_re_.data(), h_im_.data(), zoom_re_.data() + r * bins, zoom_im_.data() + r * bins, bins) / static_cast<float>(n);
       if (best_row < 0 || fine_[r] > fine_[static_cast<std::size_t>(best_row)]) best_row = static_cast<long>(r);
     }
     const auto br = static_cast<std::size_t>(best_row);

@@ -76,9 +76,10 @@ class GccBlock final : public Node {
       block_end_ = t - t % period_ + period_;
     }
     if (t >= block_end_ + period_)
-      ctx.fail(fmt::format("no window for more than one block before t = {} s: the block ending at {} s can no longer be stamped in order "
-                           "(the input must carry one frame per window)",
-                           format_seconds(t), format_seconds(block_end_)));
+      ctx.fail(
+          fmt::format("no window for more than one block before t = {} s: the block ending at {} s can no longer be stamped in order "
+                      "(the input must carry one frame per window)",
+                      format_seconds(t), format_seconds(block_end_)));
     while (t >= block_end_) flush(ctx);
     const Flag* voice = ctx.get(kVoice);
     if (ctx.connected(kVoice.name) && (voice == nullptr || !voice->value)) return;
@@ -102,7 +103,7 @@ class GccBlock final : public Node {
   void flush(Context& ctx) {
     if (windows_ > 0) {
       for (std::size_t k = 0; k < sum_.size(); ++k) cross_[k] = std::complex<float>(sum_[k] / static_cast<double>(windows_));
-      const LagEstimate e = gcc_->lag_of(cross_);  // also leaves the block's correlation for correlation_at()
+      const LagEstimate e = gcc_->lag_of(cross_);
       DirectionEstimate d;
       d.azimuth_head_deg = azimuth_of(e.lag_samples);
       d.confidence = std::clamp(e.peak, 0.0, 1.0) * e.sharpness;
@@ -118,9 +119,10 @@ class GccBlock final : public Node {
     block_end_ += period_;
   }
 
-  // Each bin's value is the largest positive correlation at any angle in it (sampled every 0.1° and
-  // at both edges), so the bin holding the block's peak is the most likely one (up to that sampling)
-  // and a bin is not favoured for being wide in lag; normalized over the observed bins.
+  // Each bin's value is the largest positive correlation at any lag its angles map to (the exact
+  // band-limited correlation, sampled every 1/16 sample and at both edges), so the bin holding the
+  // block's peak is the most likely one and a bin is not favoured for spanning many lags; normalized
+  // over the observed bins.
   AngleHistogram likelihood() const {
     AngleHistogram h = empty_;
     const double reach = options_.max_lag_samples;
@@ -128,12 +130,13 @@ class GccBlock final : public Node {
     for (int b = 0; b < h.bins(); ++b) {
       const auto i = static_cast<std::size_t>(b);
       if (!h.observed[i]) continue;
-      const double lo = std::max(h.edges_deg[i], 0.0), hi = std::min(h.edges_deg[i + 1], 180.0);
-      const int steps = std::max(1, static_cast<int>(std::ceil((hi - lo) / 0.1)));
+      const double lag_a = lag_of_azimuth(std::max(h.edges_deg[i], 0.0));
+      const double lag_b = lag_of_azimuth(std::min(h.edges_deg[i + 1], 180.0));
+      const int steps = std::max(1, static_cast<int>(std::ceil(std::fabs(lag_a - lag_b) * 16)));
       double best = 0.0;
       for (int s = 0; s <= steps; ++s) {
-        const double lag = lag_of_azimuth(lo + (hi - lo) * s / steps);
-        if (std::fabs(lag) <= reach + 1e-9) best = std::max(best, gcc_->correlation_at(lag));
+        const double lag = lag_a + (lag_b - lag_a) * s / steps;
+        if (std::fabs(lag) <= reach + 1e-9) best = std::max(best, gcc_->exact_correlation(cross_, lag));
       }
       h.probability[i] = best;
       total += best;

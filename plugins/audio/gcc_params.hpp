@@ -8,30 +8,36 @@
 namespace percept::audio {
 
 struct PairGeometry {
-  double mic_distance = 0.135;   // m, between microphones 0 and 1
+  double mic_distance = 0.135;    // m, between microphones 0 and 1
   double speed_of_sound = 343.0;  // m/s
-  double max_lag = 0.0;          // samples; 0: the physical limit d/c
+  double max_lag = 0.0;           // samples; 0: the physical limit d/c
 };
 
 inline NodeContract& declare_gcc_params(NodeContract& c) {
   return c
       .param(ParamSpec::choice("weighting", {"phat", "none", "scot", "roth", "phat_beta"}, "cross-spectrum weighting").defaults_to("phat"))
       .param(ParamSpec::real("beta", "PHAT-β exponent").defaults_to(0.7).range(0, 1))
+      .param(ParamSpec::real("psd_smoothing", "SCOT, ROTH: forgetting factor of the auto-spectra averaged over windows; 0: this window's")
+                 .defaults_to(0.9)
+                 .range(0, 0.999))
       .param(ParamSpec::choice("window_function", {"hann", "hamming", "rect"}, "taper applied to each window").defaults_to("hann"))
       .param(ParamSpec::real("min_freq", "lowest frequency used").defaults_to(0.0).at_least(0).in_unit("Hz"))
       .param(ParamSpec::real("max_freq", "highest frequency used; 0: Nyquist").defaults_to(0.0).at_least(0).in_unit("Hz"))
-      .param(ParamSpec::integer("interpolation", "zero-padding factor of the inverse FFT (lag resolution 1/factor sample)")
-                 .defaults_to(16)
-                 .range(1, 64))
+      .param(
+          ParamSpec::integer("interpolation", "interpolation factor of the correlation, as zero padding (lag resolution 1/factor sample)")
+              .defaults_to(16)
+              .range(1, 64))
       .param(ParamSpec::real("mic_distance", "distance between microphones 0 and 1").defaults_to(0.135).greater_than(0).in_unit("m"))
       .param(ParamSpec::real("speed_of_sound", "speed of sound").defaults_to(343.0).range(300, 400).in_unit("m/s"))
-      .param(ParamSpec::real("max_lag", "largest |lag| searched; 0: the physical limit d/c").defaults_to(0.0).at_least(0).in_unit("samples"));
+      .param(
+          ParamSpec::real("max_lag", "largest |lag| searched; 0: the physical limit d/c").defaults_to(0.0).at_least(0).in_unit("samples"));
 }
 
 inline GccOptions gcc_options_from(const Context& ctx) {
   GccOptions o;
   o.weighting = weighting_from_name(ctx.param<std::string>("weighting"));
   o.beta = ctx.param<double>("beta");
+  o.psd_smoothing = ctx.param<double>("psd_smoothing");
   o.window = ctx.param<std::string>("window_function");
   o.min_freq_hz = ctx.param<double>("min_freq");
   o.max_freq_hz = ctx.param<double>("max_freq");

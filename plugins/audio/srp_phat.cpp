@@ -29,7 +29,8 @@ class SrpPhat final : public Node {
         .param(ParamSpec::choice("azimuth_range", {"auto", "front", "full"},
                                  "search 0–180° (front) or 0–360° (full); auto: front for a linear array along x, else full")
                    .defaults_to("auto"))
-        .param(ParamSpec::real("resolution", "step of the direction grid before refinement").defaults_to(1.0).range(0.01, 45).in_unit("deg"))
+        .param(
+            ParamSpec::real("resolution", "step of the direction grid before refinement").defaults_to(1.0).range(0.01, 45).in_unit("deg"))
         .param(
             ParamSpec::choice("weighting", {"phat", "none", "scot", "roth", "phat_beta"}, "cross-spectrum weighting").defaults_to("phat"))
         .param(ParamSpec::real("beta", "PHAT-β exponent").defaults_to(0.7).range(0, 1))
@@ -52,9 +53,10 @@ class SrpPhat final : public Node {
     const std::string range = ctx.param<std::string>("azimuth_range");
     options_.front_only = range == "front" || (range == "auto" && geometry_.is_linear_along_x());
     if (range == "auto" && geometry_.is_linear() && !geometry_.is_linear_along_x())
-      ctx.warn(fmt::format("'{}' is a linear array not along the head's x axis: directions mirrored about its axis are indistinguishable, "
-                           "so about half of the 0–360° estimates are mirror images",
-                           path));
+      ctx.warn(
+          fmt::format("'{}' is a linear array not along the head's x axis: directions mirrored about its axis are indistinguishable, "
+                      "so about half of the 0–360° estimates are mirror images",
+                      path));
     options_.resolution_deg = ctx.param<double>("resolution");
     options_.speed_of_sound = ctx.param<double>("speed_of_sound");
     options_.gcc.weighting = weighting_from_name(ctx.param<std::string>("weighting"));

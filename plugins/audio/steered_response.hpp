@@ -16,10 +16,10 @@
 namespace percept::audio {
 
 struct SrpOptions {
-  GccOptions gcc;                // weighting (PHAT for SRP-PHAT), band, taper, grid interpolation
-  double resolution_deg = 1.0;   // grid step
+  GccOptions gcc;               // weighting (PHAT for SRP-PHAT), band, taper, grid interpolation
+  double resolution_deg = 1.0;  // grid step
   double speed_of_sound = 343.0;
-  bool front_only = false;       // search 0–180° (linear arrays along x), else 0–360°
+  bool front_only = false;  // search 0–180° (linear arrays along x), else 0–360°
 };
 
 struct SrpEstimate {

@@ -6,7 +6,7 @@
 #include <sndfile.h>
 
 #include <cmath>
-#include <deque>
+#include <vector>
 
 #include "percept/node.hpp"
 #include "percept/plugin.hpp"
@@ -56,19 +56,24 @@ class WavSource final : public Node {
 
   void process(Context& ctx) override {
     // Keep `window` samples of every file channel; read `hop` new ones per frame after the first.
-    const std::size_t need = static_cast<std::size_t>(window_) * static_cast<std::size_t>(file_channels_);
-    while (buffer_.size() < need) {
-      std::vector<float> chunk(static_cast<std::size_t>(hop_) * static_cast<std::size_t>(file_channels_));
-      const sf_count_t got = sf_readf_float(file_, chunk.data(), hop_);
+    const auto fc = static_cast<std::size_t>(file_channels_);
+    while (buffered() < static_cast<std::size_t>(window_)) {
+      if (start_ > 0) {  // move the unread tail to the front before the buffer grows
+        buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(start_ * fc));
+        start_ = 0;
+      }
+      // Whole hops, and at least kChunk frames per read: one system call per 4096 frames, not per hop.
+      const sf_count_t want = hop_ * std::max<sf_count_t>(1, kChunk / hop_);
+      const std::size_t old_size = buffer_.size();
+      buffer_.resize(old_size + static_cast<std::size_t>(want) * fc);
+      const sf_count_t got = sf_readf_float(file_, buffer_.data() + old_size, want);
+      buffer_.resize(old_size + static_cast<std::size_t>(std::max<sf_count_t>(got, 0)) * fc);
       if (got <= 0) return ctx.stop();
-      chunk.resize(static_cast<std::size_t>(got) * static_cast<std::size_t>(file_channels_));
-      for (std::size_t i = 0; i < chunk.size(); ++i)
-        if (!std::isfinite(chunk[i]))
-          ctx.fail(fmt::format("'{}' holds a non-finite sample (channel {}, sample {})", path_,
-                               i % static_cast<std::size_t>(file_channels_),
-                               read_ + static_cast<std::int64_t>(i / static_cast<std::size_t>(file_channels_))));
+      check_chunk(ctx, buffer_.data() + old_size, static_cast<std::size_t>(got) * fc);
       read_ += got;
-      buffer_.insert(buffer_.end(), chunk.begin(), chunk.end());
+      const auto skipped = std::min<std::size_t>(skip_, static_cast<std::size_t>(got));  // a hop longer than the window
+      start_ += skipped;
+      skip_ -= skipped;
     }
     AudioFrame f;
     f.sample_rate = rate_;
@@ -76,14 +81,17 @@ class WavSource final : public Node {
     f.first_sample = next_first_;
     for (int c : selection_) f.channel_names.push_back(names(c));
     f.samples.resize(static_cast<std::size_t>(window_) * selection_.size());
-    for (std::size_t out = 0; out < selection_.size(); ++out)
-      for (int i = 0; i < window_; ++i)
-        f.samples[out * static_cast<std::size_t>(window_) + static_cast<std::size_t>(i)] =
-            buffer_[static_cast<std::size_t>(i) * static_cast<std::size_t>(file_channels_) + static_cast<std::size_t>(selection_[out])];
+    const float* in = buffer_.data() + start_ * fc;
+    for (std::size_t out = 0; out < selection_.size(); ++out) {
+      float* dst = f.samples.data() + out * static_cast<std::size_t>(window_);
+      const auto channel = static_cast<std::size_t>(selection_[out]);
+      for (std::size_t i = 0; i < static_cast<std::size_t>(window_); ++i) dst[i] = in[i * fc + channel];
+    }
     const Timestamp t = static_cast<Timestamp>((static_cast<__int128>(next_first_) * kNanosPerSecond) / rate_);
     ctx.emit(kFrames, t, std::move(f));
-    const std::size_t drop = std::min(buffer_.size(), static_cast<std::size_t>(hop_) * static_cast<std::size_t>(file_channels_));
-    buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(drop));
+    const std::size_t used = std::min(buffered(), static_cast<std::size_t>(hop_));
+    start_ += used;
+    skip_ = static_cast<std::size_t>(hop_) - used;
     next_first_ += hop_;
     ctx.set_progress(total_ > 0 ? static_cast<double>(read_) / static_cast<double>(total_) : 1.0);
   }
@@ -101,13 +109,34 @@ class WavSource final : public Node {
     if (file_channels_ == 2) return c == 0 ? "left" : "right";
     return "ch" + std::to_string(c);
   }
+  std::size_t buffered() const { return buffer_.size() / static_cast<std::size_t>(file_channels_) - start_; }
+
+  // Fails on a NaN or infinite sample, naming it; x − x is 0 exactly for finite x (see frame_checks.hpp).
+  void check_chunk(Context& ctx, const float* x, std::size_t n) const {
+    constexpr std::size_t kLanes = 8;
+    float lane[kLanes] = {};
+    std::size_t i = 0;
+    for (; i + kLanes <= n; i += kLanes)
+      for (std::size_t j = 0; j < kLanes; ++j) lane[j] += x[i + j] - x[i + j];
+    float sum = 0.0f;
+    for (; i < n; ++i) sum += x[i] - x[i];
+    for (float v : lane) sum += v;
+    if (sum == 0.0f) return;
+    for (i = 0; i < n; ++i)
+      if (!std::isfinite(x[i]))
+        ctx.fail(fmt::format("'{}' holds a non-finite sample (channel {}, sample {})", path_, i % static_cast<std::size_t>(file_channels_),
+                             read_ + static_cast<std::int64_t>(i / static_cast<std::size_t>(file_channels_))));
+  }
 
   std::string path_;
   SNDFILE* file_ = nullptr;
   int window_ = 1024, hop_ = 512, rate_ = 0, file_channels_ = 0;
   std::int64_t total_ = 0, read_ = 0, next_first_ = 0;
   std::vector<int> selection_;
-  std::deque<float> buffer_;  // interleaved, as the file stores it
+  std::vector<float> buffer_;  // interleaved, as the file stores it; frames before start_ are used up
+  std::size_t start_ = 0;
+  std::size_t skip_ = 0;  // frames still to pass over before the next window (hop > window)
+  static constexpr sf_count_t kChunk = 4096;
 };
 
 PERCEPT_REGISTER_NODE(WavSource);

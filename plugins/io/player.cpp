@@ -32,13 +32,13 @@ class Player final : public Node {
  public:
   static constexpr int kPorts = 8;
   static constexpr std::array<Output<AnyMessage>, kPorts> kOut{{{"out0", "a recorded stream"},
-                                                                 {"out1", "a recorded stream"},
-                                                                 {"out2", "a recorded stream"},
-                                                                 {"out3", "a recorded stream"},
-                                                                 {"out4", "a recorded stream"},
-                                                                 {"out5", "a recorded stream"},
-                                                                 {"out6", "a recorded stream"},
-                                                                 {"out7", "a recorded stream"}}};
+                                                                {"out1", "a recorded stream"},
+                                                                {"out2", "a recorded stream"},
+                                                                {"out3", "a recorded stream"},
+                                                                {"out4", "a recorded stream"},
+                                                                {"out5", "a recorded stream"},
+                                                                {"out6", "a recorded stream"},
+                                                                {"out7", "a recorded stream"}}};
   static NodeContract contract() {
     NodeContract c("player", "replays a recording written by recorder, one stream per output out0..out7, with its timestamps");
     for (const auto& port : kOut) c.output(port);
@@ -47,7 +47,8 @@ class Player final : public Node {
                 .defaults_to(std::vector<std::string>{}));
     c.param(ParamSpec::text_list("types", "expected message type of out0, out1, ..., checked against the file (empty entry: any)")
                 .defaults_to(std::vector<std::string>{}));
-    c.param(ParamSpec::real("rate", "replay speed relative to real time (0: as fast as possible; 1: real time)").defaults_to(0.0).at_least(0));
+    c.param(
+        ParamSpec::real("rate", "replay speed relative to real time (0: as fast as possible; 1: real time)").defaults_to(0.0).at_least(0));
     return c;
   }
 
@@ -95,9 +96,10 @@ class Player final : public Node {
       const StreamInfo& s = *chosen[k];
       if (s.type.empty()) continue;  // never had a packet
       if (find_serializer(s.type) == nullptr)
-        ctx.fail(fmt::format("stream '{}' of '{}' holds {}, which no loaded library can read: put the plugin defining it on the plugin "
-                             "path (PERCEPT_PLUGIN_PATH)",
-                             s.name, path, s.type));
+        ctx.fail(
+            fmt::format("stream '{}' of '{}' holds {}, which no loaded library can read: put the plugin defining it on the plugin "
+                        "path (PERCEPT_PLUGIN_PATH)",
+                        s.name, path, s.type));
       output_of_[s.id] = static_cast<int>(k);
     }
     reader_.emplace(path);
@@ -148,7 +150,9 @@ class Player final : public Node {
     using Clock = std::chrono::steady_clock;
     const auto now = Clock::now();
     if (!start_) start_ = std::make_pair(now, t);
-    const auto target = start_->first + std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(t - start_->second) / rate_));
+    // In double, and capped at ~30 years, so that a tiny rate or a long recording cannot overflow.
+    const double wait_ns = std::min((static_cast<double>(t) - static_cast<double>(start_->second)) / rate_, 1e18);
+    const auto target = start_->first + std::chrono::nanoseconds(static_cast<std::int64_t>(wait_ns));
     if (now >= target) return true;
     std::this_thread::sleep_for(std::min<Clock::duration>(target - now, std::chrono::milliseconds(50)));
     return Clock::now() >= target;

@@ -24,18 +24,19 @@ class Recorder final : public Node {
  public:
   static constexpr int kPorts = 8;
   static constexpr std::array<Input<AnyMessage>, kPorts> kIn{{{"in0", "a stream to record"},
-                                                                {"in1", "a stream to record"},
-                                                                {"in2", "a stream to record"},
-                                                                {"in3", "a stream to record"},
-                                                                {"in4", "a stream to record"},
-                                                                {"in5", "a stream to record"},
-                                                                {"in6", "a stream to record"},
-                                                                {"in7", "a stream to record"}}};
+                                                              {"in1", "a stream to record"},
+                                                              {"in2", "a stream to record"},
+                                                              {"in3", "a stream to record"},
+                                                              {"in4", "a stream to record"},
+                                                              {"in5", "a stream to record"},
+                                                              {"in6", "a stream to record"},
+                                                              {"in7", "a stream to record"}}};
   static NodeContract contract() {
     NodeContract c("recorder", "writes the packets of its inputs in0..in7 to one recording file, replayed by player");
     for (const auto& port : kIn) c.optional_input(port);
     c.param(ParamSpec::path("path", "the recording to write (its folder is created); `percept info` describes it"));
-    c.param(ParamSpec::text_list("names", "stream names of in0, in1, ... (missing or empty: the port name)").defaults_to(std::vector<std::string>{}));
+    c.param(ParamSpec::text_list("names", "stream names of in0, in1, ... (missing or empty: the port name)")
+                .defaults_to(std::vector<std::string>{}));
     return c;
   }
 
@@ -66,9 +67,10 @@ class Recorder final : public Node {
       if (!stream_[i]) {
         const Serializer* s = find_serializer(p.type().name);
         if (s == nullptr)
-          ctx.fail(fmt::format("input '{}' carries {}, which has no serializer: the library defining it must register one with "
-                               "PERCEPT_REGISTER_SERIALIZER (percept/serialization.hpp)",
-                               kIn[i].name, p.type().name));
+          ctx.fail(
+              fmt::format("input '{}' carries {}, which has no serializer: the library defining it must register one with "
+                          "PERCEPT_REGISTER_SERIALIZER (percept/serialization.hpp)",
+                          kIn[i].name, p.type().name));
         stream_[i] = writer_->add_stream(name_[i], s->type, s->version);
       }
       writer_->write(*stream_[i], p);

@@ -54,7 +54,8 @@ class SimMicrophones final : public Node {
     f.channel_names = names_;
     f.samples.resize(window * sim_.audio.size());
     for (std::size_t c = 0; c < sim_.audio.size(); ++c)
-      std::copy_n(sim_.audio[c].begin() + static_cast<std::ptrdiff_t>(first), window, f.samples.begin() + static_cast<std::ptrdiff_t>(c * window));
+      std::copy_n(sim_.audio[c].begin() + static_cast<std::ptrdiff_t>(first), window,
+                  f.samples.begin() + static_cast<std::ptrdiff_t>(c * window));
     const Timestamp t = static_cast<Timestamp>((static_cast<__int128>(next_first_) * kNanosPerSecond) / sim_.sample_rate);
     ctx.emit(kFrames, t, std::move(f));
     next_first_ += hop_;

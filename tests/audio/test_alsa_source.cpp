@@ -19,8 +19,8 @@
 namespace percept {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::fresh_temp_dir;
+using ::testing::HasSubstr;
 
 class AlsaSourceTest : public ::testing::Test {
  protected:
@@ -105,8 +105,9 @@ TEST_F(AlsaSourceTest, FilePcmCaptureOfThirtyTwoBitAndFloatFormats) {
       for (int c = 0; c < 3; ++c)
         for (std::size_t i = 0; i < 1000; i += 37) {
           const std::size_t n = k * 1000 + i;
-          const float expected = format == "s32" ? static_cast<float>(static_cast<double>(s32[n * 3 + static_cast<std::size_t>(c)]) / 2147483648.0)
-                                                 : f32[n * 3 + static_cast<std::size_t>(c)];
+          const float expected = format == "s32"
+                                     ? static_cast<float>(static_cast<double>(s32[n * 3 + static_cast<std::size_t>(c)]) / 2147483648.0)
+                                     : f32[n * 3 + static_cast<std::size_t>(c)];
           ASSERT_EQ(frames[k].channel(c)[i], expected) << format << " frame " << k << " channel " << c << " sample " << i;
         }
   }
@@ -128,7 +129,8 @@ TEST_F(AlsaSourceTest, FilePcmPastItsEndGivesSilenceAndTheDurationStillEndsTheSo
 TEST_F(AlsaSourceTest, AHopLongerThanTheWindowSkipsTheSamplesBetween) {
   auto dir = fresh_temp_dir("alsa_hop");
   auto conf = write_file_pcm(dir, "cap", write_raw(dir / "in.raw", ramp_s16(16000, 2)));
-  NodeHarness h("alsa_source", {{"device", "cap"}, {"alsa_config", conf.string()}, {"window", "300"}, {"hop", "1000"}, {"duration", "0.5"}});
+  NodeHarness h("alsa_source",
+                {{"device", "cap"}, {"alsa_config", conf.string()}, {"window", "300"}, {"hop", "1000"}, {"duration", "0.5"}});
   h.run();
   const auto& frames = h.outputs("frames");
   ASSERT_EQ(frames.size(), 8u);  // starts 0, 1000, ..., 7000 (+300 ≤ 8000)
@@ -158,6 +160,19 @@ TEST_F(AlsaSourceTest, AnUnknownDeviceOrConfigurationIsAClearError) {
   expect_error({{"device", "cap"}, {"alsa_config", conf.string()}, {"duration", "0.01"}}, "fewer than one window of 1024");
 }
 
+TEST_F(AlsaSourceTest, ANonFiniteSampleFromAFloatDeviceIsAClearError) {
+  auto dir = fresh_temp_dir("alsa_nan");
+  std::vector<float> raw(2 * 4000, 0.01f);
+  raw[2 * 1500 + 1] = NAN;
+  auto conf = write_file_pcm(dir, "cap", write_raw(dir / "in.raw", raw));
+  try {
+    NodeHarness("alsa_source", {{"device", "cap"}, {"alsa_config", conf.string()}, {"format", "float"}, {"duration", "0.2"}}).run();
+    FAIL() << "a NaN from the device must stop the run";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("capture device 'cap' delivered a non-finite sample (channel 1, sample 1500)"));
+  }
+}
+
 // The live path end to end: a delayed noise pair captured through ALSA gives the azimuth.
 TEST_F(AlsaSourceTest, CapturedAudioGoesThroughTheDirectionOfArrivalBranch) {
   auto dir = fresh_temp_dir("alsa_doa");
@@ -184,8 +199,8 @@ nodes:
 // A device that plays a script: runs of samples (values ramp(k, c) on the device's own clock k),
 // overruns that lose some samples, and errors.
 struct Step {
-  long frames = 0;   // > 0: deliver this many frames
-  int error = 0;     // < 0: read() returns it
+  long frames = 0;        // > 0: deliver this many frames
+  int error = 0;          // < 0: read() returns it
   std::int64_t lost = 0;  // for an overrun: samples the device skips (recover() reports them)
   int recover_result = 0;
 };

@@ -141,9 +141,17 @@ TEST(AudioDoaPipeline, EveryVariantFindsTheSourceOnARecordingTheTestWrites) {
   spec.azimuth_deg = 125.0;  // bin 12
   spec.seed = 7;
   testing::write_recording(dir, spec);
-  const std::vector<VariantCase> cases = {{"", true},         {"none", true},        {"scot", true},           {"roth", true},
-                                          {"phat_beta", true}, {"interpolation_1", true}, {"srp", true},        {"block", false},
-                                          {"block_peak", false}, {"block+scot", false}, {"block+interpolation_1", false}};
+  const std::vector<VariantCase> cases = {{"", true},
+                                          {"none", true},
+                                          {"scot", true},
+                                          {"roth", true},
+                                          {"phat_beta", true},
+                                          {"interpolation_1", true},
+                                          {"srp", true},
+                                          {"block", false},
+                                          {"block_peak", false},
+                                          {"block+scot", false},
+                                          {"block+interpolation_1", false}};
   for (const auto& c : cases) {
     SCOPED_TRACE("variant '" + c.variant + "'");
     const auto out = run_pipeline(c.variant, {{"input", dir.string()}, {"geometry", (kSource / "config/arrays/robot_head.yaml").string()}});

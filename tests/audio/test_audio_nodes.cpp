@@ -56,6 +56,21 @@ TEST_F(AudioNodes, WavSourceEmitsOverlappingWindowsStampedAtTheirFirstSample) {
   }
 }
 
+TEST_F(AudioNodes, WavSourceWithAHopLongerThanTheWindowSkipsTheSamplesBetween) {
+  std::vector<float> data;
+  for (int i = 0; i < 20000; ++i) data.push_back(static_cast<float>(i) / 32768.0f);
+  auto path = write_wav("ramp_mono.wav", 1, 16000, data);
+  NodeHarness h("wav_source", {{"path", path.string()}, {"window", "300"}, {"hop", "1000"}});
+  h.run();
+  const auto frames = h.values<AudioFrame>("frames");
+  ASSERT_EQ(frames.size(), 20u);  // starts 0, 1000, ..., 19000 (+300 ≤ 20000)
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    EXPECT_EQ(frames[k].first_sample, static_cast<std::int64_t>(k * 1000));
+    EXPECT_EQ(frames[k].channel(0)[0], static_cast<float>(k * 1000) / 32768.0f) << "frame " << k;
+    EXPECT_EQ(frames[k].channel(0)[299], static_cast<float>(k * 1000 + 299) / 32768.0f) << "frame " << k;
+  }
+}
+
 TEST_F(AudioNodes, WavSourceSelectsAndReordersChannels) {
   std::vector<float> data;
   for (int i = 0; i < 2048; ++i) data.insert(data.end(), {0.1f, 0.2f, 0.3f});

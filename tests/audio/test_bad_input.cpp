@@ -16,8 +16,8 @@
 namespace percept {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Audio;
+using ::testing::HasSubstr;
 
 const std::string kHead = std::string(PERCEPT_SOURCE_DIR) + "/config/arrays/robot_head.yaml";
 
@@ -44,7 +44,8 @@ const Audio& pair() {
 TEST_F(BadAudioInput, FramesWhoseRateDiffersFromTheFirstAreRefusedByEveryEstimator) {
   for (const std::string type : {"gcc_phat", "gcc_block", "srp_phat"}) {
     SCOPED_TRACE(type);
-    NodeHarness h(type, type == "srp_phat" ? std::map<std::string, std::string>{{"geometry", kHead}} : std::map<std::string, std::string>{});
+    NodeHarness h(type,
+                  type == "srp_phat" ? std::map<std::string, std::string>{{"geometry", kHead}} : std::map<std::string, std::string>{});
     h.feed("frames", 0, testing::frame_of(pair(), 0, 1024));
     AudioFrame other = testing::frame_of(pair(), 512, 1024);
     other.sample_rate = 44100;
@@ -66,7 +67,8 @@ TEST_F(BadAudioInput, NonFiniteSamplesAreRefusedByEveryNodeThatReadsSamples) {
   for (const float bad : {NAN, INFINITY, -INFINITY}) {
     for (const std::string type : {"gcc_phat", "gcc_block", "srp_phat", "energy_gate"}) {
       SCOPED_TRACE(type);
-      NodeHarness h(type, type == "srp_phat" ? std::map<std::string, std::string>{{"geometry", kHead}} : std::map<std::string, std::string>{});
+      NodeHarness h(type,
+                    type == "srp_phat" ? std::map<std::string, std::string>{{"geometry", kHead}} : std::map<std::string, std::string>{});
       h.feed("frames", 0, testing::frame_of(pair(), 0, 1024));
       AudioFrame f = testing::frame_of(pair(), 512, 1024);
       f.channel(1)[10] = bad;

@@ -11,8 +11,8 @@
 namespace percept {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Audio;
+using ::testing::HasSubstr;
 
 class GccBlock : public ::testing::Test {
  protected:

@@ -9,6 +9,7 @@
 #include <complex>
 #include <random>
 
+#include "gcc.hpp"
 #include "percept/dsp/fft.hpp"
 #include "percept/harness.hpp"
 
@@ -188,6 +189,68 @@ TEST_F(GccPhat, FractionalDelaysOfSpeechGiveTheAzimuth) {
     std::sort(errors.begin(), errors.end());
     EXPECT_LE(errors[errors.size() / 2], 0.5) << "median error at θ = " << theta << "°";
   }
+}
+
+// lag_of() evaluates the interpolated correlation only around the peak; it must find what zero
+// padding the cross-spectrum to N·L bins and searching the whole padded inverse finds.
+TEST_F(GccPhat, InterpolationAroundThePeakEqualsZeroPaddingTheSpectrum) {
+  const auto noise = white_noise(16384, 4);
+  for (int factor : {4, 16}) {
+    audio::GccOptions options;
+    options.interpolation = factor;
+    options.max_lag_samples = 0.135 / 343.0 * 16000;
+    audio::Gcc gcc(1024, 16000, options);
+    double worst = 0;
+    for (double delay : {-5.3, -2.71, -0.4, 0.0, 1.17, 3.9, 6.2}) {
+      Audio a = delayed_pair(noise, -delay, 16000);
+      for (std::size_t start = 0; start + 1024 <= 16384; start += 2048) {
+        std::vector<std::span<const float>> ch = {std::span<const float>(a.samples[0]).subspan(start, 1024),
+                                                  std::span<const float>(a.samples[1]).subspan(start, 1024)};
+        gcc.analyze(ch);
+        std::vector<std::complex<float>> cross;
+        gcc.cross_spectrum(0, 1, cross);
+        const audio::LagEstimate e = gcc.lag_of(cross);
+        // The reference: the whole zero-padded inverse, its maximum within reach, the same parabola.
+        gcc.correlate(cross);
+        const long reach = static_cast<long>(std::floor(options.max_lag_samples * factor));
+        long best = -reach;
+        for (long m = -reach; m <= reach; ++m)
+          if (gcc.correlation_at(static_cast<double>(m) / factor) > gcc.correlation_at(static_cast<double>(best) / factor)) best = m;
+        double offset = 0;
+        if (best > -reach && best < reach) {
+          const double l = gcc.correlation_at((best - 1.0) / factor), c = gcc.correlation_at(static_cast<double>(best) / factor),
+                       r = gcc.correlation_at((best + 1.0) / factor);
+          if (l - 2 * c + r < 0) offset = std::clamp(0.5 * (l - r) / (l - 2 * c + r), -0.5, 0.5);
+        }
+        worst = std::max(worst, std::fabs(e.lag_samples - (static_cast<double>(best) + offset) / factor));
+        EXPECT_NEAR(e.peak, gcc.correlation_at(static_cast<double>(best) / factor), 1e-4);
+      }
+    }
+    EXPECT_LT(worst, 1e-3) << "factor " << factor << ": worst difference " << worst << " sample";
+  }
+}
+
+// SCOT divides by sqrt(G00·G11). With the window's own spectra (psd_smoothing 0) that is
+// |X0|·|X1| = |X0·X1*|: PHAT exactly. Smoothed over windows it differs, and still finds the delay.
+TEST_F(GccPhat, ScotOnOneWindowsSpectraIsPhatAndSmoothedItIsNot) {
+  Audio a = delayed_pair(white_noise(16384, 5), -lag_for(70.0), 16000);
+  auto azimuths = [&](std::map<std::string, std::string> params) {
+    std::vector<double> out;
+    for (const auto& d : run_gcc(a, 1024, 512, std::move(params)).values<DirectionEstimate>("direction")) out.push_back(d.azimuth_head_deg);
+    return out;
+  };
+  const auto phat = azimuths({{"weighting", "phat"}});
+  const auto scot_instant = azimuths({{"weighting", "scot"}, {"psd_smoothing", "0"}});
+  const auto scot = azimuths({{"weighting", "scot"}});
+  ASSERT_EQ(phat.size(), scot.size());
+  double same = 0, differs = 0;
+  for (std::size_t k = 0; k < phat.size(); ++k) {
+    same = std::max(same, std::fabs(phat[k] - scot_instant[k]));
+    differs = std::max(differs, std::fabs(phat[k] - scot[k]));
+    EXPECT_NEAR(scot[k], 70.0, 0.5);
+  }
+  EXPECT_LT(same, 1e-3);
+  EXPECT_GT(differs, 1e-3);
 }
 
 TEST_F(GccPhat, MonoInputIsAClearError) {

@@ -15,8 +15,8 @@
 namespace percept {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Audio;
+using ::testing::HasSubstr;
 
 const std::string kArrays = std::string(PERCEPT_SOURCE_DIR) + "/config/arrays/";
 
@@ -88,7 +88,8 @@ TEST_F(SrpPhat, ALinearArrayReportsTheFrontMirrorOfASourceBehind) {
   // Documented behaviour: two microphones cannot tell θ from −θ, so a source behind at −60° (300°)
   // reads as 60°.
   const std::vector<std::array<double, 2>> head = {{-0.0675, 0.0}, {0.0675, 0.0}};
-  const auto est = run_node("srp_phat", plane_wave(testing::gaussian(16384, 0.1, 13), -60.0, head), {{"geometry", kArrays + "robot_head.yaml"}});
+  const auto est =
+      run_node("srp_phat", plane_wave(testing::gaussian(16384, 0.1, 13), -60.0, head), {{"geometry", kArrays + "robot_head.yaml"}});
   for (const auto& d : est) EXPECT_NEAR(d.azimuth_head_deg, 60.0, 0.5);
 }
 

@@ -24,7 +24,8 @@ std::string hex(std::string_view bytes) {
 
 std::string unhex(std::string_view text) {
   std::string out;
-  for (std::size_t i = 0; i + 1 < text.size(); i += 2) out.push_back(static_cast<char>(std::stoi(std::string(text.substr(i, 2)), nullptr, 16)));
+  for (std::size_t i = 0; i + 1 < text.size(); i += 2)
+    out.push_back(static_cast<char>(std::stoi(std::string(text.substr(i, 2)), nullptr, 16)));
   return out;
 }
 
@@ -42,12 +43,12 @@ std::vector<Golden> goldens() {
   audio.channel_names = {"l", "r"};
   audio.samples = {0.5f, -1.0f, 0.25f, 0.0f};
   g.push_back({Packet::make(0, audio),
-               "803e0000"                          // i32 sample_rate 16000
-               "02000000"                          // i32 channels 2
-               "0004000000000000"                  // i64 first_sample 1024
-               "02000000" "010000006c" "0100000072"  // u32 2 names, "l", "r"
-               "04000000"                          // u32 4 samples
-               "0000003f" "000080bf" "0000803e" "00000000"});  // f32 0.5, -1, 0.25, 0
+               "803e0000"                             // i32 sample_rate 16000
+               "02000000"                             // i32 channels 2
+               "0004000000000000"                     // i64 first_sample 1024
+               "02000000010000006c0100000072"         // u32 2 names, "l", "r"
+               "04000000"                             // u32 4 samples
+               "0000003f000080bf0000803e00000000"});  // f32 0.5, -1, 0.25, 0
 
   cv::Mat pixels(1, 2, CV_16UC1);
   pixels.at<std::uint16_t>(0, 0) = 1;
@@ -63,7 +64,7 @@ std::vector<Golden> goldens() {
                "02000000"          // i32 cols 2
                "02"                // u8 depth 2 (CV_16U)
                "01"                // u8 channels 1
-               "0100" "0302"});    // pixels, row-major, each element little-endian
+               "01000302"});       // pixels, row-major, each element little-endian
 
   AngleHistogram h;
   h.edges_deg = {0, 90, 180};
@@ -71,10 +72,10 @@ std::vector<Golden> goldens() {
   h.observed = {1, 0};
   h.has_evidence = true;
   g.push_back({Packet::make(0, h),
-               "03000000" "0000000000000000" "0000000000805640" "0000000000806640"  // edges 0, 90, 180
-               "02000000" "000000000000d03f" "000000000000e83f"                    // probability 0.25, 0.75
-               "02000000" "0100"                                                    // observed 1, 0
-               "01"});                                                              // has_evidence
+               "03000000000000000000000000000000008056400000000000806640"  // edges 0, 90, 180
+               "02000000000000000000d03f000000000000e83f"                  // probability 0.25, 0.75
+               "020000000100"                                              // observed 1, 0
+               "01"});                                                     // has_evidence
 
   DirectionEstimate d;
   d.azimuth_head_deg = 45.5;
@@ -82,58 +83,65 @@ std::vector<Golden> goldens() {
   d.set_head_pan(10);
   d.evidence = "both";
   g.push_back({Packet::make(0, d),
-               "0000000000c04640"    // f64 azimuth_head_deg 45.5
-               "00"                  // elevation_head_deg absent
-               "000000000000e03f"    // f64 confidence 0.5
-               "01" "0000000000002440"  // head_pan_deg 10
-               "01" "0000000000c04b40"  // azimuth_body_deg 55.5
-               "04000000626f7468"});    // evidence "both"
+               "0000000000c04640"     // f64 azimuth_head_deg 45.5
+               "00"                   // elevation_head_deg absent
+               "000000000000e03f"     // f64 confidence 0.5
+               "010000000000002440"   // head_pan_deg 10
+               "010000000000c04b40"   // azimuth_body_deg 55.5
+               "04000000626f7468"});  // evidence "both"
 
   g.push_back({Packet::make(0, TimeDifferences{{TimeDifference{0, 1, 0.000125, 0.5}}}),
                "01000000"                             // u32 1 pair
-               "00000000" "01000000"                  // i32 mic_a 0, mic_b 1
-               "fca9f1d24d62203f" "000000000000e03f"});  // f64 tau_s 0.000125, score 0.5
+               "0000000001000000"                     // i32 mic_a 0, mic_b 1
+               "fca9f1d24d62203f000000000000e03f"});  // f64 tau_s 0.000125, score 0.5
 
   g.push_back({Packet::make(0, Detections{{Detection{Box{1, 2, 3, 4}, 0.5, "face"}}}),
-               "01000000"                                                                // u32 1 detection
-               "000000000000f03f" "0000000000000040" "0000000000000840" "0000000000001040"  // x y width height
-               "000000000000e03f"                                                        // score 0.5
-               "0400000066616365"});                                                     // label "face"
+               "01000000"                                                          // u32 1 detection
+               "000000000000f03f000000000000004000000000000008400000000000001040"  // x y width height
+               "000000000000e03f"                                                  // score 0.5
+               "0400000066616365"});                                               // label "face"
 
   g.push_back({Packet::make(0, Tracks{{Track{7, Box{1, 2, 3, 4}, 0.5}}}),
-               "01000000"                                                                // u32 1 track
-               "07000000"                                                                // i32 id 7
-               "000000000000f03f" "0000000000000040" "0000000000000840" "0000000000001040"  // x y width height
-               "000000000000e03f"});                                                     // confidence 0.5
+               "01000000"                                                          // u32 1 track
+               "07000000"                                                          // i32 id 7
+               "000000000000f03f000000000000004000000000000008400000000000001040"  // x y width height
+               "000000000000e03f"});                                               // confidence 0.5
 
   g.push_back({Packet::make(0, Pose2D{1.5, -2, 0.25, "floor"}),
-               "000000000000f83f" "00000000000000c0" "000000000000d03f"  // x 1.5, y -2, heading 0.25
-               "05000000666c6f6f72"});                                   // frame "floor"
+               "000000000000f83f00000000000000c0000000000000d03f"  // x 1.5, y -2, heading 0.25
+               "05000000666c6f6f72"});                             // frame "floor"
 
   g.push_back({Packet::make(0, ParticleSet{{Particle{1, 2, 0.5, 0.25}}, "image"}),
-               "05000000696d616765"                                                       // frame "image"
-               "01000000"                                                                 // u32 1 particle
-               "000000000000f03f" "0000000000000040" "000000000000e03f" "000000000000d03f"});  // x y heading weight
+               "05000000696d616765"                                                   // frame "image"
+               "01000000"                                                             // u32 1 particle
+               "000000000000f03f0000000000000040000000000000e03f000000000000d03f"});  // x y heading weight
 
   g.push_back({Packet::make(0, Flag{true}), "01"});
 
-  g.push_back({Packet::make(0, HeadCommand{30, -5, 90}), "0000000000003e40" "00000000000014c0" "0000000000805640"});
+  g.push_back({Packet::make(0, HeadCommand{30, -5, 90}), "0000000000003e4000000000000014c00000000000805640"});
 
-  g.push_back({Packet::make(0, BaseVelocity{0.5, -0.25}), "000000000000e03f" "000000000000d0bf"});
+  g.push_back({Packet::make(0, BaseVelocity{0.5, -0.25}), "000000000000e03f000000000000d0bf"});
 
-  g.push_back({Packet::make(0, Event{"start", "go"}), "050000007374617274" "02000000676f"});  // name "start", detail "go"
+  g.push_back({Packet::make(0, Event{"start", "go"}), "05000000737461727402000000676f"});  // name "start", detail "go"
   return g;
 }
 
 TEST(GoldenBytes, EveryStandardTypeIsCovered) {
   std::set<std::string> covered;
   for (const auto& g : goldens()) covered.insert(g.packet.type().name);
-  const std::set<std::string> standard{
-      message_type<AudioFrame>().name,   message_type<Image>().name,  message_type<AngleHistogram>().name,
-      message_type<DirectionEstimate>().name, message_type<TimeDifferences>().name, message_type<Detections>().name,
-      message_type<Tracks>().name,       message_type<Pose2D>().name, message_type<ParticleSet>().name,
-      message_type<Flag>().name,         message_type<HeadCommand>().name, message_type<BaseVelocity>().name,
-      message_type<Event>().name};
+  const std::set<std::string> standard{message_type<AudioFrame>().name,
+                                       message_type<Image>().name,
+                                       message_type<AngleHistogram>().name,
+                                       message_type<DirectionEstimate>().name,
+                                       message_type<TimeDifferences>().name,
+                                       message_type<Detections>().name,
+                                       message_type<Tracks>().name,
+                                       message_type<Pose2D>().name,
+                                       message_type<ParticleSet>().name,
+                                       message_type<Flag>().name,
+                                       message_type<HeadCommand>().name,
+                                       message_type<BaseVelocity>().name,
+                                       message_type<Event>().name};
   EXPECT_EQ(covered, standard);
   for (const auto& type : standard) EXPECT_NE(find_serializer(type), nullptr) << type;
 }

@@ -46,8 +46,9 @@ class RecordCli : public ::testing::Test {
   // Runs a shell command line in the temporary folder; `percept` (and $PERCEPT) is the CLI under test.
   Result Shell(const std::string& line) {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = "cd '" + dir_.string() + "' && PERCEPT='" + PERCEPT_CLI + "' && percept() { env -u PERCEPT_PLUGIN_PATH \"$PERCEPT\" \"$@\"; }; { " +
-                                line + "; } >'" + out.string() + "' 2>'" + err.string() + "'";
+    const std::string command = "cd '" + dir_.string() + "' && PERCEPT='" + PERCEPT_CLI +
+                                "' && percept() { env -u PERCEPT_PLUGIN_PATH \"$PERCEPT\" \"$@\"; }; { " + line + "; } >'" + out.string() +
+                                "' 2>'" + err.string() + "'";
     const int status = std::system(command.c_str());
     return Result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
   }
@@ -115,8 +116,9 @@ nodes:
   play: {type: player, params: {path: source.prec, rate: 1}}
 )");
   // exec: $! is then the recorder's own process, not a subshell around it.
-  r = Shell("(exec env -u PERCEPT_PLUGIN_PATH \"$PERCEPT\" record slow.yaml --stream play.out0 -o killed.prec --out slow --quiet) & "
-            "pid=$!; sleep 1.2; kill -9 $pid; wait $pid");
+  r = Shell(
+      "(exec env -u PERCEPT_PLUGIN_PATH \"$PERCEPT\" record slow.yaml --stream play.out0 -o killed.prec --out slow --quiet) & "
+      "pid=$!; sleep 1.2; kill -9 $pid; wait $pid");
   EXPECT_EQ(r.code, 128 + 9) << Show(r);
 
   percept::RecordingReader reader((dir_ / "killed.prec").string());

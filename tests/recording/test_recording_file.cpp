@@ -30,6 +30,16 @@ PERCEPT_MESSAGE_TYPE(percept::Unrecordable, "Unrecordable", "a type without a se
 namespace percept {
 namespace {
 
+std::string hex(std::string_view bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : bytes) {
+    out.push_back(digits[c >> 4]);
+    out.push_back(digits[c & 15]);
+  }
+  return out;
+}
+
 class RecordingFile : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -110,18 +120,15 @@ TEST_F(RecordingFile, HasTheDocumentedBytes) {
   w.write(w.add_stream("s", "Flag", 1), Packet::make(5, Flag{true}));
   w.finish(CloseReason::kStopped);
   // CRC-32 values from Python's zlib.crc32 over each record's size, kind and body.
-  const std::string expected = std::string("\x89PERCEPT", 8) + std::string("\x01\x00\x00\x00", 4) +  // magic, format 1
-                               // stream: size 21, kind 1, id 0, name "s", type "Flag", type version 1, crc
-                               std::string("\x15\x00\x00\x00\x01", 5) + std::string("\x00\x00\x00\x00", 4) +
-                               std::string("\x01\x00\x00\x00s", 5) + std::string("\x04\x00\x00\x00" "Flag", 8) +
-                               std::string("\x01\x00\x00\x00", 4) + std::string("\x89\xac\x63\xaf", 4) +
-                               // packet: size 13, kind 2, stream 0, timestamp 5, payload 01, crc
-                               std::string("\x0d\x00\x00\x00\x02", 5) + std::string("\x00\x00\x00\x00", 4) +
-                               std::string("\x05\x00\x00\x00\x00\x00\x00\x00", 8) + std::string("\x01", 1) +
-                               std::string("\xd2\xb1\x4e\x48", 4) +
-                               // end: size 1, kind 3, reason 1 (stopped), crc
-                               std::string("\x01\x00\x00\x00\x03\x01", 6) + std::string("\x53\x11\xb4\x26", 4);
-  EXPECT_EQ(slurp(path), expected);
+  const std::string expected =
+      "895045524345505401000000"                            // magic \x89PERCEPT, u32 format 1
+      "1500000001"                                          // stream record: body size 21, kind 1
+      "00000000010000007304000000466c61670100000089ac63af"  // id 0, name "s", type "Flag", type version 1, crc
+      "0d00000002"                                          // packet record: body size 13, kind 2
+      "00000000050000000000000001d2b14e48"                  // stream 0, timestamp 5, payload 01 (true), crc
+      "010000000301"                                        // end record: body size 1, kind 3, reason 1 (stopped)
+      "5311b426";                                           // crc
+  EXPECT_EQ(hex(slurp(path)), expected);
   EXPECT_EQ(crc32("123456789"), 0xCBF43926u) << "the standard CRC-32 check value";
 }
 

@@ -9,3 +9,19 @@ target_link_libraries(test_acoustics PRIVATE percept_acoustics)
 percept_test(test_acoustics_accuracy accuracy
   test_acoustics_accuracy.cpp)
 target_link_libraries(test_acoustics_accuracy PRIVATE percept_acoustics)
+
+# Scene files, the simulator's signals, `percept simulate` and the percept_sim nodes.
+percept_test(test_scene unit
+  test_scene_parser.cpp
+  test_scene_signals.cpp)
+target_link_libraries(test_scene PRIVATE percept_scene)
+percept_test(test_scene_simulation integration
+  test_scene_simulation.cpp
+  test_sim_nodes.cpp)
+target_link_libraries(test_scene_simulation PRIVATE percept_scene)
+add_dependencies(test_scene_simulation percept_sim)
+
+# Builds the quick audio data set three times: tens of seconds.
+percept_test(test_audio_dataset accuracy
+  test_audio_dataset.cpp)
+add_dependencies(test_audio_dataset percept_sim)

@@ -57,8 +57,8 @@ class SceneTest : public ::testing::Test {
 
   CliResult percept(const std::string& args) {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = "env -u PERCEPT_PLUGIN_PATH '" + std::string(PERCEPT_CLI) + "' " + args + " >'" + out.string() + "' 2>'" +
-                                err.string() + "'";
+    const std::string command =
+        "env -u PERCEPT_PLUGIN_PATH '" + std::string(PERCEPT_CLI) + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
     const int status = std::system(command.c_str());
     CliResult r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -70,7 +70,9 @@ class SceneTest : public ::testing::Test {
   fs::path dir_;
 };
 
-inline std::string show(const CliResult& r) { return "exit " + std::to_string(r.code) + "\n--- stdout:\n" + r.out + "--- stderr:\n" + r.err; }
+inline std::string show(const CliResult& r) {
+  return "exit " + std::to_string(r.code) + "\n--- stdout:\n" + r.out + "--- stderr:\n" + r.err;
+}
 
 // truth.csv as a table of strings: header name -> column of cells.
 inline std::map<std::string, std::vector<std::string>> read_csv_columns(const fs::path& p) {

@@ -16,6 +16,9 @@
 namespace percept::scene {
 namespace {
 
+namespace fs = std::filesystem;
+using test_support::CliResult;
+
 using test_support::SceneTest;
 using test_support::show;
 using test_support::slurp;
@@ -76,7 +79,9 @@ TEST_F(AudioDataset, QuickSubsetIsCompleteSeparatedAndReproducible) {
     bool spoke = false;
     for (std::size_t k = 0; k < truth.at("t").size(); ++k) {
       const double t = std::stod(truth.at("t")[k]);
-      if (t < 1.0) EXPECT_EQ(truth.at("speaking")[k], "0") << "t = " << t;
+      if (t < 1.0) {
+        EXPECT_EQ(truth.at("speaking")[k], "0") << "t = " << t;
+      }
       spoke = spoke || truth.at("speaking")[k] == "1";
       EXPECT_NEAR(std::stod(truth.at("speaker_azimuth_head_deg")[k]), r.azimuth, 1e-4);
       EXPECT_NEAR(std::stod(truth.at("speaker_elevation_head_deg")[k]), 0.0, 1e-4) << "mouth at the microphones' height";

@@ -15,8 +15,11 @@
 namespace percept::scene {
 namespace {
 
-using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+using test_support::CliResult;
+
 using test_support::SceneTest;
+using ::testing::HasSubstr;
 
 class SceneParser : public SceneTest {
  protected:

@@ -21,6 +21,7 @@ constexpr int kRate = 16000;
 constexpr double kC = 343.0;
 
 // Welch estimate of the real part of the coherence between two signals, per bin of a 512-point FFT.
+// One bin's estimate from 20 s still scatters by ~0.03, so tests average 9 neighbouring bins.
 std::vector<double> coherence(const std::vector<float>& a, const std::vector<float>& b) {
   constexpr std::size_t n = 512;
   dsp::RealFft fft(n);
@@ -59,8 +60,13 @@ TEST(DiffuseNoise, CoherenceIsTheSphericalSincAtEveryPairDistance) {
     const auto g = coherence(y[static_cast<std::size_t>(i)], y[static_cast<std::size_t>(j)]);
     for (double f : {250.0, 1000.0, 1500.0, 2500.0, 4000.0, 6000.0}) {
       const auto k = static_cast<std::size_t>(f * 512 / kRate);
-      const double x = 2 * std::numbers::pi * (static_cast<double>(k) * kRate / 512) * d / kC;
-      EXPECT_NEAR(g[k], std::sin(x) / x, 0.05) << "pair " << i << "-" << j << " (" << d << " m) at " << f << " Hz";
+      double measured = 0, expected = 0;
+      for (std::size_t b = k - 4; b <= k + 4; ++b) {
+        const double x = 2 * std::numbers::pi * (static_cast<double>(b) * kRate / 512) * d / kC;
+        measured += g[b] / 9;
+        expected += std::sin(x) / x / 9;
+      }
+      EXPECT_NEAR(measured, expected, 0.05) << "pair " << i << "-" << j << " (" << d << " m) at " << f << " Hz";
     }
   }
   double power = 0;
@@ -76,8 +82,13 @@ TEST(DiffuseNoise, CylindricalFieldHasBesselCoherence) {
   const auto g = coherence(y[0], y[1]);
   for (double f : {500.0, 1200.0, 2000.0, 3500.0}) {
     const auto k = static_cast<std::size_t>(f * 512 / kRate);
-    const double x = 2 * std::numbers::pi * (static_cast<double>(k) * kRate / 512) * 0.2 / kC;
-    EXPECT_NEAR(g[k], std::cyl_bessel_j(0.0, x), 0.05) << f << " Hz";
+    double measured = 0, expected = 0;
+    for (std::size_t b = k - 4; b <= k + 4; ++b) {
+      const double x = 2 * std::numbers::pi * (static_cast<double>(b) * kRate / 512) * 0.2 / kC;
+      measured += g[b] / 9;
+      expected += std::cyl_bessel_j(0.0, x) / 9;
+    }
+    EXPECT_NEAR(measured, expected, 0.05) << f << " Hz";
   }
 }
 
@@ -98,7 +109,8 @@ TEST(DiffuseNoise, JacobiEigenvectorsDiagonalizeTheMatrix) {
 TEST(Resample, SineKeepsItsFrequencyAndAmplitude) {
   const int from = 22050;
   std::vector<float> x(from);
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(0.5 * std::sin(2 * std::numbers::pi * 1000.0 * static_cast<double>(i) / from));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] = static_cast<float>(0.5 * std::sin(2 * std::numbers::pi * 1000.0 * static_cast<double>(i) / from));
   const auto y = resample(x, from, kRate);
   ASSERT_EQ(y.size(), static_cast<std::size_t>(kRate));
   double worst = 0;
@@ -110,7 +122,8 @@ TEST(Resample, SineKeepsItsFrequencyAndAmplitude) {
 TEST(Resample, ToneAboveTheNewNyquistIsRemoved) {
   const int from = 44100;
   std::vector<float> x(from);
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(std::sin(2 * std::numbers::pi * 11000.0 * static_cast<double>(i) / from));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] = static_cast<float>(std::sin(2 * std::numbers::pi * 11000.0 * static_cast<double>(i) / from));
   const auto y = resample(x, from, kRate);
   EXPECT_LT(rms(std::span<const float>(y).subspan(2000, y.size() - 4000)), 1e-3) << "11 kHz cannot exist at 16 kHz: it must not alias";
 }

@@ -21,10 +21,13 @@
 namespace percept::scene {
 namespace {
 
-using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+using test_support::CliResult;
+
 using test_support::SceneTest;
 using test_support::show;
 using test_support::slurp;
+using ::testing::HasSubstr;
 
 constexpr int kRate = 16000;
 constexpr double kC = 343.0, kD = 0.135;
@@ -94,15 +97,18 @@ people:
       - {{start: 1.2, file: noise_voice.wav}}
 duration: 3.0
 )yaml",
-                                                                                     azimuth));
+                                                                                    azimuth));
     const CliResult r = simulate(scene, dir_ / "out");
     ASSERT_EQ(r.code, 0) << show(r);
     const MultiAudio audio = read_channels(dir_ / "out" / "audio.wav");
     ASSERT_EQ(audio.channels.size(), 2u);
     ASSERT_EQ(audio.sample_rate, kRate);
     const double expected = kD * std::cos(azimuth * std::numbers::pi / 180.0) / kC * kRate;
-    const double lag = measure_lag(audio.channels[0], audio.channels[1], static_cast<std::size_t>(1.3 * kRate), static_cast<std::size_t>(2.6 * kRate));
+    const double lag =
+        measure_lag(audio.channels[0], audio.channels[1], static_cast<std::size_t>(1.3 * kRate), static_cast<std::size_t>(2.6 * kRate));
     EXPECT_NEAR(lag, expected, 0.05) << "channel 0 (left) must trail channel 1 (right) by d·cos θ / c";
+    fmt::print("azimuth {:5.1f}°: channel 0 lags by {:+.4f} samples, d·cos θ / c = {:+.4f} ({:+.4f})\n", azimuth, lag, expected,
+               lag - expected);
   }
 }
 
@@ -118,7 +124,8 @@ std::vector<double> measured_snr(const fs::path& noisy, const fs::path& clean) {
     for (std::size_t r = 0; r < truth.at("t").size(); ++r) {
       if (truth.at("speaking")[r] != "1") continue;
       const double t = std::stod(truth.at("t")[r]);
-      const auto first = static_cast<std::size_t>(std::lround(t * kRate)), last = static_cast<std::size_t>(std::lround((t + 1.0 / 30) * kRate));
+      const auto first = static_cast<std::size_t>(std::lround(t * kRate)),
+                 last = static_cast<std::size_t>(std::lround((t + 1.0 / 30) * kRate));
       for (std::size_t i = first; i < last && i < a.channels[c].size(); ++i) {
         const double s = b.channels[c][i], n = static_cast<double>(a.channels[c][i]) - s;
         speech += s * s;
@@ -168,6 +175,7 @@ people:
     const auto snr = measured_snr(dir_ / c.name, dir_ / (c.name + "_clean"));
     ASSERT_EQ(snr.size(), 2u);
     for (std::size_t ch = 0; ch < 2; ++ch) EXPECT_NEAR(snr[ch], c.snr, 0.5) << "channel " << ch;
+    fmt::print("{}: requested {} dB, measured {:.3f} / {:.3f} dB\n", c.name, c.snr, snr[0], snr[1]);
     EXPECT_EQ(test_support::json_field(slurp(dir_ / c.name / "conditions.json"), "snr_db"), fmt::format("{}", c.snr));
   }
 }
@@ -191,8 +199,9 @@ duration: 4.5
   const CliResult r = simulate(scene, dir_ / "out");
   ASSERT_EQ(r.code, 0) << show(r);
   const auto truth = test_support::read_csv_columns(dir_ / "out" / "truth.csv");
-  EXPECT_EQ(slurp(dir_ / "out" / "truth.csv").substr(0, 112),
-            "t,speaker_azimuth_head_deg,speaker_elevation_head_deg,speaker_azimuth_body_deg,speaking,in_view,head_pan_deg\n");
+  EXPECT_TRUE(
+      slurp(dir_ / "out" / "truth.csv")
+          .starts_with("t,speaker_azimuth_head_deg,speaker_elevation_head_deg,speaker_azimuth_body_deg,speaking,in_view,head_pan_deg\n"));
   ASSERT_EQ(truth.at("t").size(), 135u) << "30 rows per second for t < 4.5 s";
   struct P {
     double t, x, y, z;
@@ -203,7 +212,7 @@ duration: 4.5
     const double t = static_cast<double>(k) / 30.0;
     EXPECT_NEAR(std::stod(truth.at("t")[k]), t, 1e-9);
     const std::size_t seg = t < 2 ? 0 : 1;
-    const double u = (t - path[seg].t) / (path[seg + 1].t - path[seg].t);
+    const double u = std::min(1.0, (t - path[seg].t) / (path[seg + 1].t - path[seg].t));  // held after the last waypoint
     const double x = path[seg].x + u * (path[seg + 1].x - path[seg].x), y = path[seg].y + u * (path[seg + 1].y - path[seg].y),
                  z = path[seg].z + u * (path[seg + 1].z - path[seg].z);
     // The room-frame bearing from the head, minus the head's yaw, wrapped to (−180°, 180°].
@@ -286,7 +295,8 @@ people:
   EXPECT_EQ(first, 45u) << "the first row at or after 1.5 s";
   const MultiAudio a = read_channels(dir_ / "out" / "audio.wav");
   double before = 0;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(1.4 * kRate); ++i) before = std::max(before, static_cast<double>(std::fabs(a.channels[0][i])));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(1.4 * kRate); ++i)
+    before = std::max(before, static_cast<double>(std::fabs(a.channels[0][i])));
   EXPECT_EQ(before, 0.0) << "silence before the utterance (no noise in this scene)";
 }
 

@@ -15,9 +15,12 @@
 namespace percept::scene {
 namespace {
 
-using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+using test_support::CliResult;
+
 using test_support::SceneTest;
 using test_support::show;
+using ::testing::HasSubstr;
 
 constexpr int kRate = 16000;
 
@@ -58,7 +61,8 @@ void expect_frames_equal_file(const NodeHarness& h, const MultiAudio& file, std:
     EXPECT_EQ(f.channel_names, (std::vector<std::string>{"left", "right"}));
     for (int c = 0; c < 2; ++c)
       for (std::size_t i = 0; i < window; ++i)
-        ASSERT_EQ(f.channel(c)[i], file.channels[static_cast<std::size_t>(c)][k * hop + i]) << "frame " << k << " channel " << c << " sample " << i;
+        ASSERT_EQ(f.channel(c)[i], file.channels[static_cast<std::size_t>(c)][k * hop + i])
+            << "frame " << k << " channel " << c << " sample " << i;
   }
 }
 
@@ -119,13 +123,17 @@ TEST_F(SimNodes, TruthSourceStreamsEveryRowAtItsTime) {
 }
 
 TEST_F(SimNodes, TruthSourceRefusesMalformedFilesNamingLineAndColumn) {
-  const std::string header = "t,speaker_azimuth_head_deg,speaker_elevation_head_deg,speaker_azimuth_body_deg,speaking,in_view,head_pan_deg\n";
+  const std::string header =
+      "t,speaker_azimuth_head_deg,speaker_elevation_head_deg,speaker_azimuth_body_deg,speaking,in_view,head_pan_deg\n";
   const struct {
     std::string name, text, message;
   } cases[] = {
-      {"missing", "t,speaker_azimuth_head_deg,speaking\n0,90,1\n", "truth.csv:1:1: the truth file lacks the columns speaker_elevation_head_deg"},
-      {"order", header + "0,90,0,90,1,,0\n0.5,90,0,90,1,,0\n0.25,90,0,90,1,,0\n", ":4:1: times must increase, but t = 0.25 s follows 0.5 s"},
-      {"cell", header + "0,90,0,90,1,,0\n0.1,ninety,0,90,1,,0\n", ":3:5: speaker_azimuth_head_deg must be a number of degrees or empty, got 'ninety'"},
+      {"missing", "t,speaker_azimuth_head_deg,speaking\n0,90,1\n",
+       "truth.csv:1:1: the truth file lacks the columns speaker_elevation_head_deg"},
+      {"order", header + "0,90,0,90,1,,0\n0.5,90,0,90,1,,0\n0.25,90,0,90,1,,0\n",
+       ":4:1: times must increase, but t = 0.25 s follows 0.5 s"},
+      {"cell", header + "0,90,0,90,1,,0\n0.1,ninety,0,90,1,,0\n",
+       ":3:5: speaker_azimuth_head_deg must be a number of degrees or empty, got 'ninety'"},
       {"flag", header + "0,90,0,90,yes,,0\n", ":2:11: speaking must be 0, 1 or empty, got 'yes'"},
       {"cells", header + "0,90,0,90,1,0\n", ":2:1: the row has 6 cells, the header 7"},
   };

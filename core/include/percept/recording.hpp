@@ -144,6 +144,7 @@ class RecordingReader {
   Timestamp last_any_ = kTimestampMin;
   std::uint64_t records_ = 0;
   bool done_ = false;
+  bool seek_ = false;  // the stream is not at position_ (a payload was skipped)
   RecordingEnd end_ = RecordingEnd::kCutShort;
   std::optional<CloseReason> end_reason_;
   std::string problem_;

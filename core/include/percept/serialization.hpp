@@ -52,7 +52,7 @@ class ByteWriter {
   void boolean(bool v) { u8(v ? 1 : 0); }
   // A u32 element count; throws SerializationError beyond 2^32 - 1.
   void count(std::size_t n);
-  void string(std::string_view s);  // count, then the bytes
+  void string(std::string_view s);                    // count, then the bytes
   void optional_f64(const std::optional<double>& v);  // u8 0 (absent) or 1 then the value
   void f32_array(std::span<const float> values);      // count, then the elements
   void f64_array(std::span<const double> values);
@@ -145,6 +145,6 @@ bool register_serializer(std::uint32_t version, std::function<void(const T&, Byt
 #define PERCEPT_SERIALIZER_CONCAT(a, b) PERCEPT_SERIALIZER_CONCAT_INNER(a, b)
 // Registers a serializer for message type T when its library is loaded: the version, then the write
 // function (const T&, ByteWriter&) and the read function (ByteReader&, std::uint32_t version) -> T.
-#define PERCEPT_REGISTER_SERIALIZER(T, VERSION, ...)                                                        \
+#define PERCEPT_REGISTER_SERIALIZER(T, VERSION, ...)                                                       \
   [[maybe_unused]] static const bool PERCEPT_SERIALIZER_CONCAT(percept_serializer_registered_, __LINE__) = \
       ::percept::register_serializer<T>(VERSION, __VA_ARGS__)

@@ -89,9 +89,10 @@ AudioDatasetSummary make_audio_dataset(const AudioDatasetOptions& options) {
   const fs::path speech = options.data / "audio" / "speech", noise = options.data / "audio" / "noise" / kNoiseFile;
   auto require = [&](const fs::path& p) {
     if (!fs::exists(p))
-      throw std::runtime_error(fmt::format("the audio data set needs '{}', which does not exist; pass the shared data folder with --data DIR "
-                                           "(../shared/data/README.md)",
-                                           p.string()));
+      throw std::runtime_error(
+          fmt::format("the audio data set needs '{}', which does not exist; pass the shared data folder with --data DIR "
+                      "(../shared/data/README.md)",
+                      p.string()));
   };
   require(noise);
   for (const auto& split : kUtterances)
@@ -170,8 +171,8 @@ AudioDatasetSummary make_audio_dataset(const AudioDatasetOptions& options) {
           const double snr_dishes = snr - 10.0 * std::log10(kShares[0]), snr_diffuse = snr - 10.0 * std::log10(kShares[1]),
                        snr_sensor = snr - 10.0 * std::log10(kShares[2]);
           t += "noise:\n";
-          t += fmt::format("  - {{type: point, name: dishes, file: {}, position: {}, offset: {}, snr_db: {}}}\n", path_from_to(noise, p.dir),
-                           vec(dishes), num(offset), num(snr_dishes));
+          t += fmt::format("  - {{type: point, name: dishes, file: {}, position: {}, offset: {}, snr_db: {}}}\n",
+                           path_from_to(noise, p.dir), vec(dishes), num(offset), num(snr_dishes));
           t += fmt::format("  - {{type: diffuse, name: diffuse, spectrum: pink, snr_db: {}}}\n", num(snr_diffuse));
           t += fmt::format("  - {{type: sensor, name: sensor, snr_db: {}}}\n", num(snr_sensor));
           t += fmt::format("conditions: {{split: {}, t60_s: {}, snr_db: {}, azimuth_deg: {}, room: {}-{}}}\n", split, num(t60), num(snr),
@@ -226,8 +227,8 @@ AudioDatasetSummary make_audio_dataset(const AudioDatasetOptions& options) {
   AudioDatasetSummary summary;
   std::string index = "split,recording,t60_s,snr_db,azimuth_deg,distance_m,room,utterance,duration_s\n";
   for (const auto& p : plan) {
-    index += fmt::format("{},{},{},{},{},{},{}-{},{},{}\n", p.split, p.name, num(p.t60), num(p.snr), num(p.azimuth), num(p.distance), p.split,
-                         p.room, p.utterance, num(p.duration));
+    index += fmt::format("{},{},{},{},{},{},{}-{},{},{}\n", p.split, p.name, num(p.t60), num(p.snr), num(p.azimuth), num(p.distance),
+                         p.split, p.room, p.utterance, num(p.duration));
     summary.audio_seconds += p.duration;
   }
   summary.recordings = plan.size();
@@ -245,7 +246,8 @@ AudioDatasetSummary make_audio_dataset(const AudioDatasetOptions& options) {
   for (int s = 0; s < 3; ++s) {
     j.begin_object(kDatasetSplits[s]);
     j.strings("utterances", kUtterances[static_cast<std::size_t>(s)]);
-    j.numbers("noise_segment_s", {std::round(kNoiseSegments[s] * noise_seconds * 10) / 10, std::round(kNoiseSegments[s + 1] * noise_seconds * 10) / 10});
+    j.numbers("noise_segment_s",
+              {std::round(kNoiseSegments[s] * noise_seconds * 10) / 10, std::round(kNoiseSegments[s + 1] * noise_seconds * 10) / 10});
     j.value("rooms", kRoomsPerSplit);
     j.end_object();
   }

@@ -1,8 +1,8 @@
 #include "scene/audio_file.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
 #include <sndfile.h>
+#include <algorithm>
 
 #include <algorithm>
 #include <cmath>

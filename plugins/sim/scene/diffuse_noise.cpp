@@ -69,7 +69,8 @@ std::vector<std::vector<float>> diffuse_noise(std::span<const Vec3> mics, std::s
   for (std::size_t k = 1; k < fft.bins(); ++k) {
     const double f = static_cast<double>(k) * sample_rate / static_cast<double>(n);
     for (std::size_t a = 0; a < m; ++a)
-      for (std::size_t b = 0; b < m; ++b) gamma[a * m + b] = a == b ? 1.0 : diffuse_coherence(field, f, acoustics::distance(mics[a], mics[b]), speed_of_sound);
+      for (std::size_t b = 0; b < m; ++b)
+        gamma[a * m + b] = a == b ? 1.0 : diffuse_coherence(field, f, acoustics::distance(mics[a], mics[b]), speed_of_sound);
     symmetric_eigen(gamma, vectors, m);
     // Pink: power ∝ 1/f, held below 50 Hz so the lowest bins do not dominate.
     const double shape = spectrum == NoiseSpectrum::kPink ? std::sqrt(50.0 / std::max(f, 50.0)) : 1.0;

@@ -66,12 +66,14 @@ bool espeak_available() { return !find_espeak().empty(); }
 MonoAudio synthesize(const EspeakRequest& request) {
   const fs::path exe = find_espeak();
   if (exe.empty())
-    throw std::runtime_error(fmt::format("espeak-ng is not installed, so the text \"{}\" cannot be spoken; install it "
-                                         "(`apt-get install espeak-ng`) or give the utterance a recorded `file`",
-                                         request.text));
+    throw std::runtime_error(
+        fmt::format("espeak-ng is not installed, so the text \"{}\" cannot be spoken; install it "
+                    "(`apt-get install espeak-ng`) or give the utterance a recorded `file`",
+                    request.text));
   TempFile wav(".wav"), log(".txt");
-  std::vector<std::string> args = {exe.string(), "-v", request.voice,       "-s", std::to_string(request.speed), "-p",
-                                   std::to_string(request.pitch),           "-w", wav.path().string(),           "--", request.text};
+  std::vector<std::string> args = {
+      exe.string(),        "-v", request.voice, "-s", std::to_string(request.speed), "-p", std::to_string(request.pitch), "-w",
+      wav.path().string(), "--", request.text};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

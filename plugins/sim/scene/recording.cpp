@@ -45,8 +45,10 @@ std::string microphones_yaml(const Scene& scene, const Simulation& sim) {
   std::string out =
       "# Microphone geometry of this recording, written by `percept simulate`. Positions are in the head frame\n"
       "# (conventions.md: x to the right, y ahead, z up; metres from the head centre); room_position in the room frame.\n";
-  out += fmt::format("sample_rate: {}\nspeed_of_sound: {}\nchannels: {}\n", sim.sample_rate, yaml_number(scene.speed_of_sound), m.positions.size());
-  if (m.positions.size() >= 2) out += fmt::format("distance: {}  # between channels 0 and 1\n", yaml_number(acoustics::distance(m.positions[0], m.positions[1])));
+  out += fmt::format("sample_rate: {}\nspeed_of_sound: {}\nchannels: {}\n", sim.sample_rate, yaml_number(scene.speed_of_sound),
+                     m.positions.size());
+  if (m.positions.size() >= 2)
+    out += fmt::format("distance: {}  # between channels 0 and 1\n", yaml_number(acoustics::distance(m.positions[0], m.positions[1])));
   out += fmt::format("preset: {}\n", m.preset.empty() ? "custom" : m.preset);
   out += fmt::format("head: {{position: {}, yaw_deg: {}}}\n", yaml_vec(scene.head.position), yaml_number(scene.head.yaw_deg));
   out += "microphones:\n";

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "acoustics/room.hpp"
-#include "scene/head.hpp"
 #include "percept/runtime/diagnostics.hpp"
+#include "scene/head.hpp"
 
 namespace percept::scene {
 
@@ -26,7 +26,7 @@ enum class SampleFormat { kFloat32, kPcm16 };
 
 struct RoomSpec {
   Vec3 size;
-  std::optional<double> t60;                 // target T60 (s); 0 is anechoic
+  std::optional<double> t60;                        // target T60 (s); 0 is anechoic
   std::optional<std::array<double, 6>> absorption;  // per wall (acoustics::Wall order), when no t60
   acoustics::T60Formula formula = acoustics::T60Formula::kImageLattice;
   int max_order = -1;  // −1: every image within the RIR's length
@@ -60,7 +60,7 @@ struct Voice {
 };
 
 struct Utterance {
-  double start = 0;                 // s: the first voiced sample (leading silence is trimmed)
+  double start = 0;                // s: the first voiced sample (leading silence is trimmed)
   std::optional<double> duration;  // cut after this many seconds
   Voice voice;
   SourceLocation where;
@@ -68,7 +68,7 @@ struct Utterance {
 
 struct Person {
   std::string name;
-  bool target = false;  // the speaker truth.csv describes
+  bool target = false;               // the speaker truth.csv describes
   std::vector<Waypoint> trajectory;  // time-ordered, at least one
   std::vector<Utterance> utterances;
   double level_db = -30;  // speech RMS 1 m in front of the mouth (free field), dB re full scale
@@ -90,8 +90,8 @@ struct NoiseSpec {
   double offset = 0;
   bool random_offset = false;
   // diffuse: the spectrum and the field's geometry
-  std::string spectrum = "pink";     // white, pink
-  std::string field = "spherical";   // spherical, cylindrical
+  std::string spectrum = "pink";    // white, pink
+  std::string field = "spherical";  // spherical, cylindrical
   // babble: `talkers` people at random places, each looping a shuffled list of `files`
   int talkers = 6;
   std::vector<std::filesystem::path> files;

@@ -28,8 +28,8 @@ class SceneParser {
   Scene parse(Scene scene) {
     const std::optional<YAML::Node> root = r_.load("scene file");
     if (!root) return scene;
-    std::set<std::string> allowed = {"scene",       "doc",  "seed", "duration", "sample_rate", "speed_of_sound", "sample_format", "room",
-                                     "head",        "microphones", "people", "noise", "conditions"};
+    std::set<std::string> allowed = {"scene", "doc",  "seed",        "duration", "sample_rate", "speed_of_sound", "sample_format",
+                                     "room",  "head", "microphones", "people",   "noise",       "conditions"};
     allowed.insert(kPlaceholders.begin(), kPlaceholders.end());
     if (!r_.check_map(*root, "", allowed, "the scene")) return scene;
     Yaml& top = *root;
@@ -46,7 +46,8 @@ class SceneParser {
     }
     if (Yaml d = top["duration"]) {
       scene.duration = positive(d, "duration", "the duration (s)");
-      if (scene.duration && *scene.duration > 3600) r_.error(d, "duration", "a scene may last at most 3600 s", "split it into several scenes");
+      if (scene.duration && *scene.duration > 3600)
+        r_.error(d, "duration", "a scene may last at most 3600 s", "split it into several scenes");
     }
     if (Yaml s = top["sample_rate"]) {
       if (auto v = r_.integer(s, "sample_rate", "the sample rate (Hz)")) {
@@ -57,6 +58,7 @@ class SceneParser {
       }
     }
     if (Yaml c = top["speed_of_sound"]) scene.speed_of_sound = positive(c, "speed_of_sound", "the speed of sound (m/s)").value_or(343.0);
+    speed_of_sound_ = scene.speed_of_sound;
     if (Yaml f = top["sample_format"]) {
       auto v = choice(f, "sample_format", "the sample format", {"float32", "pcm16"});
       if (v) scene.format = *v == "pcm16" ? SampleFormat::kPcm16 : SampleFormat::kFloat32;
@@ -76,7 +78,7 @@ class SceneParser {
       head_ok_ = parse_head(head, scene.head);
     head_ = scene.head;
     scene.microphones.preset = "robot_head";
-    scene.microphones.where = r_.at(top, "");
+    scene.microphones.where = head ? r_.at(head, "head") : r_.at(top, "");  // where the presets put them
     if (Yaml m = top["microphones"]) parse_microphones(m, scene.microphones);
     if (scene.microphones.positions.empty() && scene.microphones.preset == "robot_head") apply_preset(scene.microphones, 0.135);
     if (head_ok_) check_microphones(scene);
@@ -86,7 +88,7 @@ class SceneParser {
     if (Yaml c = top["conditions"]; c && r_.check_map(c, "conditions", {}, "`conditions`"))
       for (const auto& [key, value] : YamlReader::entries(c))
         if (auto v = r_.scalar(value, "conditions." + key.Scalar(), "a condition")) scene.conditions[key.Scalar()] = *v;
-    check_speakers(scene, top);
+    check_speakers(scene);
     return scene;
   }
 
@@ -164,8 +166,10 @@ class SceneParser {
                "keep `t60` to have the walls' absorption computed from it, or `absorption` to set it");
     } else if (t60) {
       auto v = r_.real(t60, "room.t60", "the T60 (s)");
-      if (v && (*v < 0 || *v > 5)) r_.error(t60, "room.t60", fmt::format("the T60 must be within 0-5 s, got {}", *v), "0 is anechoic");
-      else if (v) out.t60 = *v;
+      if (v && (*v < 0 || *v > 5))
+        r_.error(t60, "room.t60", fmt::format("the T60 must be within 0-5 s, got {}", *v), "0 is anechoic");
+      else if (v)
+        out.t60 = *v;
     } else if (absorption) {
       out.absorption = parse_absorption(absorption);
     } else {
@@ -191,7 +195,7 @@ class SceneParser {
     if (ok) room_size_ = out.size;
     if (ok && out.t60 && *out.t60 > 0) {
       try {
-        (void)out.shoebox(343.0);
+        (void)out.shoebox(speed_of_sound_);
       } catch (const std::invalid_argument& e) {
         r_.error(t60, "room.t60", e.what(), "choose a longer T60 or t60_formula: image_lattice");
       }
@@ -223,7 +227,8 @@ class SceneParser {
       for (std::size_t w = 0; w < walls.size(); ++w) {
         Yaml v = node[walls[w]];
         if (!v) {
-          r_.error(node, path, fmt::format("the absorption of wall '{}' is missing", walls[w]), "give all six: x0, x1, y0, y1, floor, ceiling");
+          r_.error(node, path, fmt::format("the absorption of wall '{}' is missing", walls[w]),
+                   "give all six: x0, x1, y0, y1, floor, ceiling");
           ok = false;
           continue;
         }
@@ -313,7 +318,8 @@ class SceneParser {
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
       const Vec3 p = scene.head.to_room(m.positions[i]);
       if (room_ok_ && !inside(p))
-        diag_.error(m.where, fmt::format("microphone {} ('{}') at ({:.3f}, {:.3f}, {:.3f}) m is outside the room", i, m.names[i], p.x, p.y, p.z),
+        diag_.error(m.where,
+                    fmt::format("microphone {} ('{}') at ({:.3f}, {:.3f}, {:.3f}) m is outside the room", i, m.names[i], p.x, p.y, p.z),
                     "move the head further from the walls");
       for (std::size_t j = 0; j < i; ++j)
         if (acoustics::distance(m.positions[i], m.positions[j]) < 1e-3)
@@ -364,7 +370,8 @@ class SceneParser {
       if (position && trajectory) {
         r_.error(trajectory, path + ".trajectory", "give either `position` (standing still) or `trajectory`, not both");
       } else if (position) {
-        if (auto v = placement(position, path + ".position", "the person's mouth")) p.trajectory.push_back({0.0, *v, r_.at(position, path)});
+        if (auto v = placement(position, path + ".position", "the person's mouth"))
+          p.trajectory.push_back({0.0, *v, r_.at(position, path)});
       } else if (trajectory) {
         parse_trajectory(trajectory, path + ".trajectory", p);
       } else {
@@ -409,7 +416,8 @@ class SceneParser {
   // `voice`, `speed` and `pitch` of espeak-ng, in a person's `espeak:` map or in an utterance.
   void espeak_keys(Yaml& node, const std::string& path, Voice& v) {
     if (Yaml x = node["voice"]) v.espeak_voice = r_.scalar(x, path + ".voice", "the espeak-ng voice").value_or(v.espeak_voice);
-    if (Yaml x = node["speed"]) v.espeak_speed = bounded_int(x, path + ".speed", "the speaking rate (words per minute)", 80, 450, v.espeak_speed);
+    if (Yaml x = node["speed"])
+      v.espeak_speed = bounded_int(x, path + ".speed", "the speaking rate (words per minute)", 80, 450, v.espeak_speed);
     if (Yaml x = node["pitch"]) v.espeak_pitch = bounded_int(x, path + ".pitch", "the pitch", 0, 99, v.espeak_pitch);
   }
 
@@ -466,9 +474,8 @@ class SceneParser {
     }
     for (std::size_t i = 1; i < p.utterances.size(); ++i)
       if (p.utterances[i].start <= p.utterances[i - 1].start)
-        diag_.error(p.utterances[i].where,
-                    fmt::format("utterances of '{}' must be in time order, but {} s follows {} s", p.name, p.utterances[i].start,
-                                p.utterances[i - 1].start));
+        diag_.error(p.utterances[i].where, fmt::format("utterances of '{}' must be in time order, but {} s follows {} s", p.name,
+                                                       p.utterances[i].start, p.utterances[i - 1].start));
   }
 
   void parse_noise(Yaml& noise, Scene& scene) {
@@ -520,10 +527,14 @@ class SceneParser {
                  "`snr_db` sets its level against the target's speech at the microphones (conventions.md)");
       if (n.kind == NoiseKind::kPoint) {
         Yaml f = node["file"], pos = node["position"];
-        if (!f) r_.error(node, path, "a point noise source needs `file`", "e.g. `file: ../../../shared/data/audio/noise/doing_the_dishes.wav`");
-        else n.file = file(f, path + ".file", "the noise recording");
-        if (!pos) r_.error(node, path, "a point noise source needs `position`");
-        else if (auto v = placement(pos, path + ".position", "the noise source")) n.position = *v;
+        if (!f)
+          r_.error(node, path, "a point noise source needs `file`", "e.g. `file: ../../../shared/data/audio/noise/doing_the_dishes.wav`");
+        else
+          n.file = file(f, path + ".file", "the noise recording");
+        if (!pos)
+          r_.error(node, path, "a point noise source needs `position`");
+        else if (auto v = placement(pos, path + ".position", "the noise source"))
+          n.position = *v;
         if (Yaml o = node["offset"]) {
           if (o.IsScalar() && o.Scalar() == "random")
             n.random_offset = true;
@@ -550,7 +561,7 @@ class SceneParser {
     }
   }
 
-  void check_speakers(const Scene& scene, Yaml& top) {
+  void check_speakers(const Scene& scene) {
     int targets = 0;
     for (const auto& p : scene.people) targets += p.target ? 1 : 0;
     if (targets > 1)
@@ -592,7 +603,6 @@ class SceneParser {
     for (const auto& n : scene.noise)
       if (n.kind == NoiseKind::kPoint && too_close(n.position, n.position))
         diag_.error(n.where, fmt::format("noise source '{}' is closer than {} m to a microphone", n.name, kMinDistance));
-    (void)top;
   }
 
   static constexpr double kMinDistance = 0.1;
@@ -601,6 +611,7 @@ class SceneParser {
   Diagnostics& diag_;
   fs::path base_;
   bool room_ok_ = false, head_ok_ = false;
+  double speed_of_sound_ = acoustics::kSpeedOfSound;
   Vec3 room_size_;
   HeadPose head_;
 };

@@ -29,17 +29,15 @@ class Assets {
   Assets(const Scene& scene, Diagnostics& diag) : scene_(scene), diag_(diag) {}
 
   const std::vector<float>* utterance(const Utterance& u) {
-    const std::string key = u.voice.file.empty()
-                                ? fmt::format("espeak\x1f{}\x1f{}\x1f{}\x1f{}", u.voice.text, u.voice.espeak_voice, u.voice.espeak_speed,
-                                              u.voice.espeak_pitch)
-                                : "file\x1f" + u.voice.file.string();
+    const std::string key = u.voice.file.empty() ? fmt::format("espeak\x1f{}\x1f{}\x1f{}\x1f{}", u.voice.text, u.voice.espeak_voice,
+                                                               u.voice.espeak_speed, u.voice.espeak_pitch)
+                                                 : "file\x1f" + u.voice.file.string();
     const std::string full_key = fmt::format("{}\x1f{}", key, u.duration.value_or(-1.0));
     if (auto it = cache_.find(full_key); it != cache_.end()) return &it->second;
     try {
       return &cache_.emplace(full_key, load_utterance(u, scene_.sample_rate)).first->second;
     } catch (const std::exception& e) {
-      diag_.error(u.where, e.what(),
-                  u.voice.file.empty() ? "" : "paths in a scene are relative to the scene file's folder");
+      diag_.error(u.where, e.what(), u.voice.file.empty() ? "" : "paths in a scene are relative to the scene file's folder");
       return nullptr;
     }
   }
@@ -82,12 +80,6 @@ double power_over(std::span<const float> x, const std::vector<std::pair<std::siz
   return n > 0 ? sum / static_cast<double>(n) : 0.0;
 }
 
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
 std::vector<std::vector<float>> render_static(const acoustics::MovingSourceRenderer& renderer, std::span<const float> signal,
                                               const Vec3& position, const std::vector<Vec3>& mics) {
   return renderer.render(signal, acoustics::Trajectory::fixed(position), mics);
@@ -110,8 +102,7 @@ std::vector<std::vector<float>> render_babble(const NoiseSpec& n, const std::vec
            rng.uniform(std::min(0.5, size.y / 2), std::max(size.y / 2, size.y - 0.5)), rng.uniform(z_lo, z_hi)};
       placed = std::hypot(p.x - scene.head.position.x, p.y - scene.head.position.y) >= 1.0;
     }
-    if (!placed)
-      throw std::runtime_error(fmt::format("babble '{}': the room is too small to place a talker 1 m from the head", n.name));
+    if (!placed) throw std::runtime_error(fmt::format("babble '{}': the room is too small to place a talker 1 m from the head", n.name));
     std::vector<std::size_t> order(files.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
@@ -204,7 +195,7 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
     duration = std::ceil((last_end + 1.0) * 10.0) / 10.0;  // a second after the last word, in tenths
   }
   const Person* target = scene.target();
-  if (target != nullptr)
+  if (target != nullptr && diag.empty())  // (with a voice missing, the duration is a guess)
     for (const auto& u : target->utterances)
       if (u.start >= duration)
         diag.error(u.where, fmt::format("the utterance starts at {} s, after the scene's end ({} s)", u.start, duration),
@@ -269,7 +260,6 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
     Rng rng(derive_seed(seed, fmt::format("noise/{}/{}", k, n.name)));
     NoiseReport report{n.name, n.kind, n.snr_db, n.level_db, {}, std::nullopt};
     std::vector<std::vector<float>> y;
-    bool per_channel = false;
     double level_gain = 1.0;  // for `level_db` of diffuse and sensor noise
     switch (n.kind) {
       case NoiseKind::kPoint: {
@@ -296,7 +286,6 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
         if (n.level_db) level_gain = db_to_amplitude(*n.level_db);
         break;
       case NoiseKind::kSensor:
-        per_channel = true;
         y.assign(m, std::vector<float>(samples));
         for (auto& ch : y)
           for (float& x : ch) x = static_cast<float>(rng.normal());
@@ -308,11 +297,7 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
       std::vector<double> power(m);
       for (std::size_t c = 0; c < m; ++c) power[c] = power_over(y[c], mask);
       const double ratio = std::pow(10.0, *n.snr_db / 10.0);
-      for (std::size_t c = 0; c < m; ++c) {
-        const double ps = per_channel ? sim.speech_power[c] : mean(sim.speech_power);
-        const double pn = per_channel ? power[c] : mean(power);
-        gains[c] = pn > 0 ? std::sqrt(ps / (pn * ratio)) : 0.0;
-      }
+      for (std::size_t c = 0; c < m; ++c) gains[c] = power[c] > 0 ? std::sqrt(sim.speech_power[c] / (power[c] * ratio)) : 0.0;
     }
     for (std::size_t c = 0; c < m; ++c) {
       for (std::size_t i = 0; i < samples; ++i) {
@@ -336,8 +321,9 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
       x = quantize(x, scene.format);
     }
   if (sim.peak >= 1.0)
-    throw std::runtime_error(fmt::format("the mix of scene '{}' clips (peak {:.1f} dB re full scale)", scene.name, 20 * std::log10(sim.peak)) +
-                             "; lower the people's `level_db` or the noise levels");
+    throw std::runtime_error(
+        fmt::format("the mix of scene '{}' clips (peak {:.1f} dB re full scale)", scene.name, 20 * std::log10(sim.peak)) +
+        "; lower the people's `level_db` or the noise levels");
   sim.audio = std::move(mix);
   return sim;
 }

@@ -5,11 +5,13 @@
 // Levels. A person's `level_db` is the RMS of their speech 1 m in front of the mouth in free field
 // (the renderer's direct path has amplitude 1/(4πr)); a point noise source's likewise; a babble
 // source's is each talker's. A diffuse or sensor source's `level_db` is its RMS at each microphone.
-// An `snr_db` scales a source after rendering so that, conventions.md, the target's speech power
-// over the samples where the target speaks, over this source's power at the microphones on the
-// same samples, is the SNR: per channel for sensor noise (independent per channel), with one gain
-// for all channels for sound that comes through the air (its level differences between the
-// microphones are physical and stay).
+// An `snr_db` scales a source after rendering so that, conventions.md, on every channel the target's
+// speech power over the samples where the target speaks, over this source's power on the same
+// samples, is the SNR. For sound through the air that is one gain per channel: near the head the
+// speech and the noise arrive with different level differences between the microphones (a talker
+// 1 m away at 5° is 1.2 dB louder on the right), and a single gain would leave the channels' SNRs
+// that far apart. The per-channel gains change the noise's level difference by as much, never its
+// timing, which is what localization measures. A `level_db` source keeps its physical levels.
 //
 // Deterministic: the same scene and seed give the same samples, bit for bit. Each random part draws
 // from its own stream (random.hpp), named after the part.

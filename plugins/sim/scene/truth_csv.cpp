@@ -63,8 +63,9 @@ std::string format_truth_csv(const std::vector<TruthSample>& rows) {
   out += "\n";
   for (const auto& s : rows) {
     const TruthRow& r = s.row;
-    out += fmt::format("{},{},{},{},{},{},{}\n", format_seconds(s.t), angle(r.speaker_azimuth_head_deg), angle(r.speaker_elevation_head_deg),
-                       angle(r.speaker_azimuth_body_deg), flag(r.speaking), flag(r.in_view), angle(r.head_pan_deg));
+    out +=
+        fmt::format("{},{},{},{},{},{},{}\n", format_seconds(s.t), angle(r.speaker_azimuth_head_deg), angle(r.speaker_elevation_head_deg),
+                    angle(r.speaker_azimuth_body_deg), flag(r.speaking), flag(r.in_view), angle(r.head_pan_deg));
   }
   return out;
 }
@@ -77,7 +78,8 @@ std::vector<TruthSample> read_truth_csv(const std::filesystem::path& path) {
     return std::runtime_error(fmt::format("{}:{}:{}: {}", file, line, column, what));
   };
   std::string line;
-  if (!std::getline(in, line)) throw fail(1, 1, "the truth file is empty; it needs the header " + fmt::format("{}", fmt::join(kTruthColumns, ",")));
+  if (!std::getline(in, line))
+    throw fail(1, 1, "the truth file is empty; it needs the header " + fmt::format("{}", fmt::join(kTruthColumns, ",")));
   if (!line.empty() && line.back() == '\r') line.pop_back();
   const auto header = cells(line);
   std::map<std::string, std::size_t> index;
@@ -86,8 +88,9 @@ std::vector<TruthSample> read_truth_csv(const std::filesystem::path& path) {
   for (const char* c : kTruthColumns)
     if (!index.count(c)) missing.push_back(c);
   if (!missing.empty())
-    throw fail(1, 1, fmt::format("the truth file lacks the column{} {} (conventions.md: {})", missing.size() > 1 ? "s" : "", fmt::join(missing, ", "),
-                                 fmt::join(kTruthColumns, ",")));
+    throw fail(1, 1,
+               fmt::format("the truth file lacks the column{} {} (conventions.md: {})", missing.size() > 1 ? "s" : "",
+                           fmt::join(missing, ", "), fmt::join(kTruthColumns, ",")));
   std::vector<TruthSample> rows;
   int number = 1;
   while (std::getline(in, line)) {
@@ -95,8 +98,7 @@ std::vector<TruthSample> read_truth_csv(const std::filesystem::path& path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const auto row = cells(line);
-    if (row.size() != header.size())
-      throw fail(number, 1, fmt::format("the row has {} cells, the header {}", row.size(), header.size()));
+    if (row.size() != header.size()) throw fail(number, 1, fmt::format("the row has {} cells, the header {}", row.size(), header.size()));
     auto cell = [&](const char* name) -> const std::pair<std::string, int>& { return row[index.at(name)]; };
     TruthSample s;
     const auto& t = cell("t");

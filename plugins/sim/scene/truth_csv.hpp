@@ -18,8 +18,8 @@ struct TruthSample {
   TruthRow row;
 };
 
-inline constexpr const char* kTruthColumns[] = {"t",       "speaker_azimuth_head_deg", "speaker_elevation_head_deg", "speaker_azimuth_body_deg",
-                                                "speaking", "in_view",                  "head_pan_deg"};
+inline constexpr const char* kTruthColumns[] = {
+    "t", "speaker_azimuth_head_deg", "speaker_elevation_head_deg", "speaker_azimuth_body_deg", "speaking", "in_view", "head_pan_deg"};
 
 // The file's text: the header, then one line per sample; t exact to the nanosecond, angles to 1e-4°.
 std::string format_truth_csv(const std::vector<TruthSample>& rows);
