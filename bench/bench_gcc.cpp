@@ -2,13 +2,14 @@
 // steady state (FFT plans made before timing), at interpolation factor 1 (the parabola alone) and 16;
 // and the real-time factor of wav_source → gcc_phat → energy_gate → doa_histogram through the real
 // executor and plugins on a 60-minute stereo 16-kHz file, generated once into /tmp. The windows of the
-// first benchmark are the file's first ones, which bench/gcc_phat_numpy.py reads too
+// first benchmark are 64 of that file's, which bench/gcc_phat_numpy.py reads too
 // (bench/run_gcc_bench.sh runs both and prints the ratio).
 #include <benchmark/benchmark.h>
 #include <sndfile.h>
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -30,11 +31,11 @@ constexpr std::size_t kWindows = 64;  // distinct windows cycled through (512 kB
 
 std::string long_file() {
   const char* env = std::getenv("PERCEPT_BENCH_WAV");
-  return env != nullptr ? env : "/tmp/percept_bench_60min_stereo_16k.wav";
+  return env != nullptr ? env : "/tmp/percept_bench_60min_stereo_16k_v2.wav";
 }
 
-// 60 minutes, 16-bit: a quiet first second (the gate's calibration), then alternating seconds of a
-// broadband source and quiet, so the gate both opens and closes. Reused when it is already there.
+// 60 minutes, 16-bit: a quiet first second (the gate's calibration), then three seconds of a broadband
+// source for every quiet one, so the gate both opens and closes. Reused when it is already there.
 void ensure_long_file() {
   const std::string path = long_file();
   SF_INFO info{};
@@ -56,7 +57,7 @@ void ensure_long_file() {
   std::vector<double> history(kDelay + 1, 0.0);  // source samples, newest last
   std::vector<short> chunk(2 * kRate);
   for (std::int64_t second = 0; second < kFrames / kRate; ++second) {
-    const bool loud = second >= 1 && second % 2 == 1;
+    const bool loud = second >= 1 && second % 4 != 0;
     for (int i = 0; i < kRate; ++i) {
       history.erase(history.begin());
       history.push_back(loud ? 0.1 * gauss() : 0.0);
@@ -69,7 +70,8 @@ void ensure_long_file() {
   sf_close(f);
 }
 
-// The file's first kWindows windows (hop 512), planar, as wav_source would emit them.
+// kWindows windows (hop 512) from 1 s on, all of the source, planar, as wav_source would emit them.
+constexpr std::size_t kFirstWindowSample = kRate;
 const std::vector<std::vector<float>>& windows() {
   static const std::vector<std::vector<float>> w = [] {
     ensure_long_file();
@@ -77,6 +79,7 @@ const std::vector<std::vector<float>>& windows() {
     SNDFILE* f = sf_open(long_file().c_str(), SFM_READ, &info);
     const std::size_t n = (kWindows - 1) * kHop + kWindow;
     std::vector<float> data(2 * n);
+    sf_seek(f, static_cast<sf_count_t>(kFirstWindowSample), SEEK_SET);
     sf_readf_float(f, data.data(), static_cast<sf_count_t>(n));
     sf_close(f);
     std::vector<std::vector<float>> out(kWindows, std::vector<float>(2 * kWindow));
@@ -146,17 +149,21 @@ void BM_BranchRealTimeFactor60min(benchmark::State& state) {
   request.variables["out"] = dir.string();
   const LoadedPipeline loaded = load_pipeline(request);
   const Graph graph = build_graph(loaded.file.name, loaded.nodes, registry());
-  double seconds = 0;
+  double seconds = 0, cpu_seconds = 0;
   std::int64_t histograms = 0;
   for (auto _ : state) {
-    Executor executor(graph, ExecutorOptions{});
+    Executor executor(graph, ExecutorOptions{});  // one thread
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     const RunSummary summary = executor.run();
+    cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const auto& n : summary.nodes)
       if (n.name == "hist") histograms = n.packets_out;
   }
+  // Wall time, and the process's CPU time: on a machine others share, the second is the one-core cost.
   state.counters["realtime_factor"] = static_cast<double>(kFrames) / kRate / seconds;
+  state.counters["realtime_factor_cpu"] = static_cast<double>(kFrames) / kRate / cpu_seconds;
   state.counters["histograms"] = static_cast<double>(histograms);
   state.counters["windows"] = static_cast<double>((kFrames - kWindow) / kHop + 1);
 }

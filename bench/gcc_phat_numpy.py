@@ -6,7 +6,7 @@ cross-power spectrum X0·conj(X1), np.fft.irfft zero-padded by the interpolation
 over |lag| <= d/c, a 3-point parabola, theta = arccos(c·tau/d). One window at a time, as a per-frame
 estimator runs; `--batch` also times all windows in one 2-D call, for comparison.
 
-  /usr/bin/python3 bench/gcc_phat_numpy.py /tmp/percept_bench_60min_stereo_16k.wav --factor 1
+  /usr/bin/python3 bench/gcc_phat_numpy.py /tmp/percept_bench_60min_stereo_16k_v2.wav --factor 1
 
 Prints one JSON line. Needs Debian's python3-numpy (/usr/bin/python3); reads 16-bit WAV with `wave`.
 """
@@ -25,11 +25,12 @@ RATE, WINDOW, HOP = 16000, 1024, 512
 MAX_LAG = 0.135 / 343.0 * RATE
 
 
-def read_windows(path, count):
+def read_windows(path, count, first):
     with wave.open(path, "rb") as w:
         if w.getnchannels() != 2 or w.getsampwidth() != 2 or w.getframerate() != RATE:
             sys.exit(f"{path}: expected 16-bit stereo at {RATE} Hz")
         frames = (count - 1) * HOP + WINDOW
+        w.setpos(first)
         data = np.frombuffer(w.readframes(frames), dtype="<i2").astype(np.float32) / 32768.0
     data = data.reshape(-1, 2)
     starts = np.arange(count) * HOP
@@ -71,10 +72,11 @@ def main():
     p.add_argument("wav")
     p.add_argument("--factor", type=int, default=1)
     p.add_argument("--windows", type=int, default=64)
+    p.add_argument("--first", type=int, default=RATE, help="first sample of the first window (bench_gcc: 1 s)")
     p.add_argument("--repeats", type=int, default=50)
     p.add_argument("--batch", action="store_true")
     a = p.parse_args()
-    x0, x1 = read_windows(a.wav, a.windows)
+    x0, x1 = read_windows(a.wav, a.windows, a.first)
     n = np.arange(WINDOW)
     taper = (0.5 - 0.5 * np.cos(2 * np.pi * n / WINDOW)).astype(np.float32)
     reach = int(np.floor(MAX_LAG * a.factor))

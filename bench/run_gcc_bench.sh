@@ -9,7 +9,7 @@ bench="$build/bin/bench_gcc"
 [ -x "$bench" ] || { echo "run_gcc_bench: no $bench; build it first (cmake --build $build --target bench_gcc)" >&2; exit 2; }
 py=/usr/bin/python3
 "$py" -c "import numpy" 2>/dev/null || { echo "run_gcc_bench: $py has no NumPy: apt-get install python3-numpy" >&2; exit 2; }
-wav=${PERCEPT_BENCH_WAV:-/tmp/percept_bench_60min_stereo_16k.wav}
+wav=${PERCEPT_BENCH_WAV:-/tmp/percept_bench_60min_stereo_16k_v2.wav}
 export PERCEPT_BENCH_WAV=$wav
 # Both on the same single core when taskset is there (util-linux).
 pin=()
@@ -28,6 +28,7 @@ cpp = {b["name"]: b for b in json.load(open(os.path.join(d, "cpp.json")))["bench
 ctx = json.load(open(os.path.join(d, "cpp.json")))["context"]
 branch = {b["name"]: b for b in json.load(open(os.path.join(d, "branch.json")))["benchmarks"]}
 print(f"machine: {ctx.get('num_cpus')} CPUs at {ctx.get('mhz_per_cpu')} MHz, build {ctx.get('library_build_type')}")
+print("GCC-PHAT per window, CPU time (Google Benchmark's default; NumPy: time.process_time), one core:")
 print(f"{'factor':>6} {'C++ win/s':>12} {'C++ us/win':>10} {'NumPy win/s':>12} {'NumPy us/win':>12} {'ratio':>7} {'NumPy 2-D us/win':>16} {'mean lag C++/NumPy':>20}")
 for f in (1, 16):
     c = cpp[f"BM_GccPhatWindow/{f}/min_time:2.000"]
@@ -37,6 +38,7 @@ for f in (1, 16):
           f" {n['batch_us_per_window']:>16.2f} {c['mean_lag']:>10.4f}/{n['mean_lag']:.4f}")
 for f in (1, 16):
     b = branch[f"BM_BranchRealTimeFactor60min/{f}/iterations:1"]
-    print(f"branch wav_source -> gcc_phat -> energy_gate -> doa_histogram, factor {f:>2}: {b['realtime_factor']:.0f}x real time"
-          f" ({3600 / b['realtime_factor']:.2f} s for 60 min, {b['windows']:.0f} windows, {b['histograms']:.0f} histograms)")
+    print(f"branch wav_source -> gcc_phat -> energy_gate -> doa_histogram, factor {f:>2}: {b['realtime_factor_cpu']:.0f}x real time"
+          f" in CPU time, {b['realtime_factor']:.0f}x in wall time ({3600 / b['realtime_factor_cpu']:.2f} s CPU for 60 min,"
+          f" {b['windows']:.0f} windows, {b['histograms']:.0f} histograms)")
 PY

@@ -37,6 +37,7 @@ double angular_error(double a, double b) { return std::fabs(DirectionEstimate::w
 
 TEST_F(SrpPhat, WithTheHeadsTwoMicrophonesItAgreesWithGccPhatWindowByWindow) {
   const auto noise = testing::gaussian(32768, 0.1, 11);
+  double worst_broadside = 0;
   for (double theta = 5.0; theta < 180.0; theta += 10.0) {
     const Audio a = testing::pair_from(noise, theta);
     const auto srp = run_node("srp_phat", a, {{"geometry", kArrays + "robot_head.yaml"}});
@@ -54,7 +55,9 @@ TEST_F(SrpPhat, WithTheHeadsTwoMicrophonesItAgreesWithGccPhatWindowByWindow) {
     const bool broadside = theta >= 35 && theta <= 145;
     EXPECT_LE(worst_pair, broadside ? 0.2 : 1.5) << "θ = " << theta;
     EXPECT_LE(worst_truth, broadside ? 0.5 : 2.0) << "θ = " << theta;
+    if (broadside) worst_broadside = std::max(worst_broadside, worst_pair);
   }
+  RecordProperty("worst_srp_vs_gcc_deg_35_145", std::to_string(worst_broadside));
 }
 
 // The signals of a plane wave from `azimuth_deg` at microphones `positions` (head frame, metres).

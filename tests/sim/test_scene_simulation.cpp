@@ -300,6 +300,25 @@ people:
   EXPECT_EQ(before, 0.0) << "silence before the utterance (no noise in this scene)";
 }
 
+TEST_F(Simulate, TextWithoutEspeakIsAClearErrorAtTheUtterance) {
+  const fs::path scene = write("tts.yaml", R"yaml(scene: tts
+room: {size: [5, 4, 3], t60: 0}
+head: {position: [2.5, 2, 1.2]}
+people:
+  - name: s
+    position: {azimuth: 90, distance: 1.0}
+    utterances:
+      - {start: 1.5, text: "Hello"}
+)yaml");
+  // An empty PATH: no espeak-ng to be found, as on a machine without the package.
+  const std::string command = "PATH=/nonexistent '" + std::string(PERCEPT_CLI) + "' simulate '" + scene.string() + "' --out '" +
+                              (dir_ / "out").string() + "' 2>'" + (dir_ / "err.txt").string() + "'";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2);
+  EXPECT_THAT(slurp(dir_ / "err.txt"), HasSubstr("tts.yaml:8:9: error: espeak-ng is not installed, so the text \"Hello\" cannot be spoken; "
+                                                 "install it (`apt-get install espeak-ng`)"));
+}
+
 TEST_F(Simulate, InvalidSceneExitsWithTwoAndListsProblemsWithPositions) {
   const fs::path scene = write("bad.yaml", "scene: bad\nroom: {size: [6, 5, 3], t60: 0.4}\nhead: {position: [3, 2, 1.2]}\nnoize: []\n");
   const CliResult r = simulate(scene, dir_ / "out");
