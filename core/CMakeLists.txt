@@ -33,3 +33,4 @@ set_target_properties(percept_core PROPERTIES OUTPUT_NAME percept_core VERSION $
 install(TARGETS percept_core EXPORT PerceptTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/percept DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 add_subdirectory(dsp)
+add_subdirectory(camera)

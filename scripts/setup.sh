@@ -8,6 +8,7 @@ packages=(
   cmake ninja-build g++ pkg-config ccache git
   libboost-dev libyaml-cpp-dev libfmt-dev libcli11-dev
   libopencv-dev opencv-data libeigen3-dev
+  opencv-doc python3-skimage gstreamer1.0-plugins-good  # photos for simulated scenes and tests; GStreamer video
   libsndfile1-dev libfftw3-dev libasound2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev            # libFuzzer targets (scripts/fuzz.sh)

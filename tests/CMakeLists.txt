@@ -32,6 +32,9 @@ percept_test(test_sdk unit
   unit/test_parameters.cpp
   unit/test_messages.cpp
   unit/test_sync_policies.cpp)
+percept_test(test_camera_model unit
+  unit/test_camera_model.cpp)
+target_link_libraries(test_camera_model PRIVATE percept::camera)
 percept_test(test_pipelines unit
   unit/test_validation_errors.cpp
   unit/test_variants.cpp)
@@ -44,7 +47,7 @@ percept_test(test_cli integration
   integration/test_cli.cpp)
 
 # One folder of tests per plugin family, using percept_test() above.
-foreach(family tracking sim audio recording)
+foreach(family tracking sim audio recording vision fusion)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
     add_subdirectory(${family})
   endif()
