@@ -39,8 +39,8 @@ struct NodeRuntime {
   std::vector<int> input_port;                  // their declared input index
   std::vector<std::pair<int, int>> input_from;  // their producer (node, output)
   std::vector<BackInput> backs;
-  std::vector<int> slot_of_port;  // declared input index -> index in inputs (or -1)
-  std::vector<int> back_of_port;  // declared input index -> index in backs (or -1)
+  std::vector<int> slot_of_port;       // declared input index -> index in inputs (or -1)
+  std::vector<int> back_of_port;       // declared input index -> index in backs (or -1)
   std::vector<std::size_t> capacity;   // per declared input; 0: unbounded
   std::vector<QueuePolicy> policy_of;  // per declared input
   std::vector<EdgeStats> edge_stats;   // per declared input
@@ -217,7 +217,13 @@ struct Executor::State {
     }
   }
 
-  static Timestamp source_bound(const NodeRuntime& n) { return n.outputs.empty() ? kTimestampMin : n.outputs.front().bound; }
+  // The earliest timestamp a source may still emit.
+  static Timestamp source_bound(const NodeRuntime& n) {
+    if (n.outputs.empty()) return kTimestampMin;
+    Timestamp bound = kTimestampMax;
+    for (const auto& out : n.outputs) bound = std::min(bound, out.bound);
+    return bound;
+  }
 
   std::deque<Packet>& queue_of(int node, int port) {
     NodeRuntime& consumer = nodes[static_cast<std::size_t>(node)];
@@ -244,20 +250,20 @@ struct Executor::State {
   bool source_throttled(const NodeRuntime& n) {
     for (const auto& out : n.outputs)
       for (auto [c, p] : out.consumers)
-        if (nodes[static_cast<std::size_t>(c)].capacity[static_cast<std::size_t>(p)] == 0 && queue_of(c, p).size() >= options.source_queue_limit)
+        if (nodes[static_cast<std::size_t>(c)].capacity[static_cast<std::size_t>(p)] == 0 &&
+            queue_of(c, p).size() >= options.source_queue_limit)
           return true;
     return false;
   }
 
-  // Completes a pending input set with the back-edge values, or says it must wait.
-  bool complete_back_edges(NodeRuntime& n, InputSet& out) {
-    const Timestamp t = n.pending->timestamp;
-    for (auto& b : n.backs)
+  bool back_edges_complete(const NodeRuntime& n, Timestamp t) const {
+    for (const auto& b : n.backs)
       if (complete_before(upstream(b.from_node, b.from_port)) < t) return false;
-    out.timestamp = t;
-    out.packets.assign(n.spec->inputs.size(), Packet());
-    for (std::size_t s = 0; s < n.inputs.size(); ++s)
-      out.packets[static_cast<std::size_t>(n.input_port[s])] = std::move(n.pending->packets[s]);
+    return true;
+  }
+
+  // Fills the back-edge ports of `out` with their latest values strictly before `t` (zero-order hold).
+  static void hold_back_edges(NodeRuntime& n, Timestamp t, InputSet& out) {
     for (auto& b : n.backs) {
       while (!b.input.queue.empty() && b.input.queue.front().timestamp() < t) {
         b.input.held = std::move(b.input.queue.front());
@@ -265,7 +271,32 @@ struct Executor::State {
       }
       out.packets[static_cast<std::size_t>(b.port)] = b.input.held.empty() ? b.initial : b.input.held;
     }
+  }
+
+  // Completes a pending input set with the back-edge values, or says it must wait.
+  bool complete_back_edges(NodeRuntime& n, InputSet& out) {
+    const Timestamp t = n.pending->timestamp;
+    if (!back_edges_complete(n, t)) return false;
+    out.timestamp = t;
+    out.packets.assign(n.spec->inputs.size(), Packet());
+    for (std::size_t s = 0; s < n.inputs.size(); ++s)
+      out.packets[static_cast<std::size_t>(n.input_port[s])] = std::move(n.pending->packets[s]);
+    hold_back_edges(n, t, out);
     n.pending.reset();
+    return true;
+  }
+
+  // A source's control inputs at its next output, or false while their producers may still send
+  // something older than that.
+  bool source_controls(NodeRuntime& n, InputSet& out) {
+    const Timestamp bound = source_bound(n);
+    out.timestamp = std::max<Timestamp>(bound, 0);  // what ctx.timestamp() tells a source
+    out.packets.assign(n.spec->inputs.size(), Packet());
+    if (!back_edges_complete(n, bound)) return false;
+    hold_back_edges(n, bound, out);
+    const auto& declared = n.spec->contract().inputs();
+    for (std::size_t p = 0; p < declared.size(); ++p)
+      if (!n.spec->inputs[p] && declared[p].initial) out.packets[p] = declared[p].initial();  // an unconnected control
     return true;
   }
 
@@ -296,6 +327,7 @@ struct Executor::State {
         return Task{TaskKind::kClose, static_cast<int>(i), {}};
       }
       if (blocked(n)) continue;
+      if (!back_edges_complete(n, source_bound(n))) continue;  // its controls are not settled yet
       const bool throttled = source_throttled(n);
       if (best < 0 || (best_throttled && !throttled) ||
           (throttled == best_throttled && source_bound(n) < source_bound(nodes[static_cast<std::size_t>(best)]))) {
@@ -303,7 +335,11 @@ struct Executor::State {
         best_throttled = throttled;
       }
     }
-    if (best >= 0 && (!best_throttled || running == 0)) return Task{TaskKind::kSourceStep, best, {}};
+    if (best >= 0 && (!best_throttled || running == 0)) {
+      Task task{TaskKind::kSourceStep, best, {}};
+      source_controls(nodes[static_cast<std::size_t>(best)], task.set);
+      return task;
+    }
     return {};
   }
 
@@ -323,19 +359,22 @@ struct Executor::State {
           full += (full.empty() ? "" : ", ") + ("'" + n.edge_stats[p].from + " -> " + n.edge_stats[p].to + "'");
     }
     if (!full.empty())
-      return fmt::format("the graph stalled: nodes {} wait, and these blocking queues are full: {}; give them a larger `queue:` "
-                         "or `policy: drop_oldest`",
-                         waiting, full);
-    return fmt::format("the graph stalled: nodes {} wait for inputs that can never complete. A back-edge needs every node "
-                       "on its cycle to propagate timestamps (an output lag on the cycle prevents that)",
-                       waiting);
+      return fmt::format(
+          "the graph stalled: nodes {} wait, and these blocking queues are full: {}; give them a larger `queue:` "
+          "or `policy: drop_oldest`",
+          waiting, full);
+    return fmt::format(
+        "the graph stalled: nodes {} wait for inputs that can never complete. A back-edge needs every node "
+        "on its cycle to propagate timestamps (an output lag on the cycle prevents that)",
+        waiting);
   }
 
   // Applies what a task produced; returns an error message or empty.
   std::string publish(NodeRuntime& n, TaskContext& ctx, Timestamp set_origin) {
     const Timestamp now = steady_now_ns();
     for (auto& e : ctx.emissions) {
-      if (e.packet.origin() == kTimestampMin) e.packet = e.packet.with_origin(n.is_source() || set_origin == kTimestampMin ? now : set_origin);
+      if (e.packet.origin() == kTimestampMin)
+        e.packet = e.packet.with_origin(n.is_source() || set_origin == kTimestampMin ? now : set_origin);
       Stream& out = n.outputs[static_cast<std::size_t>(e.port)];
       const std::string& port = n.spec->contract().outputs()[static_cast<std::size_t>(e.port)].name;
       if (e.packet.empty()) return fmt::format("{} emitted an empty packet on '{}'", who(n), port);

@@ -159,9 +159,18 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
                    fmt::format("outputs of {} are {}", producer.contract().type(), list_or_none(outputs)));
         continue;
       }
+      if (contract.has_control_inputs() && !c.back_edge) {
+        diag.error(c.where,
+                   fmt::format("input '{}' of node {} is a control input of a source, so it must be a back-edge (the source runs on "
+                               "its own clock and reads the latest value before each output)",
+                               c.to_port, describe_node(node)),
+                   fmt::format("write `{}: {{from: {}.{}, back_edge: true}}`", c.to_port, c.from_node, c.from_port));
+        continue;
+      }
       GraphEdge edge{from, from_port, to_port, c.back_edge, 0, QueuePolicy::kBlock};
       if (c.queue < 0)
-        diag.error(c.where, fmt::format("queue capacity of input '{}' of node {} is negative ({})", c.to_port, describe_node(node), c.queue),
+        diag.error(c.where,
+                   fmt::format("queue capacity of input '{}' of node {} is negative ({})", c.to_port, describe_node(node), c.queue),
                    "give a capacity >= 1, or leave it out for the executor's default");
       edge.capacity = static_cast<std::size_t>(std::max<std::int64_t>(0, c.queue));
       if (c.policy == "drop_oldest") {
@@ -174,7 +183,9 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
     }
     for (std::size_t i = 0; i < contract.inputs().size(); ++i) {
       const PortSpec& port = contract.inputs()[i];
-      if (!node.inputs[i] && !port.optional && !attempted.count(port.name))
+      // A source's control input with an initial value may stay unconnected: the source then runs on it.
+      const bool may_be_open = port.optional || (contract.has_control_inputs() && port.initial);
+      if (!node.inputs[i] && !may_be_open && !attempted.count(port.name))
         diag.error(spec.where,
                    fmt::format("required input '{}' ({}) of node {} is not connected", port.name, port.type, describe_node(node)),
                    fmt::format("add `{}: <node>.<port>` under nodes.{}.inputs", port.name, node.name));

@@ -112,6 +112,72 @@ nodes:
   EXPECT_THAT(number_values(run.files["total.jsonl"]), ElementsAre(7));
 }
 
+constexpr const char* kSteeredSource = R"(
+pipeline: steered
+nodes:
+  cam: {type: follower, inputs: {target: {from: controller.out, back_edge: true}}, params: {count: 6, announce: ${announce}}}
+  controller: {type: jitter, inputs: {in: cam.out}, params: {factor: 2, max_pause_us: 300}}
+  sink: {type: jsonl_sink, inputs: {in: cam.out}, params: {path: "${out}/frames.jsonl"}}
+)";
+
+TEST(Executor, ASourceSteeredThroughABackEdgeSeesEachCommandBeforeItsNextOutput) {
+  // x0 = 1 + 0 (the initial value); x_k = 1 + 2·x_{k-1}: 1, 3, 7, 15, 31, 63, whatever the threads.
+  for (const char* announce : {"false", "true"})
+    for (int threads : {1, 4}) {
+      auto run = run_yaml(std::string(kSteeredSource).replace(std::string(kSteeredSource).find("${announce}"), 11, announce), threads,
+                          std::string("steer_") + announce + std::to_string(threads));
+      EXPECT_THAT(number_values(run.files["frames.jsonl"]), ElementsAre(1, 3, 7, 15, 31, 63)) << announce << ", " << threads << " threads";
+    }
+}
+
+TEST(Executor, ASourcesControlInputMustBeABackEdge) {
+  std::string error;
+  try {
+    graph_from_yaml(R"(
+pipeline: steered
+nodes:
+  src: {type: number_source, params: {times: [0, 1]}}
+  cam: {type: follower, inputs: {target: src.out}}
+)",
+                    fresh_temp_dir("steer_bad"));
+  } catch (const InvalidPipeline& e) {
+    error = e.what();
+  }
+  EXPECT_THAT(error, HasSubstr("input 'target' of node 'cam' (follower) is a control input of a source, so it must be a back-edge"));
+  EXPECT_THAT(error, HasSubstr("write `target: {from: src.out, back_edge: true}`"));
+}
+
+TEST(Executor, ASourceWithAnUnconnectedControlRunsOnItsInitialValue) {
+  auto run = run_yaml(R"(
+pipeline: free
+nodes:
+  cam: {type: follower, params: {count: 3}}
+  sink: {type: jsonl_sink, inputs: {in: cam.out}, params: {path: "${out}/frames.jsonl"}}
+)");
+  EXPECT_THAT(number_values(run.files["frames.jsonl"]), ElementsAre(1, 1, 1));
+}
+
+TEST(Executor, ASteeredSourceThatFailsEndsTheRunWithItsNameAndKeepsEarlierOutputs) {
+  const std::string yaml = R"(
+pipeline: steered
+nodes:
+  cam: {type: follower, inputs: {target: {from: controller.out, back_edge: true}}, params: {count: 6, fail_at: 3}}
+  controller: {type: jitter, inputs: {in: cam.out}, params: {factor: 2}}
+  sink: {type: jsonl_sink, inputs: {in: cam.out}, params: {path: "${out}/frames.jsonl"}}
+)";
+  const auto out = fresh_temp_dir("steer_fail");
+  Graph graph = graph_from_yaml(yaml, out);
+  Executor executor(graph, ExecutorOptions{});
+  try {
+    executor.run();
+    ADD_FAILURE() << "the run did not fail";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("node 'cam' (follower)"));
+    EXPECT_THAT(e.what(), HasSubstr("failing as asked"));
+  }
+  EXPECT_THAT(number_values(read_file(out / "frames.jsonl")), ElementsAre(1, 3, 7));
+}
+
 constexpr const char* kDeterminismPipeline = R"(
 pipeline: determinism
 nodes:

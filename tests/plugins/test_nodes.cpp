@@ -115,6 +115,44 @@ class Jitter final : public Node {
 };
 PERCEPT_REGISTER_NODE(Jitter);
 
+// A source on its own clock with a control input: emits 1 + the latest `target` every `period` s,
+// like a simulated camera that follows the head pan it is sent.
+class Follower final : public Node {
+ public:
+  static constexpr Input<Number> kTarget{"target", "the control, through a back-edge"};
+  static constexpr Output<Number> kOut{"out", "1 + the latest target before each output"};
+  static NodeContract contract() {
+    return NodeContract("follower", "a source steered through a back-edge")
+        .source()
+        .input(kTarget, Number{0})
+        .output(kOut)
+        .param(ParamSpec::real("period", "time between outputs").defaults_to(0.1).greater_than(0).in_unit("s"))
+        .param(ParamSpec::integer("count", "outputs before it stops").defaults_to(5).at_least(1))
+        .param(ParamSpec::boolean("announce", "advance the output bound to the next output after each one").defaults_to(false))
+        .param(ParamSpec::integer("fail_at", "throw instead of emitting output k (0-based); -1: never").defaults_to(-1));
+  }
+  void open(Context& ctx) override {
+    period_ = seconds_to_ns(ctx.param<double>("period"));
+    count_ = ctx.param<int>("count");
+    announce_ = ctx.param<bool>("announce");
+    fail_at_ = ctx.param<int>("fail_at");
+  }
+  void process(Context& ctx) override {
+    if (k_ == fail_at_) ctx.fail("failing as asked");
+    ctx.emit(kOut, k_ * period_, Number{1 + ctx.get(kTarget)->value});
+    if (announce_) ctx.advance_bound(kOut.name, (k_ + 1) * period_);
+    if (++k_ == count_) ctx.stop();
+  }
+
+ private:
+  Timestamp period_ = 0;
+  int count_ = 0;
+  int k_ = 0;
+  bool announce_ = false;
+  int fail_at_ = -1;
+};
+PERCEPT_REGISTER_NODE(Follower);
+
 // Throws on its `fail_at`-th packet (1-based), passing the earlier ones through.
 class FailAt final : public Node {
  public:

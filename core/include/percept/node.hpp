@@ -32,6 +32,9 @@
 //
 // Sources (nodes without inputs) get process() called repeatedly; each call emits the next
 // packet(s), and ctx.stop() says there are no more. A source may call ctx.set_progress(fraction).
+// A source with control inputs (a simulated camera that follows the head pan) declares them and
+// calls .source() on its contract: the pipeline connects them as back-edges, and each call sees
+// their latest value stamped strictly before the source's next output (its bound), or the initial one.
 //
 // Timestamps. ctx.timestamp() is the timestamp of the current input set. Packets on one output are
 // strictly increasing. By default a node promises that its outputs are stamped at or after the
@@ -116,6 +119,11 @@ class NodeContract {
     params_.push_back(std::move(spec));
     return *this;
   }
+  // Runs on its own clock although it has (control) inputs; see "Sources" above.
+  NodeContract& source() {
+    self_clocked_ = true;
+    return *this;
+  }
 
   const std::string& type() const { return type_; }
   const std::string& doc() const { return doc_; }
@@ -125,7 +133,8 @@ class NodeContract {
   const PortSpec* find_input(std::string_view name) const;
   const PortSpec* find_output(std::string_view name) const;
   const ParamSpec* find_param(std::string_view name) const;
-  bool is_source() const { return inputs_.empty(); }
+  bool is_source() const { return inputs_.empty() || self_clocked_; }
+  bool has_control_inputs() const { return self_clocked_ && !inputs_.empty(); }
 
  private:
   std::string type_;
@@ -133,6 +142,7 @@ class NodeContract {
   std::vector<PortSpec> inputs_;
   std::vector<PortSpec> outputs_;
   std::vector<ParamSpec> params_;
+  bool self_clocked_ = false;
 };
 
 // A failure inside a node; the runtime adds the node's name and type.
