@@ -2,7 +2,8 @@
 # (conventions.md: `${input}/audio.wav`, channel 0 the left microphone, opening with ≥ 1 s of silence):
 #   wav_source → gcc_phat → energy_gate → doa_histogram
 # Writes `estimates.csv` (one row per window: t, azimuth_head_deg, ...) and `histograms.csv`
-# (t, stream=audio, bin_0 … bin_17, observed_mask, has_evidence; one row per second, stamped at its end).
+# (t, stream=audio, bin_0 … bin_17, observed_mask, has_evidence; one row per second, stamped at its end)
+# and `voice.csv` (the gate's flag per window).
 #
 #   percept run pipelines/audio_doa.yaml                                  # the bundled demo recording
 #   percept run pipelines/audio_doa.yaml --set input=DIR --out out/x      # any recording folder
@@ -12,7 +13,8 @@
 # ~0.1 sample (0.6 reads as 0.706 on the peer vectors), about 1° at broadside and more towards the axis;
 # zero-padding by 16 brings bin-centre errors within 0.5° over 35°–145° (tests/audio/test_gcc_phat.cpp),
 # and still runs thousands of times faster than real time (bench/README.md). `interpolation_1` is the
-# seed's plain parabola.
+# seed's plain parabola. The microphone distance comes from the recording's `microphones.yaml`
+# (`--set microphones=config/arrays/robot_head.yaml` for a folder without one).
 pipeline: audio_doa
 doc: GCC-PHAT direction of arrival, voice-energy gate and per-second angle histograms of one recording
 defaults:
@@ -22,7 +24,7 @@ defaults:
   hop: 512
   weighting: phat
   interpolation: 16
-  mic_distance: 0.135
+  microphones: ${input}/microphones.yaml
   margin_db: 10
   geometry: config/arrays/robot_head.yaml
 nodes:
@@ -40,7 +42,7 @@ nodes:
     params:
       weighting: ${weighting}
       interpolation: ${interpolation}
-      mic_distance: ${mic_distance}
+      geometry: ${microphones}
   gate:
     type: energy_gate
     inputs:
@@ -69,6 +71,12 @@ nodes:
     params:
       path: ${out}/histograms.csv
       stream: audio
+  voice:
+    type: csv_sink
+    inputs:
+      in: gate.voice
+    params:
+      path: ${out}/voice.csv
 variants:
   block:
     doc: "block accumulation: cross-spectra summed over each gated second, one estimate and the GCC as a likelihood over the bins"
@@ -76,7 +84,7 @@ variants:
       doa:
         type: gcc_block
         inputs: {voice: gate.voice}
-        params: {weighting: "${weighting}", interpolation: "${interpolation}", mic_distance: "${mic_distance}", period: 1.0,
+        params: {weighting: "${weighting}", interpolation: "${interpolation}", geometry: "${microphones}", period: 1.0,
                  histogram: likelihood}
       hist: null
       histograms: {inputs: {in: doa.histogram}}
@@ -86,7 +94,7 @@ variants:
       doa:
         type: gcc_block
         inputs: {voice: gate.voice}
-        params: {weighting: "${weighting}", interpolation: "${interpolation}", mic_distance: "${mic_distance}", period: 1.0,
+        params: {weighting: "${weighting}", interpolation: "${interpolation}", geometry: "${microphones}", period: 1.0,
                  histogram: peak}
       hist: null
       histograms: {inputs: {in: doa.histogram}}

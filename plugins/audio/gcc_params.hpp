@@ -2,6 +2,12 @@
 // two nodes, swapped for one another by a pipeline variant, take the same names, defaults and ranges.
 #pragma once
 
+#include <fmt/format.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "array_geometry.hpp"
 #include "gcc.hpp"
 #include "percept/node.hpp"
 
@@ -28,6 +34,10 @@ inline NodeContract& declare_gcc_params(NodeContract& c) {
               .defaults_to(16)
               .range(1, 64))
       .param(ParamSpec::real("mic_distance", "distance between microphones 0 and 1").defaults_to(0.135).greater_than(0).in_unit("m"))
+      .param(ParamSpec::path("geometry",
+                             "microphone positions (a recording's microphones.yaml or config/arrays/*.yaml): when set, the distance "
+                             "between microphones 0 and 1 comes from it and mic_distance is ignored")
+                 .defaults_to(std::string()))
       .param(ParamSpec::real("speed_of_sound", "speed of sound").defaults_to(343.0).range(300, 400).in_unit("m/s"))
       .param(
           ParamSpec::real("max_lag", "largest |lag| searched; 0: the physical limit d/c").defaults_to(0.0).at_least(0).in_unit("samples"));
@@ -46,7 +56,15 @@ inline GccOptions gcc_options_from(const Context& ctx) {
 }
 
 inline PairGeometry pair_geometry_from(const Context& ctx) {
-  return PairGeometry{ctx.param<double>("mic_distance"), ctx.param<double>("speed_of_sound"), ctx.param<double>("max_lag")};
+  PairGeometry pair{ctx.param<double>("mic_distance"), ctx.param<double>("speed_of_sound"), ctx.param<double>("max_lag")};
+  if (const std::string path = ctx.param<std::string>("geometry"); !path.empty()) {
+    try {
+      pair.mic_distance = load_array_geometry(path).distance(0, 1);
+    } catch (const std::runtime_error& e) {
+      ctx.fail(fmt::format("parameter 'geometry': {}", e.what()));
+    }
+  }
+  return pair;
 }
 
 }  // namespace percept::audio

@@ -1,0 +1,13 @@
+#!/bin/sh
+# The CI floor of the acoustic branch (scripts/doa_accuracy.py --check) on two quick simulated audio
+# data sets (seeds 1 and 2, 160 recordings over every T60 × SNR cell, all splits: nothing is trained).
+#   doa_accuracy_floor.sh PERCEPT_CLI WORK_DIR
+set -eu
+percept=$1
+work=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rm -rf "$work"
+for seed in 1 2; do
+  "$percept" simulate --dataset audio --quick --seed "$seed" --out "$work/seed$seed" > /dev/null
+done
+exec python3 "$root/scripts/doa_accuracy.py" "$work/seed1" "$work/seed2" --splits train,val,test --percept "$percept" --check
