@@ -1,9 +1,10 @@
 // Scene simulation throughput, the issue's measurement: simulated seconds per second for a 60-s scene
 // (the robot head's 2 microphones, a 6×5×3 m room at T60 0.4 s), from the parsed scene to the written
-// recording folder. A speaker talks the six CMU ARCTIC utterances in turn, standing still or walking
-// across the room at 1 m/s; the dishes recording plays from a corner, with diffuse and sensor noise
-// (the audio data set's mix at 10 dB). Target: at least 10× real time on one core (the simulator is
-// single-threaded; counter `realtime_factor` is per CPU second).
+// recording folder; with range(1) = 1 also the head camera (640×480 at 30 fps, day lighting, the home
+// background, four clutter objects, video.avi, faces.csv: issue 6's head scene). A speaker talks the six CMU ARCTIC utterances in turn,
+// standing still or walking across the room at 1 m/s; the dishes recording plays from a corner, with diffuse and sensor noise (the audio
+// data set's mix at 10 dB). Target: at least 10× real time on one core (the simulator is single-threaded; counter `realtime_factor` is per
+// CPU second).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -24,7 +25,7 @@ using namespace percept::scene;
 const fs::path kData = fs::path(PERCEPT_SOURCE_DIR) / ".." / "shared" / "data";
 
 // The scene file: utterances back to back with 0.6-s pauses from 1.5 s to the end of the minute.
-fs::path write_scene(const fs::path& dir, bool walking) {
+fs::path write_scene(const fs::path& dir, bool walking, bool camera) {
   const char* names[] = {"aew_a0001", "aew_a0002", "aew_a0003", "axb_a0004", "axb_a0005", "axb_a0006"};
   std::string utterances;
   double t = 1.5;
@@ -58,12 +59,13 @@ people:
   - {{type: sensor, snr_db: 16.9897}}
 )yaml",
                   walking ? "walking" : "still", placement, utterances, (kData / "audio" / "noise" / "doing_the_dishes.wav").string());
-  const fs::path path = dir / (walking ? "walking.yaml" : "still.yaml");
-  std::ofstream(path) << text;
+  const std::string video =
+      "camera: {image_size: [640, 480], fps: 30, horizontal_fov: 60}\nlighting: day\nbackground: {image: home}\nclutter: {count: 4}\n";
+  const fs::path path = dir / fmt::format("{}{}.yaml", walking ? "walking" : "still", camera ? "_camera" : "");
+  std::ofstream(path) << text << (camera ? video : "");
   return path;
 }
-
-// range(0): 1 = the speaker walks, 0 = stands still.
+// range(0): 1 = the speaker walks, 0 = stands still; range(1): 1 = with the head camera.
 void BM_Scene60s_TwoMics_T60_0_4s(benchmark::State& state) {
   if (!fs::exists(kData / "audio" / "noise" / "doing_the_dishes.wav")) {
     state.SkipWithError("the shared data (../shared/data) is absent");
@@ -71,7 +73,12 @@ void BM_Scene60s_TwoMics_T60_0_4s(benchmark::State& state) {
   }
   const fs::path dir = fs::temp_directory_path() / fmt::format("percept_bench_scene_{}", ::getpid());
   fs::create_directories(dir);
-  const Scene scene = read_scene(write_scene(dir, state.range(0) != 0));
+  const bool camera = state.range(1) != 0;
+  if (camera && !fs::exists("/usr/share/doc/opencv-doc/examples/data/home.jpg")) {
+    state.SkipWithError("opencv-doc's sample photos are absent");
+    return;
+  }
+  const Scene scene = read_scene(write_scene(dir, state.range(0) != 0, camera));
   double seconds = 0;
   for (auto _ : state) {
     const Simulation sim = simulate(scene, 1);
@@ -80,9 +87,9 @@ void BM_Scene60s_TwoMics_T60_0_4s(benchmark::State& state) {
   }
   fs::remove_all(dir);
   state.counters["realtime_factor"] = benchmark::Counter(seconds, benchmark::Counter::kIsRate);
-  state.SetLabel(state.range(0) != 0 ? "walking" : "still");
+  state.SetLabel(std::string(state.range(0) != 0 ? "walking" : "still") + (camera ? ", head camera 640x480 at 30 fps" : ""));
 }
-BENCHMARK(BM_Scene60s_TwoMics_T60_0_4s)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Scene60s_TwoMics_T60_0_4s)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

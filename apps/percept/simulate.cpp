@@ -1,6 +1,6 @@
 // `percept simulate SCENE.yaml --out DIR [--seed N]` writes one recording folder (conventions.md);
-// `percept simulate --dataset audio --out DIR [--seed N] [--quick]` a data set of them in train/,
-// val/ and test/. Problems in a scene are listed like a pipeline's, with file:line:column (exit 2).
+// `percept simulate --dataset audio|speaker --out DIR [--seed N] [--quick]` a data set of them in
+// train/, val/ and test/. Problems in a scene are listed like a pipeline's, with file:line:column (exit 2).
 #include "simulate.hpp"
 
 #include <fmt/format.h>
@@ -13,6 +13,7 @@
 #include "scene/audio_dataset.hpp"
 #include "scene/recording.hpp"
 #include "scene/scene_parser.hpp"
+#include "scene/speaker_dataset.hpp"
 
 #ifndef PERCEPT_DEFAULT_DATA_DIR
 #define PERCEPT_DEFAULT_DATA_DIR "../shared/data"
@@ -25,7 +26,7 @@ SimulateCommand::SimulateCommand(CLI::App& app) {
   cmd_->add_option("scene", scene_, "the scene file (docs/scenes.md)");
   cmd_->add_option("--out", out_, "the recording folder (or the data set's folder) to write")->required();
   seed_option_ = cmd_->add_option("--seed", seed_, "random seed (default: the scene's `seed`; data sets: 1)");
-  cmd_->add_option("--dataset", dataset_, "build a data set instead of one scene")->check(CLI::IsMember({"audio"}));
+  cmd_->add_option("--dataset", dataset_, "build a data set instead of one scene")->check(CLI::IsMember({"audio", "speaker"}));
   cmd_->add_flag("--quick", quick_, "with --dataset: a small subset of every cell, for CI tests");
   jobs_ = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   cmd_->add_option("--jobs", jobs_, "with --dataset: recordings simulated at once (the files do not depend on it)")
@@ -43,7 +44,7 @@ std::optional<int> SimulateCommand::dispatch() const {
 int SimulateCommand::run() const {
   using clock = std::chrono::steady_clock;
   if (scene_.empty() == dataset_.empty()) {
-    fmt::print(stderr, "error: give either a scene file or --dataset audio\n");
+    fmt::print(stderr, "error: give either a scene file or --dataset audio|speaker\n");
     return kExitInvalid;
   }
   if (quick_ && dataset_.empty()) {
@@ -69,19 +70,42 @@ int SimulateCommand::run() const {
       return kExitFailure;
     }
   }
+  auto last = clock::now();
+  auto progress = [&](std::size_t done, std::size_t total) {
+    if (done == total || clock::now() - last > std::chrono::seconds(5)) {
+      fmt::print(stderr, "simulate: {}/{} recordings\n", done, total);
+      last = clock::now();
+    }
+  };
+  if (dataset_ == "speaker") {
+    scene::SpeakerDatasetOptions options;
+    options.out = out_;
+    options.data = data_;
+    options.seed = seed_option_->count() > 0 ? seed_ : 1;
+    options.quick = quick_;
+    options.jobs = jobs_;
+    options.progress = progress;
+    try {
+      const auto summary = scene::make_speaker_dataset(options);
+      const double wall = std::chrono::duration<double>(clock::now() - begin).count();
+      fmt::print("speaker data set{}: {} recordings, {:.1f} s of audio and video in {:.1f} s ({:.2f}x real time, {} jobs); in {}\n",
+                 quick_ ? " (quick)" : "", summary.recordings, summary.seconds, wall, summary.seconds / std::max(wall, 1e-9), jobs_, out_);
+      return kExitOk;
+    } catch (const scene::InvalidScene& e) {
+      fmt::print(stderr, "{}", e.diagnostics().format());
+      return kExitFailure;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "error: {}\n", e.what());
+      return kExitFailure;
+    }
+  }
   scene::AudioDatasetOptions options;
   options.out = out_;
   options.data = data_;
   options.seed = seed_option_->count() > 0 ? seed_ : 1;
   options.quick = quick_;
   options.jobs = jobs_;
-  auto last = clock::now();
-  options.progress = [&](std::size_t done, std::size_t total) {
-    if (done == total || clock::now() - last > std::chrono::seconds(5)) {
-      fmt::print(stderr, "simulate: {}/{} recordings\n", done, total);
-      last = clock::now();
-    }
-  };
+  options.progress = progress;
   try {
     const auto summary = scene::make_audio_dataset(options);
     const double wall = std::chrono::duration<double>(clock::now() - begin).count();

@@ -1,7 +1,6 @@
 # A speaker walks across the front of the robot head from its right (30°) to its left (150°) while
 # talking, in a reverberant room (T60 0.6 s) with pink diffuse noise and a babble of four other
-# talkers. Placeholder sections for part 2 of the simulator (cameras, lighting, backgrounds, robot)
-# are accepted and copied into the recording, not rendered yet.
+# talkers, seen by the head camera by day against the building photo.
 scene: speaker_walking
 doc: a speaker walking from 30° to 150° at 2 m, diffuse noise and babble
 seed: 7
@@ -33,7 +32,6 @@ noise:
     snr_db: 15
   - {type: sensor, snr_db: 35}
 conditions: {motion: walking}
-cameras:
-  head: {fx: 525, fy: 525, width: 640, height: 480}
+camera: {image_size: [640, 480], fps: 30, intrinsics: {fx: 525, fy: 525, cx: 319.5, cy: 239.5}}
 lighting: day
-backgrounds: [living_room]
+background: {image: building}

@@ -25,3 +25,8 @@ add_dependencies(test_scene_simulation percept_sim)
 percept_test(test_audio_dataset accuracy
   test_audio_dataset.cpp)
 add_dependencies(test_audio_dataset percept_sim)
+
+# The head camera: geometry, lighting, occlusion, determinism, scene errors, OpenCV's Haar detector.
+percept_test(test_head_camera integration
+  test_head_camera.cpp)
+target_link_libraries(test_head_camera PRIVATE percept_scene fmt::fmt opencv_objdetect opencv_videoio)

@@ -253,24 +253,28 @@ people:
 }
 
 TEST_F(SceneParser, ShippedExampleScenesAreValid) {
-  for (const char* name : {"speaker_static.yaml", "speaker_walking.yaml", "espeak_square_array.yaml"}) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(PERCEPT_SOURCE_DIR) / "config" / "scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().filename().string();
     Diagnostics d;
-    const Scene s = read_scene(fs::path(PERCEPT_SOURCE_DIR) / "config" / "scenes" / name, d);
+    const Scene s = read_scene(entry.path(), d);
     EXPECT_TRUE(d.empty()) << name << "\n" << d.format();
     EXPECT_FALSE(s.people.empty()) << name;
+    ++count;
   }
+  EXPECT_GE(count, 17) << "the part 1 examples and the speaker presets";
 }
 
 TEST_F(SceneParser, PlaceholderSectionsAreAcceptedAndListedAsNotRendered) {
   const Diagnostics d = check(R"yaml(scene: s
 room: {size: [6, 5, 3], t60: 0.3}
 head: {position: [3, 2, 1.2]}
-cameras: {head: {fx: 500}}
-lighting: night
+ceiling_camera: {height: 3}
 robot: {speed: 0.2}
 )yaml");
   ASSERT_TRUE(d.empty()) << d.format();
-  EXPECT_EQ(scene_.not_rendered, (std::vector<std::string>{"cameras", "lighting", "robot"}));
+  EXPECT_EQ(scene_.not_rendered, (std::vector<std::string>{"ceiling_camera", "robot"}));
 }
 
 }  // namespace

@@ -38,6 +38,71 @@ std::string yaml_number(double v) {
 }
 std::string yaml_vec(const Vec3& v) { return fmt::format("[{}, {}, {}]", yaml_number(v.x), yaml_number(v.y), yaml_number(v.z)); }
 
+// The head camera's conditions: fixed by the scene before anything is tuned on them (issue 6), and
+// what the rendered frames measured.
+void visual_conditions(JsonWriter& j, const Scene& scene, const VideoReport& video) {
+  const Visuals& v = scene.visuals;
+  j.begin_object("camera");
+  j.numbers("image_size", {static_cast<double>(video.width), static_cast<double>(video.height)});
+  j.value("fps", video.fps);
+  j.value("horizontal_fov_deg", round4(HeadCameraRenderer::camera_model(*v.camera).horizontal_fov_deg()));
+  j.value("frames", video.frames);
+  j.end_object();
+  const LightingSpec& l = v.lighting;
+  j.begin_object("lighting");
+  j.value("preset", l.preset);
+  j.value("illumination", l.illumination);
+  j.value("gain", l.gain);
+  j.value("colour_temperature_k", l.colour_temperature_k);
+  if (l.window) {
+    j.begin_object("window");
+    j.value("azimuth_body_deg", l.window->azimuth_deg);
+    j.value("width_deg", l.window->width_deg);
+    j.numbers("elevation_deg", {l.window->elevation_low_deg, l.window->elevation_high_deg});
+    j.value("strength", l.window->strength);
+    j.end_object();
+  } else {
+    j.null("window");
+  }
+  j.value("noise_sigma", l.noise_sigma);
+  j.value("blur_sigma_px", l.blur_sigma);
+  j.value("mean_luminance", round4(video.mean_luminance));
+  j.value("saturated_fraction", round4(video.saturated));
+  j.end_object();
+  j.begin_object("background");
+  j.value("image", v.background.image);
+  j.value("azimuth_body_deg", v.background.azimuth_deg);
+  j.value("span_deg", v.background.span_deg);
+  j.end_object();
+  j.begin_object("clutter");
+  j.value("objects", static_cast<int>(video.clutter.size()));
+  j.value("random", v.clutter.count);
+  j.end_object();
+  j.begin_array("occlusion");
+  for (std::size_t o = 0; o < v.occluders.size(); ++o) {
+    j.begin_object();
+    j.value("person", v.occluders[o].person);
+    j.value("fraction", v.occluders[o].fraction);
+    j.value("side", to_string(v.occluders[o].side));
+    j.value("measured_fraction", round4(o < video.occluded.size() ? video.occluded[o] : 0.0));
+    j.end_object();
+  }
+  j.end_array();
+  j.begin_array("appearance");
+  for (std::size_t i = 0; i < video.appearance.size() && i < scene.people.size(); ++i) {
+    const auto& a = video.appearance[i];
+    j.begin_object();
+    j.value("person", scene.people[i].name);
+    j.value("id", static_cast<int>(i + 1));
+    j.value("face", a.face);
+    j.value("skin_tone", a.skin_tone);
+    j.numbers("clothing_rgb", {static_cast<double>(a.clothing[0]), static_cast<double>(a.clothing[1]), static_cast<double>(a.clothing[2])});
+    j.end_object();
+  }
+  j.end_array();
+  j.value("target_in_view_fraction", round4(video.target_in_view));
+}
+
 }  // namespace
 
 std::string microphones_yaml(const Scene& scene, const Simulation& sim) {
@@ -50,7 +115,8 @@ std::string microphones_yaml(const Scene& scene, const Simulation& sim) {
   if (m.positions.size() >= 2)
     out += fmt::format("distance: {}  # between channels 0 and 1\n", yaml_number(acoustics::distance(m.positions[0], m.positions[1])));
   out += fmt::format("preset: {}\n", m.preset.empty() ? "custom" : m.preset);
-  out += fmt::format("head: {{position: {}, yaw_deg: {}}}\n", yaml_vec(scene.head.position), yaml_number(scene.head.yaw_deg));
+  out += fmt::format("head: {{position: {}, yaw_deg: {}, pan_deg: {}}}\n", yaml_vec(scene.head.position), yaml_number(scene.head.yaw_deg),
+                     yaml_number(scene.head.pan_deg));
   out += "microphones:\n";
   for (std::size_t i = 0; i < m.positions.size(); ++i)
     out += fmt::format("  - {{channel: {}, name: {}, position: {}, room_position: {}}}\n", i, m.names[i], yaml_vec(m.positions[i]),
@@ -58,7 +124,7 @@ std::string microphones_yaml(const Scene& scene, const Simulation& sim) {
   return out;
 }
 
-std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint64_t seed) {
+std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint64_t seed, const VideoReport* video) {
   JsonWriter j;
   j.begin_object();
   j.value("scene", scene.name);
@@ -116,6 +182,8 @@ std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint
     j.end_object();
   }
   j.end_array();
+  j.value("head_pan_deg", scene.head.pan_deg);
+  if (video != nullptr) visual_conditions(j, scene, *video);
   j.begin_object("conditions");
   for (const auto& [k, v] : scene.conditions) j.value(k, v);
   j.end_object();
@@ -131,7 +199,9 @@ void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t se
   write_wav(dir / "audio.wav", sim.audio, sim.sample_rate, scene.format);
   write_file(dir / "microphones.yaml", microphones_yaml(scene, sim));
   write_file(dir / "truth.csv", format_truth_csv(truth_rows(scene, sim)));
-  write_file(dir / "conditions.json", conditions_json(scene, sim, seed));
+  std::optional<VideoReport> video;
+  if (scene.visuals.camera) video = write_head_video(scene, seed, sim.duration, dir);
+  write_file(dir / "conditions.json", conditions_json(scene, sim, seed, video ? &*video : nullptr));
   write_file(dir / "scene.yaml", scene.text);
 }
 

@@ -1,6 +1,7 @@
 // A recording folder as conventions.md lays it out, from a simulated scene: audio.wav (channel order
 // of the scene's microphones: ch0 left, ch1 right for the robot head), microphones.yaml, truth.csv
-// at 30 Hz, conditions.json and scene.yaml (the scene file's bytes). Nothing in these files depends
+// (one row per video frame, else 30 Hz), conditions.json and scene.yaml (the scene file's bytes);
+// with a head camera also video.avi, faces.csv and head_camera.yaml (head_video.hpp). Nothing in these files depends
 // on the output folder, the time or the machine's load: the same scene and seed give the same bytes.
 #pragma once
 
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "scene/head_video.hpp"
 #include "scene/scene.hpp"
 #include "scene/simulation.hpp"
 
@@ -22,6 +24,6 @@ Simulation simulate_recording(const std::filesystem::path& scene_file, const std
 
 // The texts of the small files.
 std::string microphones_yaml(const Scene& scene, const Simulation& sim);
-std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint64_t seed);
+std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint64_t seed, const VideoReport* video = nullptr);
 
 }  // namespace percept::scene

@@ -47,4 +47,20 @@ const char* to_string(acoustics::T60Formula formula) {
   return "?";
 }
 
+const char* to_string(ClutterShape s) { return s == ClutterShape::kRound ? "round" : "box"; }
+
+const char* to_string(OccluderSide s) {
+  switch (s) {
+    case OccluderSide::kLeft:
+      return "left";
+    case OccluderSide::kRight:
+      return "right";
+    case OccluderSide::kTop:
+      return "top";
+    case OccluderSide::kBottom:
+      return "bottom";
+  }
+  return "?";
+}
+
 }  // namespace percept::scene

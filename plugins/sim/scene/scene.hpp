@@ -19,6 +19,7 @@
 #include "acoustics/room.hpp"
 #include "percept/runtime/diagnostics.hpp"
 #include "scene/head.hpp"
+#include "scene/visual.hpp"
 
 namespace percept::scene {
 
@@ -113,8 +114,9 @@ struct Scene {
   MicrophoneSpec microphones;
   std::vector<Person> people;
   std::vector<NoiseSpec> noise;
+  Visuals visuals;                                // the head camera and what it sees (visual.hpp)
   std::map<std::string, std::string> conditions;  // free labels for conditions.json
-  std::vector<std::string> not_rendered;          // placeholder sections part 2 fills (cameras, ...)
+  std::vector<std::string> not_rendered;          // placeholder sections not simulated yet (robot, ceiling_camera)
 
   // The target person (the one marked `target`, else the first); nullptr when there is nobody.
   const Person* target() const;

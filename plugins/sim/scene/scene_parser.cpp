@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "percept/runtime/yaml_reader.hpp"
+#include "scene/image_library.hpp"
+#include "scene/lighting.hpp"
 
 namespace percept::scene {
 
@@ -19,7 +21,8 @@ namespace {
 // yaml-cpp's non-const operator[] mutates documents (platform-facts.md): every node here is const.
 using Yaml = const YAML::Node;
 
-const std::set<std::string> kPlaceholders = {"cameras", "lighting", "backgrounds", "robot"};
+// Sections of the ceiling-camera scenes, accepted and listed as not rendered until they are.
+const std::set<std::string> kPlaceholders = {"robot", "ceiling_camera"};
 
 class SceneParser {
  public:
@@ -28,8 +31,9 @@ class SceneParser {
   Scene parse(Scene scene) {
     const std::optional<YAML::Node> root = r_.load("scene file");
     if (!root) return scene;
-    std::set<std::string> allowed = {"scene", "doc",  "seed",        "duration", "sample_rate", "speed_of_sound", "sample_format",
-                                     "room",  "head", "microphones", "people",   "noise",       "conditions"};
+    std::set<std::string> allowed = {"scene",         "doc",    "seed",     "duration",    "sample_rate", "speed_of_sound",
+                                     "sample_format", "room",   "head",     "microphones", "people",      "noise",
+                                     "conditions",    "camera", "lighting", "background",  "clutter",     "occluders"};
     allowed.insert(kPlaceholders.begin(), kPlaceholders.end());
     if (!r_.check_map(*root, "", allowed, "the scene")) return scene;
     Yaml& top = *root;
@@ -85,6 +89,7 @@ class SceneParser {
 
     if (Yaml people = top["people"]) parse_people(people, scene);
     if (Yaml noise = top["noise"]) parse_noise(noise, scene);
+    parse_visuals(top, scene);
     if (Yaml c = top["conditions"]; c && r_.check_map(c, "conditions", {}, "`conditions`"))
       for (const auto& [key, value] : YamlReader::entries(c))
         if (auto v = r_.scalar(value, "conditions." + key.Scalar(), "a condition")) scene.conditions[key.Scalar()] = *v;
@@ -244,7 +249,7 @@ class SceneParser {
   }
 
   bool parse_head(Yaml& head, HeadPose& out) {
-    if (!r_.check_map(head, "head", {"position", "yaw"}, "`head`")) return false;
+    if (!r_.check_map(head, "head", {"position", "yaw", "pan"}, "`head`")) return false;
     Yaml p = head["position"];
     bool ok = true;
     if (!p) {
@@ -258,6 +263,14 @@ class SceneParser {
       ok = false;
     }
     if (Yaml y = head["yaw"]) out.yaw_deg = r_.real(y, "head.yaw", "the head yaw (deg)").value_or(0.0);
+    if (Yaml y = head["pan"]) {
+      out.pan_deg = r_.real(y, "head.pan", "the head pan (deg)").value_or(0.0);
+      if (std::fabs(out.pan_deg) > 180) {
+        r_.error(y, "head.pan", fmt::format("the head pan must be within -180-180 deg, got {}", out.pan_deg),
+                 "positive turns the head left");
+        out.pan_deg = 0;
+      }
+    }
     return ok;
   }
 
@@ -362,7 +375,11 @@ class SceneParser {
       Person p;
       p.where = r_.at(node, path);
       p.name = fmt::format("person{}", i);
-      if (!r_.check_map(node, path, {"name", "target", "position", "trajectory", "utterances", "level_db", "espeak"}, "a person")) continue;
+      if (!r_.check_map(node, path, {"name", "target", "position", "trajectory", "utterances", "level_db", "espeak", "appearance"},
+                        "a person")) {
+        scene.visuals.appearance.emplace_back();
+        continue;
+      }
       if (Yaml n = node["name"]) p.name = r_.scalar(n, path + ".name", "`name`").value_or(p.name);
       if (Yaml t = node["target"]) p.target = r_.boolean(t, path + ".target", "`target`").value_or(false);
       if (Yaml l = node["level_db"]) p.level_db = r_.real(l, path + ".level_db", "the speech level (dB)").value_or(p.level_db);
@@ -381,6 +398,10 @@ class SceneParser {
       Voice defaults;
       if (Yaml e = node["espeak"]) parse_espeak(e, path + ".espeak", defaults);
       if (Yaml u = node["utterances"]) parse_utterances(u, path + ".utterances", defaults, p);
+      Appearance look;
+      look.where = p.where;
+      if (Yaml a = node["appearance"]) parse_appearance(a, path + ".appearance", look);
+      scene.visuals.appearance.push_back(look);
       scene.people.push_back(std::move(p));
     }
   }
@@ -603,6 +624,290 @@ class SceneParser {
     for (const auto& n : scene.noise)
       if (n.kind == NoiseKind::kPoint && too_close(n.position, n.position))
         diag_.error(n.where, fmt::format("noise source '{}' is closer than {} m to a microphone", n.name, kMinDistance));
+  }
+
+  // --- The head camera and what it sees (visual.hpp, docs/scenes.md) ---
+
+  std::optional<double> bounded(Yaml& node, const std::string& path, const std::string& what, double lo, double hi) {
+    auto v = r_.real(node, path, what);
+    if (v && (*v < lo || *v > hi)) {
+      r_.error(node, path, fmt::format("{} must be within {}-{}, got {}", what, lo, hi, *v));
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  void parse_visuals(Yaml& top, Scene& scene) {
+    Visuals& v = scene.visuals;
+    if (Yaml c = top["camera"]) parse_camera(c, v);
+    v.lighting = lighting_preset("day");
+    v.lighting.where = r_.at(top, "");
+    if (Yaml l = top["lighting"]) parse_lighting(l, v.lighting);
+    if (Yaml b = top["background"]) parse_background(b, v.background);
+    if (Yaml c = top["clutter"]) parse_clutter(c, v.clutter);
+    if (Yaml o = top["occluders"]) parse_occluders(o, scene);
+    const bool visual = top["lighting"] || top["background"] || top["clutter"] || top["occluders"];
+    if (visual && !v.camera)
+      r_.error(top, "", "the scene sets up what the head camera sees but has no `camera`",
+               "add `camera: {image_size: [640, 480], fps: 30}`");
+  }
+
+  void parse_camera(Yaml& node, Visuals& v) {
+    CameraSpec c;
+    c.where = r_.at(node, "camera");
+    if (node.IsScalar() && node.Scalar() == "head") {
+      v.camera = c;
+      return;
+    }
+    if (!r_.check_map(node, "camera", {"image_size", "fps", "horizontal_fov", "intrinsics", "position"}, "`camera`")) return;
+    if (Yaml s = node["image_size"]) {
+      if (auto size = r_.reals(s, "camera.image_size", "the image size [width, height]", 2)) {
+        if ((*size)[0] < 16 || (*size)[1] < 16 || (*size)[0] > 4096 || (*size)[1] > 4096 || (*size)[0] != std::floor((*size)[0]) ||
+            (*size)[1] != std::floor((*size)[1]))
+          r_.error(s, "camera.image_size", "the image size must be whole pixels within 16-4096", "e.g. [640, 480]");
+        else {
+          c.width = static_cast<int>((*size)[0]);
+          c.height = static_cast<int>((*size)[1]);
+        }
+      }
+    }
+    if (Yaml f = node["fps"]) c.fps = bounded(f, "camera.fps", "the frame rate (Hz)", 1, 120).value_or(c.fps);
+    Yaml fov = node["horizontal_fov"], k = node["intrinsics"];
+    if (fov && k) {
+      r_.error(k, "camera.intrinsics", "give either `horizontal_fov` or `intrinsics`, not both");
+    } else if (fov) {
+      c.horizontal_fov_deg =
+          bounded(fov, "camera.horizontal_fov", "the horizontal field of view (deg)", 5, 170).value_or(c.horizontal_fov_deg);
+    } else if (k) {
+      if (r_.check_map(k, "camera.intrinsics", {"fx", "fy", "cx", "cy"}, "`intrinsics`")) {
+        std::array<double, 4> x{};
+        bool ok = true;
+        const char* keys[] = {"fx", "fy", "cx", "cy"};
+        for (int i = 0; i < 4; ++i) {
+          Yaml e = k[keys[i]];
+          if (!e) {
+            r_.error(k, "camera.intrinsics", fmt::format("`intrinsics` needs `{}`", keys[i]), "give fx, fy, cx, cy in pixels");
+            ok = false;
+            continue;
+          }
+          auto val = i < 2 ? positive(e, fmt::format("camera.intrinsics.{}", keys[i]), fmt::format("{} (px)", keys[i]))
+                           : r_.real(e, fmt::format("camera.intrinsics.{}", keys[i]), fmt::format("{} (px)", keys[i]));
+          ok = ok && val.has_value();
+          x[static_cast<std::size_t>(i)] = val.value_or(0);
+        }
+        if (ok) c.intrinsics = x;
+      }
+    }
+    if (Yaml p = node["position"])
+      if (auto pos = vec3(p, "camera.position", "the camera's position in the head frame (m)")) c.position = *pos;
+    v.camera = c;
+  }
+
+  void parse_lighting(Yaml& node, LightingSpec& out) {
+    const std::string path = "lighting";
+    if (node.IsScalar()) {
+      if (auto p = choice(node, path, "lighting preset", {"day", "night", "custom"})) {
+        out = lighting_preset(*p);
+        out.where = r_.at(node, path);
+      }
+      return;
+    }
+    if (!r_.check_map(node, path, {"preset", "illumination", "gain", "colour_temperature", "window", "noise", "blur"}, "`lighting`"))
+      return;
+    std::string preset = "day";
+    if (Yaml p = node["preset"]) preset = choice(p, path + ".preset", "lighting preset", {"day", "night", "custom"}).value_or(preset);
+    out = lighting_preset(preset);
+    out.where = r_.at(node, path);
+    if (Yaml x = node["illumination"])
+      out.illumination = bounded(x, path + ".illumination", "the illumination (relative to day)", 0.01, 4).value_or(out.illumination);
+    if (Yaml x = node["gain"]) out.gain = bounded(x, path + ".gain", "the camera gain", 0.1, 16).value_or(out.gain);
+    if (Yaml x = node["colour_temperature"])
+      out.colour_temperature_k =
+          bounded(x, path + ".colour_temperature", "the colour temperature (K)", 1500, 15000).value_or(out.colour_temperature_k);
+    if (Yaml x = node["noise"])
+      out.noise_sigma = bounded(x, path + ".noise", "the sensor noise (8-bit levels)", 0, 64).value_or(out.noise_sigma);
+    if (Yaml x = node["blur"]) out.blur_sigma = bounded(x, path + ".blur", "the blur (px)", 0, 20).value_or(out.blur_sigma);
+    if (Yaml w = node["window"]) {
+      if (w.IsScalar() && (w.Scalar() == "none" || w.Scalar() == "false")) {
+        out.window.reset();
+      } else if (r_.check_map(w, path + ".window", {"azimuth", "width", "elevation", "strength", "spread"}, "`window`")) {
+        WindowSpec ws = out.window.value_or(WindowSpec{});
+        if (Yaml x = w["azimuth"])
+          ws.azimuth_deg = r_.real(x, path + ".window.azimuth", "the window's azimuth (deg)").value_or(ws.azimuth_deg);
+        if (Yaml x = w["width"])
+          ws.width_deg = bounded(x, path + ".window.width", "the window's width (deg)", 1, 180).value_or(ws.width_deg);
+        if (Yaml x = w["elevation"]) {
+          if (auto e = r_.reals(x, path + ".window.elevation", "the window's elevation range [low, high] (deg)", 2)) {
+            if ((*e)[0] >= (*e)[1])
+              r_.error(x, path + ".window.elevation", "the window's elevation range must be [low, high] with low < high");
+            else {
+              ws.elevation_low_deg = (*e)[0];
+              ws.elevation_high_deg = (*e)[1];
+            }
+          }
+        }
+        if (Yaml x = w["strength"])
+          ws.strength = bounded(x, path + ".window.strength", "the window light's strength", 0, 10).value_or(ws.strength);
+        if (Yaml x = w["spread"])
+          ws.spread_deg = bounded(x, path + ".window.spread", "the window light's spread (deg)", 1, 180).value_or(ws.spread_deg);
+        out.window = ws;
+      }
+    }
+  }
+
+  void parse_background(Yaml& node, BackgroundSpec& out) {
+    const std::string path = "background";
+    out.where = r_.at(node, path);
+    Yaml image = node.IsMap() ? node["image"] : node;
+    if (node.IsMap()) {
+      if (!r_.check_map(node, path, {"image", "azimuth", "span"}, "`background`")) return;
+      if (Yaml a = node["azimuth"])
+        out.azimuth_deg = r_.real(a, path + ".azimuth", "the background's azimuth (deg)").value_or(out.azimuth_deg);
+      if (Yaml sp = node["span"]) out.span_deg = bounded(sp, path + ".span", "the background's span (deg)", 10, 360).value_or(out.span_deg);
+      if (!image) return;
+    }
+    const std::string ipath = node.IsMap() ? path + ".image" : path;
+    auto name = r_.scalar(image, ipath, "the background image");
+    if (!name) return;
+    const auto names = background_names();
+    if (std::find(names.begin(), names.end(), *name) != names.end()) {
+      out.image = *name;
+      return;
+    }
+    const bool looks_like_file = name->find('/') != std::string::npos || name->find('.') != std::string::npos;
+    if (!looks_like_file) {
+      std::string hint = did_you_mean(*name, names);
+      r_.error(image, ipath, fmt::format("unknown background '{}'{}", *name, hint.empty() ? "" : "; " + hint),
+               fmt::format("use one of: {}; or a photo file", fmt::join(names, ", ")));
+      return;
+    }
+    out.image = *name;
+    out.file = file(image, ipath, "the background image");
+    if (!fs::exists(out.file)) r_.error(image, ipath, fmt::format("the background image '{}' does not exist", out.file.string()));
+  }
+
+  std::optional<std::string> texture(Yaml& node, const std::string& path) { return choice(node, path, "texture", texture_names()); }
+
+  void parse_clutter(Yaml& node, ClutterSpec& out) {
+    out.where = r_.at(node, "clutter");
+    if (node.IsMap()) {
+      if (!r_.check_map(node, "clutter", {"count", "objects"}, "`clutter`")) return;
+      if (Yaml c = node["count"]) out.count = bounded_int(c, "clutter.count", "the number of random objects", 0, 100, 0);
+      if (Yaml o = node["objects"]) parse_clutter_objects(o, "clutter.objects", out);
+      return;
+    }
+    parse_clutter_objects(node, "clutter", out);
+  }
+
+  void parse_clutter_objects(Yaml& node, const std::string& path, ClutterSpec& out) {
+    if (!node.IsSequence()) {
+      r_.error(node, path, "clutter objects must be a list",
+               "write `- {shape: box, position: {azimuth: 70, distance: 2}, size: [0.4, 0.3]}`");
+      return;
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      Yaml o = node[i];
+      const std::string opath = YamlReader::join(path, i);
+      if (!r_.check_map(o, opath, {"shape", "position", "size", "texture"}, "a clutter object")) continue;
+      ClutterObject c;
+      c.where = r_.at(o, opath);
+      if (Yaml s = o["shape"]) {
+        if (auto v = choice(s, opath + ".shape", "clutter shape", {"box", "round"}))
+          c.shape = *v == "round" ? ClutterShape::kRound : ClutterShape::kBox;
+      }
+      Yaml pos = o["position"];
+      if (!pos) {
+        r_.error(o, opath, "a clutter object needs `position` (its bottom centre)",
+                 "e.g. `position: {azimuth: 70, distance: 2, height: -1.2}`");
+        continue;
+      }
+      auto p = placement(pos, opath + ".position", "the clutter object");
+      if (!p) continue;
+      c.position = *p;
+      if (Yaml sz = o["size"]) {
+        if (auto v = r_.reals(sz, opath + ".size", "the size [width, height] (m)", 2)) {
+          if ((*v)[0] <= 0 || (*v)[1] <= 0 || (*v)[0] > 5 || (*v)[1] > 5)
+            r_.error(sz, opath + ".size", "a clutter object's width and height must be within 0-5 m");
+          else {
+            c.width = (*v)[0];
+            c.height = (*v)[1];
+          }
+        }
+      }
+      if (Yaml t = o["texture"]) c.texture = texture(t, opath + ".texture").value_or(c.texture);
+      out.objects.push_back(c);
+    }
+  }
+
+  void parse_occluders(Yaml& node, Scene& scene) {
+    if (!node.IsSequence()) {
+      r_.error(node, "occluders", "`occluders` must be a list", "write `- {person: alice, fraction: 0.45, side: left}`");
+      return;
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      Yaml o = node[i];
+      const std::string path = YamlReader::join("occluders", i);
+      if (!r_.check_map(o, path, {"person", "fraction", "side", "texture"}, "an occluder")) continue;
+      OccluderSpec spec;
+      spec.where = r_.at(o, path);
+      Yaml who = o["person"];
+      if (!who) {
+        r_.error(o, path, "an occluder needs `person`: whose face it covers");
+        continue;
+      }
+      auto name = r_.scalar(who, path + ".person", "the person's name");
+      if (!name) continue;
+      std::vector<std::string> names;
+      for (const auto& p : scene.people) names.push_back(p.name);
+      if (std::find(names.begin(), names.end(), *name) == names.end()) {
+        std::string hint = did_you_mean(*name, names);
+        r_.error(who, path + ".person", fmt::format("no person is named '{}'{}", *name, hint.empty() ? "" : "; " + hint),
+                 names.empty() ? std::string("add the person under `people`") : fmt::format("people: {}", fmt::join(names, ", ")));
+        continue;
+      }
+      spec.person = *name;
+      if (Yaml f = o["fraction"]) {
+        auto v = bounded(f, path + ".fraction", "the fraction of the face covered", 0.05, 0.95);
+        if (!v) continue;
+        spec.fraction = *v;
+      }
+      if (Yaml s = o["side"]) {
+        auto v = choice(s, path + ".side", "occluder side", {"left", "right", "top", "bottom"});
+        if (!v) continue;
+        spec.side = *v == "left"    ? OccluderSide::kLeft
+                    : *v == "right" ? OccluderSide::kRight
+                    : *v == "top"   ? OccluderSide::kTop
+                                    : OccluderSide::kBottom;
+      }
+      if (Yaml t = o["texture"]) spec.texture = texture(t, path + ".texture").value_or(spec.texture);
+      scene.visuals.occluders.push_back(spec);
+    }
+  }
+
+  void parse_appearance(Yaml& node, const std::string& path, Appearance& out) {
+    if (!r_.check_map(node, path, {"face", "skin_tone", "clothing", "height"}, "`appearance`")) return;
+    if (Yaml f = node["face"]) {
+      const auto ids = face_ids();
+      if (auto v = r_.scalar(f, path + ".face", "the face")) {
+        if (std::find(ids.begin(), ids.end(), *v) == ids.end()) {
+          std::string hint = did_you_mean(*v, ids);
+          r_.error(f, path + ".face", fmt::format("unknown face '{}'{}", *v, hint.empty() ? "" : "; " + hint),
+                   fmt::format("use one of: {}", fmt::join(ids, ", ")));
+        } else {
+          out.face = *v;
+        }
+      }
+    }
+    if (Yaml t = node["skin_tone"]) out.skin_tone = bounded_int(t, path + ".skin_tone", "the skin tone (0 light - 4 dark)", 0, 4, -1);
+    if (Yaml c = node["clothing"]) {
+      if (auto v = r_.reals(c, path + ".clothing", "the clothing colour [r, g, b] (0-255)", 3)) {
+        if (std::any_of(v->begin(), v->end(), [](double x) { return x < 0 || x > 255; }))
+          r_.error(c, path + ".clothing", "a clothing colour is [r, g, b] with each within 0-255");
+        else
+          out.clothing = std::array<int, 3>{static_cast<int>((*v)[0]), static_cast<int>((*v)[1]), static_cast<int>((*v)[2])};
+      }
+    }
+    if (Yaml h = node["height"]) out.height_m = bounded(h, path + ".height", "the body height (m)", 0.5, 2.5).value_or(0.0);
   }
 
   static constexpr double kMinDistance = 0.1;

@@ -1,0 +1,26 @@
+# Speaker test, background 2 of the five (seed 000 §5): opencv-doc's building photograph around the room.
+# Difficulty is fixed here before anything is tuned on it (issue 6); conditions.json records it.
+# `percept simulate config/scenes/speaker_background_building.yaml --out out/speaker_background_building`
+scene: speaker_background_building
+doc: "speaker at 85° by day against background 2 of 5 (building)"
+seed: 32
+duration: 8.0
+room: {size: [6.0, 5.0, 3.0], t60: 0.4}
+head: {position: [3.0, 1.5, 1.2], yaw: 0}
+microphones: {preset: robot_head}
+camera: {image_size: [640, 480], fps: 30, horizontal_fov: 60}
+lighting: day
+background: {image: building}
+people:
+  - name: speaker
+    target: true
+    position: {azimuth: 85, distance: 1.7}
+    appearance: {face: astronaut}
+    utterances:
+      - {start: 1.5, file: ../../../shared/data/audio/speech/cmu_arctic_us_aew_a0003.wav}
+      - {start: 5.0, file: ../../../shared/data/audio/speech/cmu_arctic_us_axb_a0006.wav}
+noise:
+  - {type: point, name: dishes, file: ../../../shared/data/audio/noise/doing_the_dishes.wav, position: [5.4, 4.5, 1.0], offset: 70.0, snr_db: 23.0103}
+  - {type: diffuse, spectrum: pink, snr_db: 25.2288}
+  - {type: sensor, snr_db: 26.9897}
+conditions: {split: test, background: building}

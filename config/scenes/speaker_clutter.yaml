@@ -1,0 +1,31 @@
+# Speaker test, clutter (seed 000 §5): eight random textured objects (fruit, boxes, toys) below face height, two listed ones beside the speaker.
+# Difficulty is fixed here before anything is tuned on it (issue 6); conditions.json records it.
+# `percept simulate config/scenes/speaker_clutter.yaml --out out/speaker_clutter`
+scene: speaker_clutter
+doc: "speaker at 95° by day among clutter: eight objects on the floor and tables"
+seed: 41
+duration: 8.0
+room: {size: [6.0, 5.0, 3.0], t60: 0.4}
+head: {position: [3.0, 1.5, 1.2], yaw: 0}
+microphones: {preset: robot_head}
+camera: {image_size: [640, 480], fps: 30, horizontal_fov: 60}
+lighting: day
+background: {image: home}
+clutter:
+  count: 8
+  objects:
+    - {shape: round, position: {azimuth: 80, distance: 1.4, height: -0.5}, size: [0.3, 0.3], texture: orange}
+    - {shape: box, position: {azimuth: 108, distance: 1.9, height: -0.6}, size: [0.45, 0.4], texture: smarties}
+people:
+  - name: speaker
+    target: true
+    position: {azimuth: 95, distance: 1.7}
+    appearance: {face: messi}
+    utterances:
+      - {start: 1.5, file: ../../../shared/data/audio/speech/cmu_arctic_us_aew_a0003.wav}
+      - {start: 5.0, file: ../../../shared/data/audio/speech/cmu_arctic_us_axb_a0006.wav}
+noise:
+  - {type: point, name: dishes, file: ../../../shared/data/audio/noise/doing_the_dishes.wav, position: [5.4, 4.5, 1.0], offset: 70.0, snr_db: 23.0103}
+  - {type: diffuse, spectrum: pink, snr_db: 25.2288}
+  - {type: sensor, snr_db: 26.9897}
+conditions: {split: test, clutter: true}

@@ -1,0 +1,28 @@
+# Speaker test, occlusion (seed 000 §5): a leafy plant in front of the speaker covers 45% of the face box (issue 6: 30-60%).
+# Difficulty is fixed here before anything is tuned on it (issue 6); conditions.json records it.
+# `percept simulate config/scenes/speaker_occlusion.yaml --out out/speaker_occlusion`
+scene: speaker_occlusion
+doc: "speaker at 80° by day, 45% of the face hidden from the left"
+seed: 42
+duration: 8.0
+room: {size: [6.0, 5.0, 3.0], t60: 0.4}
+head: {position: [3.0, 1.5, 1.2], yaw: 0}
+microphones: {preset: robot_head}
+camera: {image_size: [640, 480], fps: 30, horizontal_fov: 60}
+lighting: day
+background: {image: home}
+occluders:
+  - {person: speaker, fraction: 0.45, side: left, texture: leaves}
+people:
+  - name: speaker
+    target: true
+    position: {azimuth: 80, distance: 1.6}
+    appearance: {face: voc_2008_001009_1}
+    utterances:
+      - {start: 1.5, file: ../../../shared/data/audio/speech/cmu_arctic_us_aew_a0003.wav}
+      - {start: 5.0, file: ../../../shared/data/audio/speech/cmu_arctic_us_axb_a0006.wav}
+noise:
+  - {type: point, name: dishes, file: ../../../shared/data/audio/noise/doing_the_dishes.wav, position: [5.4, 4.5, 1.0], offset: 70.0, snr_db: 23.0103}
+  - {type: diffuse, spectrum: pink, snr_db: 25.2288}
+  - {type: sensor, snr_db: 26.9897}
+conditions: {split: test, occlusion: 0.45}

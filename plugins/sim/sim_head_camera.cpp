@@ -1,0 +1,78 @@
+// The robot head's camera in a simulated scene as a live source (issue 6): the frames `percept
+// simulate` writes to video.avi for the same scene and seed, rendered one at a time on simulated
+// time and emitted as Image packets at their capture times (frame k at k/fps). `pan` turns the head
+// on its body (positive to the left): the view turns, the room stays.
+//
+// Closed loop: the head pan should come from a head controller through a back-edge. The executor
+// steps a node only as a source (no inputs) or per input set, and a node whose only input is a
+// back-edge has no input set to be stepped on, so the pan is a parameter until the executor can
+// step such a node as a source (see plugins/sim/README.md).
+#include <fmt/format.h>
+
+#include "percept/node.hpp"
+#include "percept/plugin.hpp"
+#include "scene/head_camera.hpp"
+#include "scene/scene_parser.hpp"
+#include "scene/simulation.hpp"
+
+namespace percept::sim {
+
+class SimHeadCamera final : public Node {
+ public:
+  static constexpr Output<Image> kImage{"image", "the head camera's frames (BGR, 8 bits) at the scene's frame rate"};
+  static NodeContract contract() {
+    return NodeContract("sim_head_camera", "renders a scene file's head camera on simulated time (as `percept simulate` writes video.avi)")
+        .output(kImage)
+        .param(ParamSpec::path("scene", "the scene file (docs/scenes.md); it must have a `camera`"))
+        .param(ParamSpec::integer("seed", "random seed of the appearance and sensor noise; -1: the scene's own `seed`")
+                   .defaults_to(-1)
+                   .at_least(-1))
+        .param(ParamSpec::real("pan", "head pan, positive to the left, added to the scene's `head.pan`")
+                   .defaults_to(0.0)
+                   .range(-180.0, 180.0)
+                   .in_unit("deg"))
+        .param(ParamSpec::real("duration", "seconds to render; 0: the scene's duration").defaults_to(0.0).at_least(0.0).in_unit("s"));
+  }
+
+  void open(Context& ctx) override {
+    const std::string path = ctx.param<std::string>("scene");
+    try {
+      const scene::Scene s = scene::read_scene(path);
+      if (!s.visuals.camera)
+        ctx.fail(fmt::format("the scene '{}' has no `camera`; add `camera: {{image_size: [640, 480], fps: 30}}`", path));
+      const auto seed = ctx.param<std::int64_t>("seed");
+      renderer_.emplace(s, seed < 0 ? s.seed : static_cast<std::uint64_t>(seed));
+      pan_ = s.head.pan_deg + ctx.param<double>("pan");
+      double duration = ctx.param<double>("duration");
+      if (duration <= 0) duration = s.duration ? *s.duration : scene::simulate(s, s.seed).duration;
+      frames_ = renderer_->frame_count(duration);
+    } catch (const NodeError&) {
+      throw;
+    } catch (const scene::InvalidScene& e) {
+      ctx.fail(fmt::format("the scene '{}' cannot be simulated:\n{}", path, e.what()));
+    } catch (const std::exception& e) {
+      ctx.fail(fmt::format("rendering '{}' failed: {}", path, e.what()));
+    }
+  }
+
+  void process(Context& ctx) override {
+    if (next_ >= frames_) return ctx.stop();
+    scene::HeadFrame f = renderer_->render(next_, pan_);
+    Image image;
+    image.capture_time = renderer_->frame_time(next_);
+    image.camera_id = "head";
+    image.pixels = ReadOnlyMat(std::move(f.bgr));
+    ctx.emit(kImage, image.capture_time, std::move(image));
+    ++next_;
+    ctx.set_progress(static_cast<double>(next_) / static_cast<double>(frames_));
+  }
+
+ private:
+  std::optional<scene::HeadCameraRenderer> renderer_;
+  double pan_ = 0;
+  std::int64_t next_ = 0, frames_ = 0;
+};
+
+PERCEPT_REGISTER_NODE(SimHeadCamera);
+
+}  // namespace percept::sim
