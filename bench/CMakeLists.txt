@@ -24,3 +24,11 @@ if(TARGET percept_scene)
   target_link_libraries(bench_scene PRIVATE percept_scene benchmark::benchmark)
   target_compile_definitions(bench_scene PRIVATE PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The vision branches' frames per second (proto-objects, face detector, decoding) in one run.
+if(TARGET percept_vision_core)
+  add_executable(bench_vision bench_vision.cpp)
+  target_link_libraries(bench_vision PRIVATE percept_vision_core opencv_videoio opencv_imgcodecs benchmark::benchmark)
+  target_compile_definitions(bench_vision PRIVATE PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PERCEPT_PLUGIN_DIR="${PERCEPT_PLUGIN_OUTPUT_DIR}")
+  add_dependencies(bench_vision percept_vision)
+endif()

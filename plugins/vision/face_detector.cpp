@@ -1,0 +1,57 @@
+// The face-detector baseline of the speaker localizer: OpenCV's Viola-Jones cascade on every frame
+// (face_detection.hpp). A missing or invalid cascade file is an error at open, never an empty result.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "face_detection.hpp"
+#include "image_checks.hpp"
+#include "percept/plugin.hpp"
+
+namespace percept::vision {
+
+class FaceDetector final : public Node {
+ public:
+  static constexpr Input<Image> kImage{"image", "frames (BGR or grey)"};
+  static constexpr Output<Detections> kFaces{"faces", "face boxes, score = merged neighbours, label `face`"};
+  static NodeContract contract() {
+    return NodeContract("face_detector", "finds faces with an OpenCV cascade classifier (Viola-Jones)")
+        .input(kImage)
+        .output(kFaces)
+        .param(ParamSpec::path("cascade", "the cascade XML file")
+                   .defaults_to("/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml"))
+        .param(ParamSpec::real("scale_factor", "scale step between detection windows").defaults_to(1.1).range(1.01, 2.0))
+        .param(ParamSpec::integer("min_neighbors", "raw detections a face needs").defaults_to(4).range(0, 100))
+        .param(ParamSpec::integer("min_size", "smallest face, at the detection resolution").defaults_to(24).range(8, 4096).in_unit("px"))
+        .param(ParamSpec::integer("detect_width", "reduce wider frames to this width first; 0: full resolution")
+                   .defaults_to(0)
+                   .range(0, 8192)
+                   .in_unit("px"));
+  }
+
+  void open(Context& ctx) override {
+    FaceDetectorParams p{ctx.param<double>("scale_factor"), ctx.param<int>("min_neighbors"), ctx.param<int>("min_size"),
+                         ctx.param<int>("detect_width")};
+    try {
+      detection_ = std::make_unique<FaceDetection>(ctx.param<std::string>("cascade"), p);
+    } catch (const std::runtime_error& e) {
+      ctx.fail(fmt::format("param 'cascade': {}", e.what()));
+    }
+  }
+
+  void process(Context& ctx) override {
+    const Image& image = *ctx.get(kImage);
+    check_image(ctx, image, kImage.name, false);
+    Detections out;
+    for (const Face& f : detection_->detect(image.pixels.input()))
+      out.items.push_back({{f.box.x, f.box.y, f.box.width, f.box.height}, static_cast<double>(f.neighbours), "face"});
+    ctx.emit(kFaces, ctx.timestamp(), std::move(out));
+  }
+
+ private:
+  std::unique_ptr<FaceDetection> detection_;
+};
+
+PERCEPT_REGISTER_NODE(FaceDetector);
+
+}  // namespace percept::vision

@@ -1,0 +1,111 @@
+// An annotated video like the seed's figures (overlay_drawing.hpp): each frame with the latest fused
+// estimate, faces and histograms drawn on a copy (never on the shared frame), written to MP4 (mp4v) or
+// AVI (MJPG), plus a PNG still every `still_every` seconds for reports. The optional inputs are held:
+// each frame shows the latest value that arrived at or before it.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <optional>
+
+#include "image_checks.hpp"
+#include "overlay_drawing.hpp"
+#include "percept/plugin.hpp"
+
+namespace percept::vision {
+
+class OverlayWriter final : public Node {
+ public:
+  static constexpr Input<Image> kImage{"image", "the frames to annotate"};
+  static constexpr Input<Detections> kFaces{"faces", "face detections (blue circles)"};
+  static constexpr Input<AngleHistogram> kAudio{"audio", "p(A), bottom strip"};
+  static constexpr Input<AngleHistogram> kVisual{"visual", "p(V), middle strip"};
+  static constexpr Input<AngleHistogram> kFused{"fused", "the fused histogram, top strip"};
+  static constexpr Input<DirectionEstimate> kEstimate{"estimate", "the fused speaker estimate (red circle)"};
+  static NodeContract contract() {
+    return NodeContract("overlay_writer", "writes an annotated video (estimate, faces, histogram strips, time) and PNG stills")
+        .input(kImage)
+        .optional_input(kFaces)
+        .optional_input(kAudio)
+        .optional_input(kVisual)
+        .optional_input(kFused)
+        .optional_input(kEstimate)
+        .param(ParamSpec::path("path", "the video to write: .mp4 (mp4v) or .avi (MJPG); its folder is created"))
+        .param(ParamSpec::real("fps", "frame rate written into the video").defaults_to(30.0).greater_than(0).in_unit("Hz"))
+        .param(ParamSpec::real("still_every", "a PNG still every this many seconds (next to the video); 0: none")
+                   .defaults_to(0.0)
+                   .at_least(0)
+                   .in_unit("s"))
+        .param(ParamSpec::path("camera", "the camera calibration, for azimuth → column").defaults_to("config/cameras/head_camera.yaml"));
+  }
+
+  void open(Context& ctx) override {
+    path_ = ctx.param<std::string>("path");
+    const std::string ext = path_.extension().string();
+    if (ext != ".mp4" && ext != ".avi") ctx.fail(fmt::format("param 'path': '{}' must end in .mp4 or .avi", path_.string()));
+    fourcc_ = ext == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v') : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+    fps_ = ctx.param<double>("fps");
+    still_every_ = seconds_to_ns(ctx.param<double>("still_every"));
+    try {
+      camera_ = CameraModel::load(ctx.param<std::string>("camera"));
+    } catch (const CameraModelError& e) {
+      ctx.fail(fmt::format("param 'camera': {}", e.what()));
+    }
+    if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+  }
+
+  void process(Context& ctx) override {
+    hold(ctx, kFaces, faces_), hold(ctx, kAudio, audio_), hold(ctx, kVisual, visual_), hold(ctx, kFused, fused_),
+        hold(ctx, kEstimate, estimate_);
+    const Image* image = ctx.get(kImage);
+    if (image == nullptr) return;
+    check_image(ctx, *image, kImage.name, false);
+    cv::Mat frame = image->pixels.clone();
+    if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
+    draw_overlay(frame, camera_, {ctx.timestamp(), ptr(faces_), ptr(audio_), ptr(visual_), ptr(fused_), ptr(estimate_)});
+    if (!writer_.isOpened()) {
+      if (!writer_.open(path_.string(), fourcc_, fps_, frame.size()))
+        ctx.fail(
+            fmt::format("param 'path': cannot write the video '{}' (no encoder for it, or the folder is not writable)", path_.string()));
+      size_ = frame.size();
+    }
+    if (frame.size() != size_)
+      ctx.fail(fmt::format("the frame at t = {} s is {}×{}, the video's first frame {}×{}", format_seconds(ctx.timestamp()), frame.cols,
+                           frame.rows, size_.width, size_.height));
+    writer_.write(frame);
+    if (still_every_ > 0 && ctx.timestamp() >= next_still_) {
+      const auto still = path_.parent_path() / fmt::format("{}_{:010.3f}.png", path_.stem().string(), ns_to_seconds(ctx.timestamp()));
+      if (!cv::imwrite(still.string(), frame)) ctx.fail(fmt::format("cannot write the still '{}'", still.string()));
+      next_still_ = ctx.timestamp() - ctx.timestamp() % still_every_ + still_every_;
+    }
+  }
+
+  void close(Context&) override { writer_.release(); }
+
+ private:
+  template <class T>
+  static void hold(Context& ctx, const Input<T>& port, std::optional<T>& held) {
+    if (const T* v = ctx.get(port)) held = *v;
+  }
+  template <class T>
+  static const T* ptr(const std::optional<T>& v) {
+    return v ? &*v : nullptr;
+  }
+
+  std::filesystem::path path_;
+  int fourcc_ = 0;
+  double fps_ = 30;
+  Timestamp still_every_ = 0, next_still_ = kTimestampMin;
+  CameraModel camera_ = CameraModel::from_horizontal_fov(640, 480, 60);
+  cv::VideoWriter writer_;
+  cv::Size size_;
+  std::optional<Detections> faces_;
+  std::optional<AngleHistogram> audio_, visual_, fused_;
+  std::optional<DirectionEstimate> estimate_;
+};
+
+PERCEPT_REGISTER_NODE(OverlayWriter);
+
+}  // namespace percept::vision

@@ -1,0 +1,99 @@
+// Proto-objects (algorithms.md §A4; seed 000 §4.2): each frame is segmented into salient regions
+// (saliency.hpp: skin colour weighted most, then colour contrast, intensity contrast and motion), and
+// the regions weaker than the scene's mean saliency are dropped. That mean is measured over the first
+// `calibration` seconds: the mean saliency of the proto-objects found in those frames (the mean of
+// the saliency map when there were none). The calibration frames are held back until it is known,
+// then filtered like every later frame, so the output is stamped up to `calibration` late.
+#include <deque>
+
+#include "image_checks.hpp"
+#include "percept/plugin.hpp"
+#include "saliency.hpp"
+
+namespace percept::vision {
+
+class ProtoObjects final : public Node {
+ public:
+  static constexpr Input<Image> kImage{"image", "BGR frames"};
+  static constexpr Output<Detections> kObjects{"objects", "proto-objects above the threshold: box, score = saliency (0–255)"};
+  static NodeContract contract() {
+    return NodeContract("proto_objects", "segments frames into salient proto-objects (skin, colour, intensity, motion)")
+        .input(kImage)
+        .output(kObjects)
+        .param(ParamSpec::real("skin_weight", "weight of the skin-colour likelihood").defaults_to(3.0).at_least(0))
+        .param(ParamSpec::real("colour_weight", "weight of the chroma contrast").defaults_to(1.0).at_least(0))
+        .param(ParamSpec::real("intensity_weight", "weight of the luma contrast").defaults_to(1.0).at_least(0))
+        .param(ParamSpec::real("motion_weight", "weight of the frame difference").defaults_to(1.0).at_least(0))
+        .param(ParamSpec::real("calibration", "the first seconds whose mean saliency is the threshold; 0: no threshold")
+                   .defaults_to(0.5)
+                   .at_least(0)
+                   .in_unit("s"))
+        .param(ParamSpec::real("segment_level", "saliency a pixel needs to belong to a region").defaults_to(32).range(1, 255))
+        .param(ParamSpec::real("min_area", "smallest region kept").defaults_to(400).at_least(0).in_unit("px"))
+        .param(ParamSpec::integer("work_width", "frames are reduced to this width first").defaults_to(160).range(16, 4096).in_unit("px"))
+        .param(ParamSpec::real("max_aspect", "boxes more elongated than this lose saliency in proportion").defaults_to(2.0).at_least(1))
+        .param(ParamSpec::boolean("white_balance", "shades-of-grey white balance before the skin model").defaults_to(true));
+  }
+
+  void open(Context& ctx) override {
+    SaliencyParams p;
+    p.weights = {ctx.param<double>("skin_weight"), ctx.param<double>("colour_weight"), ctx.param<double>("intensity_weight"),
+                 ctx.param<double>("motion_weight")};
+    if (p.weights.skin + p.weights.colour + p.weights.intensity + p.weights.motion <= 0) ctx.fail("at least one weight must be positive");
+    p.segment_level = ctx.param<double>("segment_level");
+    p.min_area = ctx.param<double>("min_area");
+    p.work_width = ctx.param<int>("work_width");
+    p.max_aspect = ctx.param<double>("max_aspect");
+    p.skin.white_balance = ctx.param<bool>("white_balance");
+    segmenter_ = ProtoObjectSegmenter(p);
+    calibration_ = seconds_to_ns(ctx.param<double>("calibration"));
+    calibrated_ = calibration_ == 0;
+    ctx.set_output_lag(calibration_);
+  }
+
+  void process(Context& ctx) override {
+    const Image& image = *ctx.get(kImage);
+    check_image(ctx, image, kImage.name, true);
+    std::vector<ProtoObject> found = segmenter_.segment(image.pixels.input());
+    if (calibrated_) return emit(ctx, ctx.timestamp(), found);
+    if (held_.empty()) calibration_end_ = ctx.timestamp() + calibration_;
+    if (ctx.timestamp() >= calibration_end_) {
+      calibrate(ctx);
+      return emit(ctx, ctx.timestamp(), found);
+    }
+    held_.push_back({ctx.timestamp(), std::move(found)});
+    map_sum_ += cv::mean(segmenter_.saliency_map())[0];
+  }
+
+  void close(Context& ctx) override {
+    if (!calibrated_ && !held_.empty() && ctx.close_reason() == CloseReason::kEndOfStream) calibrate(ctx);
+  }
+
+ private:
+  void calibrate(Context& ctx) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (const auto& [t, objects] : held_)
+      for (const ProtoObject& o : objects) sum += o.saliency, ++n;
+    threshold_ = n > 0 ? sum / static_cast<double>(n) : map_sum_ / static_cast<double>(std::max<std::size_t>(1, held_.size()));
+    calibrated_ = true;
+    for (const auto& [t, objects] : held_) emit(ctx, t, objects);
+    held_.clear();
+  }
+  void emit(Context& ctx, Timestamp t, const std::vector<ProtoObject>& objects) {
+    Detections out;
+    for (const ProtoObject& o : objects)
+      if (o.saliency >= threshold_) out.items.push_back({{o.box.x, o.box.y, o.box.width, o.box.height}, o.saliency, "proto_object"});
+    ctx.emit(kObjects, t, std::move(out));
+  }
+
+  ProtoObjectSegmenter segmenter_;
+  Timestamp calibration_ = 0, calibration_end_ = 0;
+  bool calibrated_ = false;
+  double threshold_ = 0, map_sum_ = 0;
+  std::deque<std::pair<Timestamp, std::vector<ProtoObject>>> held_;
+};
+
+PERCEPT_REGISTER_NODE(ProtoObjects);
+
+}  // namespace percept::vision

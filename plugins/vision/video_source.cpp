@@ -1,0 +1,141 @@
+// Frames from OpenCV's VideoCapture: a video file (AVI, MP4, MKV, ...), a camera index ("0") or device
+// path ("/dev/video0", V4L2), or a GStreamer pipeline ending in appsink (any `source` holding " ! ").
+// Timestamps (conventions.md "Time", frame 0 at t = 0): a file's from its container (Matroska's to the
+// millisecond), or frame / `fps` when the container has none, when they stop increasing (a warning), with
+// `timestamps: fps`, and for GStreamer pipelines (whose position OpenCV cannot query reliably); a live
+// source's at capture, on the monotonic clock.
+// A file or pipeline ends cleanly at its end; a live source that stops delivering frames is an error
+// (the run stops, every node is closed, so what was written stays valid).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "percept/node.hpp"
+#include "percept/plugin.hpp"
+
+namespace percept::vision {
+
+class VideoSource final : public Node {
+ public:
+  static constexpr Output<Image> kImage{"image", "decoded frames"};
+  static NodeContract contract() {
+    return NodeContract("video_source", "reads video from a file, a camera or a GStreamer pipeline (OpenCV VideoCapture)")
+        .output(kImage)
+        .param(ParamSpec::text("source", "a video file, a camera index (0), a device (/dev/video0) or a GStreamer pipeline"))
+        .param(ParamSpec::choice("backend", {"auto", "ffmpeg", "gstreamer", "v4l2"}, "OpenCV's capture backend").defaults_to("auto"))
+        .param(ParamSpec::choice("live", {"auto", "yes", "no"}, "live: stamped at capture, running dry is an error; auto: cameras")
+                   .defaults_to("auto"))
+        .param(ParamSpec::choice("timestamps", {"container", "fps"}, "file timestamps: the container's, or frame / fps")
+                   .defaults_to("container"))
+        .param(ParamSpec::real("fps", "frame rate for frame / fps stamps; 0: the container's").defaults_to(0.0).at_least(0).in_unit("Hz"))
+        .param(ParamSpec::integer("width", "resize frames to this width; 0: as decoded").defaults_to(0).range(0, 16384).in_unit("px"))
+        .param(ParamSpec::integer("height", "resize frames to this height; 0: as decoded").defaults_to(0).range(0, 16384).in_unit("px"))
+        .param(
+            ParamSpec::choice("color", {"bgr", "gray"}, "pixel format of the frames (a grey video is expanded to BGR)").defaults_to("bgr"))
+        .param(ParamSpec::integer("max_frames", "stop after this many frames; 0: all").defaults_to(0).at_least(0))
+        .param(ParamSpec::text("camera_id", "the camera id the images carry").defaults_to("head"));
+  }
+
+  void open(Context& ctx) override {
+    source_ = ctx.param<std::string>("source");
+    const bool pipeline = source_.find(" ! ") != std::string::npos;
+    const bool index = !source_.empty() && source_.find_first_not_of("0123456789") == std::string::npos;
+    const bool device = source_.rfind("/dev/", 0) == 0;
+    const std::string live = ctx.param<std::string>("live");
+    live_ = live == "yes" || (live == "auto" && (index || device));
+    if (!pipeline && !index && !std::filesystem::exists(source_))
+      ctx.fail(fmt::format(
+          "param 'source': '{}' does not exist (a video file, a camera index, a /dev/video device or a GStreamer pipeline)", source_));
+    const std::string b = ctx.param<std::string>("backend");
+    const int api = b == "ffmpeg"                                   ? cv::CAP_FFMPEG
+                    : b == "gstreamer" || (b == "auto" && pipeline) ? cv::CAP_GSTREAMER
+                    : b == "v4l2"                                   ? cv::CAP_V4L2
+                                                                    : cv::CAP_ANY;
+    const bool ok = index ? capture_.open(std::stoi(source_), api == cv::CAP_ANY ? cv::CAP_V4L2 : api) : capture_.open(source_, api);
+    if (!ok || !capture_.isOpened())
+      ctx.fail(index ? fmt::format("param 'source': camera index {} cannot be opened (no such camera, or it is busy)", source_)
+                     : fmt::format("param 'source': cannot open '{}' as video (backend {}): not a video, or no codec for it", source_, b));
+    // GStreamer's position query is unreliable through OpenCV (opencv/opencv#19025): pipelines use fps.
+    by_fps_ = ctx.param<std::string>("timestamps") == "fps" || pipeline;
+    fps_ = ctx.param<double>("fps");
+    if (fps_ <= 0) fps_ = capture_.get(cv::CAP_PROP_FPS);
+    size_ = cv::Size(ctx.param<int>("width"), ctx.param<int>("height"));
+    grey_ = ctx.param<std::string>("color") == "gray";
+    max_frames_ = ctx.param<std::int64_t>("max_frames");
+    frame_count_ = capture_.get(cv::CAP_PROP_FRAME_COUNT);
+    camera_id_ = ctx.param<std::string>("camera_id");
+  }
+
+  void process(Context& ctx) override {
+    cv::Mat frame;
+    if (max_frames_ > 0 && frames_ >= max_frames_) return ctx.stop();
+    if (!capture_.read(frame)) {
+      if (live_) ctx.fail(fmt::format("the camera '{}' stopped delivering frames after {} frames (disconnected?)", source_, frames_));
+      if (frames_ == 0)
+        ctx.fail(fmt::format("'{}' opened, but not one frame could be decoded (unsupported codec or empty video)", source_));
+      return ctx.stop();
+    }
+    if (frame.empty() || frame.cols == 0 || frame.rows == 0)
+      ctx.fail(fmt::format("frame {} of '{}' is empty ({}×{})", frames_, source_, frame.cols, frame.rows));
+    const Timestamp t = stamp(ctx);
+    if (size_.width > 0 || size_.height > 0) {
+      const cv::Size to(size_.width > 0 ? size_.width : frame.cols, size_.height > 0 ? size_.height : frame.rows);
+      if (to != frame.size()) cv::resize(frame, frame, to, 0, 0, to.area() < frame.size().area() ? cv::INTER_AREA : cv::INTER_LINEAR);
+    }
+    if (grey_ && frame.channels() == 3) cv::cvtColor(frame, frame, cv::COLOR_BGR2GRAY);
+    if (!grey_ && frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
+    ctx.emit(kImage, t, Image{ReadOnlyMat(std::move(frame)), t, camera_id_});
+    ++frames_;
+    if (frame_count_ > 0) ctx.set_progress(std::min(1.0, static_cast<double>(frames_) / frame_count_));
+  }
+
+  void close(Context&) override { capture_.release(); }
+
+ private:
+  Timestamp stamp(Context& ctx) {
+    Timestamp t = 0;
+    if (live_) {
+      const auto now = std::chrono::steady_clock::now();
+      if (frames_ == 0) first_ = now;
+      t = std::chrono::duration_cast<std::chrono::nanoseconds>(now - first_).count();
+    } else {
+      const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
+      if (!by_fps_ && (frames_ == 0 || ms > 0)) {
+        if (frames_ == 0) origin_ms_ = ms;  // frame 0 at t = 0
+        t = seconds_to_ns((ms - origin_ms_) / 1000.0);
+      } else {
+        if (fps_ <= 0) ctx.fail(fmt::format("'{}' carries neither timestamps nor a frame rate: set fps", source_));
+        t = static_cast<Timestamp>(static_cast<double>(frames_) * 1e9 / fps_ + 0.5);
+      }
+    }
+    if (frames_ > 0 && t <= last_) {
+      if (!live_ && !by_fps_) {
+        if (fps_ <= 0)
+          ctx.fail(fmt::format("frame {} of '{}' is stamped {} s, not after the previous frame ({} s), and there is no frame rate: set fps",
+                               frames_, source_, format_seconds(t), format_seconds(last_)));
+        ctx.warn(fmt::format("frame {} of '{}' is stamped {} s, not after the previous frame: frames are stamped frame / fps from here on",
+                             frames_, source_, format_seconds(t)));
+        by_fps_ = true;
+        t = static_cast<Timestamp>(static_cast<double>(frames_) * 1e9 / fps_ + 0.5);
+      }
+      t = std::max(t, last_ + 1);  // two captures within one clock tick
+    }
+    return last_ = t;
+  }
+
+  std::string source_, camera_id_;
+  cv::VideoCapture capture_;
+  bool live_ = false, by_fps_ = false, grey_ = false;
+  double fps_ = 0, frame_count_ = 0, origin_ms_ = 0;
+  cv::Size size_;
+  std::int64_t frames_ = 0, max_frames_ = 0;
+  Timestamp last_ = 0;
+  std::chrono::steady_clock::time_point first_;
+};
+
+PERCEPT_REGISTER_NODE(VideoSource);
+
+}  // namespace percept::vision

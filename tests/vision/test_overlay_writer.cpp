@@ -1,0 +1,78 @@
+// overlay_writer: the video comes back with every frame, the fused estimate is a red circle at the
+// column of its azimuth, faces are blue circles, the histogram strips are along the bottom, the stills
+// are written every `still_every` seconds, and the shared input frames are left untouched.
+#include <opencv2/videoio.hpp>
+
+#include "vision_test_support.hpp"
+
+namespace percept {
+namespace {
+
+using vision_test::VisionTest;
+
+class OverlayWriter : public VisionTest {};
+
+bool reddish(const cv::Vec3b& p) { return p[2] > 150 && p[1] < 100 && p[0] < 100; }
+bool bluish(const cv::Vec3b& p) { return p[0] > 150 && p[1] < 100 && p[2] < 100; }
+
+TEST_F(OverlayWriter, DrawsTheEstimateFacesAndStripsOnACopy) {
+  const auto dir = testing::fresh_temp_dir("overlay");
+  NodeHarness h("overlay_writer",
+                {{"path", (dir / "overlay.avi").string()}, {"camera", vision_test::kHeadCamera}, {"fps", "10"}, {"still_every", "0.5"}});
+  std::vector<Image> fed;
+  for (int k = 0; k < 10; ++k) {
+    fed.push_back(vision_test::image_of(cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128))));
+    h.feed("image", seconds_to_ns(0.1 * k), fed.back());
+  }
+  DirectionEstimate e;
+  e.azimuth_head_deg = 75;  // u = 468
+  h.feed("estimate", 0, e);
+  Detections faces;
+  faces.items.push_back({{120, 200, 60, 60}, 5, "face"});
+  h.feed("faces", 0, faces);
+  AngleHistogram visual = AngleHistogram::uniform();
+  visual.probability[7] = 1;
+  visual.has_evidence = true;
+  h.feed("visual", 0, visual);
+  h.run();
+
+  cv::VideoCapture cap((dir / "overlay.avi").string());
+  ASSERT_TRUE(cap.isOpened());
+  int frames = 0;
+  cv::Mat first, f;
+  while (cap.read(f)) {
+    if (frames++ == 0) first = f.clone();
+  }
+  EXPECT_EQ(frames, 10);
+  ASSERT_FALSE(first.empty());
+  // The red ring (radius 480/16 = 30) around column 468, row 240; the blue ring (radius 30) around (150, 230).
+  EXPECT_TRUE(reddish(first.at<cv::Vec3b>(240, 468 + 30)) || reddish(first.at<cv::Vec3b>(240, 468 + 29)));
+  EXPECT_TRUE(reddish(first.at<cv::Vec3b>(240 - 30, 468)) || reddish(first.at<cv::Vec3b>(240 - 29, 468)));
+  EXPECT_FALSE(reddish(first.at<cv::Vec3b>(240, 468)));
+  EXPECT_TRUE(bluish(first.at<cv::Vec3b>(230, 150 - 30)) || bluish(first.at<cv::Vec3b>(230, 150 - 29)));
+  // The visual strip: bin 7 (70°–80°) is drawn at x = (180 − 80)/180·640 … (180 − 70)/180·640 = 355 … 391.
+  const cv::Vec3b bar = first.at<cv::Vec3b>(475, 373);
+  EXPECT_GT(bar[1], 150);
+  EXPECT_GT(bar[2], 150);
+  EXPECT_LT(bar[0], 100);
+  for (const Image& img : fed) EXPECT_EQ(cv::mean(img.pixels.input()), cv::Scalar(128, 128, 128, 0)) << "the shared frame was drawn on";
+  std::vector<std::string> stills;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".png") stills.push_back(entry.path().filename().string());
+  std::sort(stills.begin(), stills.end());
+  EXPECT_THAT(stills, ::testing::ElementsAre("overlay_000000.000.png", "overlay_000000.500.png"));
+}
+
+TEST_F(OverlayWriter, WritesMp4) {
+  const auto path = testing::fresh_temp_dir("overlay_mp4") / "o.mp4";
+  NodeHarness h("overlay_writer", {{"path", path.string()}, {"camera", vision_test::kHeadCamera}});
+  for (int k = 0; k < 5; ++k)
+    h.feed("image", seconds_to_ns(k / 30.0), vision_test::image_of(cv::Mat(240, 320, CV_8UC3, cv::Scalar(10, 20, 30))));
+  h.run();
+  cv::VideoCapture cap(path.string());
+  ASSERT_TRUE(cap.isOpened());
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_COUNT), 5);
+}
+
+}  // namespace
+}  // namespace percept

@@ -1,0 +1,133 @@
+// Accuracy on real photographs (../shared/data/faces, 4 PASCAL VOC images with 18 labelled faces, and
+// the two Debian photos with one face each, labelled in tests/vision/data): the face detector's recall
+// and precision at IoU ≥ 0.5, the skin model under four lightings, and how often the strongest
+// proto-object lies on a labelled face. Skips with a message when the photos are absent.
+#include "saliency.hpp"
+#include "skin_model.hpp"
+#include "vision_test_support.hpp"
+
+namespace percept {
+namespace {
+
+using vision_test::LabelledImage;
+using vision_test::VisionTest;
+
+class VisionAccuracy : public VisionTest {
+ protected:
+  void SetUp() override {
+    std::vector<std::string> missing;
+    images_ = vision_test::labelled_images(&missing);
+    if (!missing.empty()) {
+      std::string what;
+      for (const auto& m : missing) what += " " + m;
+      GTEST_SKIP() << "labelled photos absent (install opencv-doc and python3-skimage; ../shared/data/faces):" << what;
+    }
+  }
+  std::vector<LabelledImage> images_;
+};
+
+TEST_F(VisionAccuracy, FaceDetectorRecallAndPrecisionAtIoU50) {
+  std::size_t truth = 0, detected = 0, matched = 0;
+  NodeHarness h("face_detector");
+  for (std::size_t i = 0; i < images_.size(); ++i)
+    h.feed("image", static_cast<Timestamp>(i), vision_test::image_of(images_[i].bgr.clone()));
+  h.run();
+  const auto out = h.values<Detections>("faces");
+  ASSERT_EQ(out.size(), images_.size());
+  for (std::size_t i = 0; i < images_.size(); ++i) {
+    std::vector<bool> used(images_[i].faces.size(), false);
+    std::size_t here = 0;
+    for (const Detection& d : out[i].items) {  // greedy: each detection takes its best free face
+      double best = 0.5;
+      int at = -1;
+      for (std::size_t f = 0; f < images_[i].faces.size(); ++f) {
+        const double o = vision_test::iou(cv::Rect2d(d.box.x, d.box.y, d.box.width, d.box.height), images_[i].faces[f]);
+        if (!used[f] && o >= best) best = o, at = static_cast<int>(f);
+      }
+      if (at >= 0) used[static_cast<std::size_t>(at)] = true, ++here;
+    }
+    truth += images_[i].faces.size();
+    detected += out[i].items.size();
+    matched += here;
+    std::printf("  %-18s faces %zu, detections %zu, matched %zu\n", images_[i].name.c_str(), images_[i].faces.size(), out[i].items.size(),
+                here);
+  }
+  const double recall = static_cast<double>(matched) / static_cast<double>(truth);
+  const double precision = detected ? static_cast<double>(matched) / static_cast<double>(detected) : 0.0;
+  std::printf("  face_detector (haarcascade_frontalface_default, defaults): recall %.3f (%zu/%zu), precision %.3f (%zu/%zu)\n", recall,
+              matched, truth, precision, matched, detected);
+  EXPECT_EQ(truth, 20u);
+  // Measured: recall 0.700 (14/20), precision 0.824 (14/17); plugins/vision/README.md.
+  EXPECT_GE(recall, 0.70);
+  EXPECT_GE(precision, 0.82);
+}
+
+// The skin model's recall on the inner part of each face box (the middle half of its width, from a
+// quarter to 85% of its height: cheeks, nose, mouth) and its rate on the background (everything outside
+// each face box grown to twice its size; hands, arms and necks count as background, so the rate is an
+// upper bound), with and without the white balance, under the four lightings of the test support.
+TEST_F(VisionAccuracy, SkinModelHoldsUnderDaylightAndDimWarmLight) {
+  for (const bool balance : {false, true}) {
+    vision::SkinModelParams p;
+    p.white_balance = balance;
+    const vision::SkinModel model(p);
+    for (const auto& lighting : vision_test::lightings()) {
+      double hit = 0, inner = 0, false_hit = 0, background = 0;
+      for (const auto& li : images_) {
+        const cv::Mat skin = model.likelihood(vision_test::relight(li.bgr, lighting)) >= 128;
+        cv::Mat in = cv::Mat::zeros(skin.size(), CV_8U), near = cv::Mat::zeros(skin.size(), CV_8U);
+        for (const auto& b : li.faces) {
+          cv::rectangle(in, cv::Rect(cv::Rect2d(b.x + b.width / 4, b.y + b.height / 4, b.width / 2, b.height * 0.6)), 255, cv::FILLED);
+          cv::rectangle(near, cv::Rect(cv::Rect2d(b.x - b.width / 2, b.y - b.height / 2, 2 * b.width, 2 * b.height)), 255, cv::FILLED);
+        }
+        hit += cv::countNonZero(skin & in), inner += cv::countNonZero(in);
+        const cv::Mat bg = ~near;
+        false_hit += cv::countNonZero(skin & bg), background += cv::countNonZero(bg);
+      }
+      const double recall = hit / inner, fpr = false_hit / background;
+      std::printf("  skin model %-22s %-13s face recall %.2f, background rate %.3f\n", balance ? "shades-of-grey + CrCb" : "CrCb box only",
+                  lighting.name, recall, fpr);
+      if (balance) {                                          // the chosen model: holds in every lighting
+        EXPECT_GE(recall, 0.80) << lighting.name;             // measured 0.83–0.96
+        EXPECT_LE(fpr, 0.20) << lighting.name;                // measured 0.156–0.195
+      } else if (std::string(lighting.name) != "daylight") {  // without the white balance a warm cast floods the background
+        EXPECT_GE(fpr, 0.5) << lighting.name;                 // measured 0.51–0.65
+      }
+    }
+  }
+}
+
+// The strongest proto-object "lies on a face" when its box centre is inside a labelled face box grown
+// by a quarter of its size on each side.
+TEST_F(VisionAccuracy, TheStrongestProtoObjectLiesOnAFaceInMostImages) {
+  for (const auto& lighting : vision_test::lightings()) {
+    int on_face = 0;
+    std::string misses;
+    for (const auto& li : images_) {
+      NodeHarness h("proto_objects");
+      h.feed("image", 0, vision_test::image_of(vision_test::relight(li.bgr, lighting)));
+      h.run();
+      const auto out = h.values<Detections>("objects");
+      ASSERT_EQ(out.size(), 1u);
+      const Detection* best = nullptr;
+      for (const auto& d : out[0].items)
+        if (!best || d.score > best->score) best = &d;
+      bool hit = false;
+      if (best) {
+        const double u = best->box.x + best->box.width / 2, v = best->box.y + best->box.height / 2;
+        for (const auto& f : li.faces)
+          hit |= cv::Rect2d(f.x - f.width / 4, f.y - f.height / 4, 1.5 * f.width, 1.5 * f.height).contains({u, v});
+      }
+      on_face += hit;
+      if (!hit) misses += " " + li.name;
+    }
+    std::printf("  strongest proto-object on a labelled face, %-13s %d of %zu images (missed:%s)\n", lighting.name, on_face, images_.size(),
+                misses.c_str());
+    // Measured: daylight 5 of 6, warm 3, dim_warm 2, tungsten_raw 2 (README.md says why).
+    const std::map<std::string, int> measured{{"daylight", 5}, {"warm", 3}, {"dim_warm", 2}, {"tungsten_raw", 2}};
+    EXPECT_GE(on_face, measured.at(lighting.name)) << lighting.name;
+  }
+}
+
+}  // namespace
+}  // namespace percept
