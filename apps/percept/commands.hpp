@@ -2,8 +2,11 @@
 // (0 success, 2 invalid input or configuration, 1 failure while running).
 #pragma once
 
+#include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,8 +31,8 @@ struct RunArgs {
   PipelineArgs pipeline;
   int threads = 1;
   bool quiet = false;
-  bool live = false;   // bounded queues everywhere (devices)
-  double rate = 0.0;   // > 0: pace sources at this multiple of real time
+  bool live = false;  // bounded queues everywhere (devices)
+  double rate = 0.0;  // > 0: pace sources at this multiple of real time
 };
 
 int run_pipeline(const RunArgs& args);
@@ -39,6 +42,45 @@ int list_variants(const std::string& path);
 int list_plugins();
 int inspect_node(const std::string& type);
 int print_node_docs();
+
+// `percept train PIPELINE --dataset DIR`: runs the pipeline (its `train` variant when it has one and
+// no --variant is given) over every recording of DIR/<split>, its likelihood_trainer nodes
+// accumulating across them (train.cpp).
+struct TrainArgs {
+  PipelineArgs pipeline;
+  std::string dataset;
+  std::string split = "train";
+  std::string tables;  // default <out>/likelihood_tables.yaml
+  int threads = 1;
+};
+int train_pipeline(const TrainArgs& args);
+
+// `percept eval RUN_DIR --truth RECORDING`: the metrics of one run folder per condition (eval.cpp).
+struct EvalArgs {
+  std::string run_dir;
+  std::string truth;  // a recording folder (truth.csv, conditions.json) or a truth.csv
+  std::string out;    // default <run_dir>/eval
+  double period = 1.0;
+};
+int eval_run(const EvalArgs& args);
+
+// `percept compare PIPELINE --variants a,b --dataset DIR`: every variant over every recording of
+// DIR/<split> (in parallel across runs), evaluated and compared with the first (compare.cpp).
+struct CompareArgs {
+  PipelineArgs pipeline;  // path, --set, --out (variant unused)
+  std::string variants;   // comma-separated; "base" is the unpatched pipeline
+  std::string dataset;
+  std::string split = "test";
+  int jobs = 1;
+  int resamples = 2000;
+  std::uint64_t seed = 1;
+  double period = 1.0;
+};
+int compare_variants(const CompareArgs& args);
+
+// The recording folders of a data set split (sub-folders holding truth.csv), sorted by name;
+// prints the problem and returns nullopt when there are none.
+std::optional<std::vector<std::filesystem::path>> dataset_recordings(const std::string& dataset, const std::string& split);
 
 // Shared by the pipeline commands: parses --set, loads the pipeline and the plugins it names, and
 // builds the graph; prints every problem and returns nullopt-like failure through `exit_code`.

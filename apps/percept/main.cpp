@@ -46,6 +46,39 @@ int main(int argc, char** argv) {
   auto* inspect_cmd = app.add_subcommand("inspect", "describe a node type: ports, parameters, library");
   inspect_cmd->add_option("node_type", node_type, "a node type, e.g. throttle")->required();
   auto* docs_cmd = app.add_subcommand("docs", "print the Markdown reference of every node type");
+  TrainArgs train;
+  train.threads = run.threads;
+  auto* train_cmd = app.add_subcommand("train", "run a training pipeline over every recording of a data set's train/ split");
+  add_pipeline_options(train_cmd, train.pipeline);
+  train_cmd->add_option("--dataset", train.dataset, "the data set folder (train/, val/, test/ of recording folders)")->required();
+  train_cmd->add_option("--split", train.split, "the split to train on")->capture_default_str();
+  train_cmd->add_option("--tables", train.tables, "the table file to write (default <out>/likelihood_tables.yaml)");
+  train_cmd->add_option("--threads", train.threads, "worker threads")->check(CLI::Range(1, 256));
+
+  EvalArgs eval;
+  auto* eval_cmd = app.add_subcommand("eval", "score a run folder's estimates against a recording's truth, per condition");
+  eval_cmd->add_option("run_dir", eval.run_dir, "the run folder (estimates.csv)")->required();
+  eval_cmd->add_option("--truth", eval.truth, "the recording folder (truth.csv, conditions.json) or a truth.csv")->required();
+  eval_cmd->add_option("--out", eval.out, "where to write metrics and plots (default <run_dir>/eval)");
+  eval_cmd->add_option("--period", eval.period, "the estimates' period in seconds")->capture_default_str();
+
+  CompareArgs compare;
+  auto* compare_cmd = app.add_subcommand("compare", "run variants of a pipeline over a data set and compare them with bootstrap intervals");
+  compare_cmd->add_option("pipeline", compare.pipeline.path, "the pipeline YAML file")->required();
+  compare_cmd
+      ->add_option("--variants", compare.variants, "comma-separated variants (base: the unpatched pipeline); the first is the reference")
+      ->required();
+  compare_cmd->add_option("--dataset", compare.dataset, "the data set folder")->required();
+  compare_cmd->add_option("--split", compare.split, "the split to score")->capture_default_str();
+  compare_cmd->add_option("--jobs", compare.jobs, "runs at a time (each single-threaded)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  compare_cmd->add_option("--set", compare.pipeline.sets, "name=value or node.param=value for every run")->take_all();
+  compare_cmd->add_option("--out", compare.pipeline.out, "the output folder (default out/compare-<pipeline name>)");
+  compare_cmd->add_option("--resamples", compare.resamples, "bootstrap resamples")->check(CLI::Range(100, 1000000))->capture_default_str();
+  compare_cmd->add_option("--seed", compare.seed, "bootstrap seed")->capture_default_str();
+  compare_cmd->add_option("--period", compare.period, "the estimates' period in seconds")->capture_default_str();
+
   SimulateCommand simulate(app);
   RecordingCommands recording(app, add_pipeline_options, run.threads);
 
@@ -67,6 +100,9 @@ int main(int argc, char** argv) {
     if (*plugins_cmd) return list_plugins();
     if (*inspect_cmd) return inspect_node(node_type);
     if (*docs_cmd) return print_node_docs();
+    if (*train_cmd) return train_pipeline(train);
+    if (*eval_cmd) return eval_run(eval);
+    if (*compare_cmd) return compare_variants(compare);
     if (auto code = simulate.dispatch()) return *code;
     if (auto code = recording.dispatch()) return *code;
   } catch (const std::exception& e) {

@@ -143,6 +143,29 @@ DirectionEstimate read_direction(ByteReader& r, std::uint32_t) {
   return d;
 }
 
+// FusedEstimate: the posterior as an AngleHistogram, then the estimate's fields.
+void write_fused(const FusedEstimate& e, ByteWriter& w) {
+  write_histogram(e.posterior, w);
+  w.f64(e.azimuth_head_deg);
+  w.i32(e.bin);
+  w.f64(e.confidence);
+  w.string(e.evidence);
+  w.optional_f64(e.head_pan_deg);
+  w.optional_f64(e.azimuth_body_deg);
+}
+
+FusedEstimate read_fused(ByteReader& r, std::uint32_t version) {
+  FusedEstimate e;
+  e.posterior = read_histogram(r, version);
+  e.azimuth_head_deg = r.f64();
+  e.bin = r.i32();
+  e.confidence = r.f64();
+  e.evidence = r.string();
+  e.head_pan_deg = r.optional_f64();
+  e.azimuth_body_deg = r.optional_f64();
+  return e;
+}
+
 void write_time_differences(const TimeDifferences& m, ByteWriter& w) {
   w.count(m.pairs.size());
   for (const auto& p : m.pairs) {
@@ -261,6 +284,7 @@ std::vector<Serializer> standard_serializers() {
   s.push_back(make_serializer<Image>(1, write_image, read_image));
   s.push_back(make_serializer<AngleHistogram>(1, write_histogram, read_histogram));
   s.push_back(make_serializer<DirectionEstimate>(1, write_direction, read_direction));
+  s.push_back(make_serializer<FusedEstimate>(1, write_fused, read_fused));
   s.push_back(make_serializer<TimeDifferences>(1, write_time_differences, read_time_differences));
   s.push_back(make_serializer<Detections>(1, write_detections, read_detections));
   s.push_back(make_serializer<Tracks>(1, write_tracks, read_tracks));

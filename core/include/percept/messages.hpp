@@ -8,6 +8,7 @@
 #include "percept/messages/direction_estimate.hpp"
 #include "percept/messages/event.hpp"
 #include "percept/messages/flag.hpp"
+#include "percept/messages/fused_estimate.hpp"
 #include "percept/messages/image.hpp"
 #include "percept/messages/pose.hpp"
 #include "percept/messages/time_differences.hpp"

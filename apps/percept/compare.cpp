@@ -1,0 +1,323 @@
+// `percept compare PIPELINE --variants a,b,c --dataset DIR`: the framework's promise, fusion variants
+// compared on the same recordings without recompiling. Every variant runs over every recording of
+// DIR/test (or --split) as its own `percept run` process (--jobs at a time, each single-threaded; the
+// outputs do not depend on the order), into <out>/runs/<variant>/<recording>/. Each run is scored as
+// `percept eval` scores it; the periods of all recordings of a condition are pooled. The first
+// variant is the reference: every other one gets the difference of each metric with a paired
+// bootstrap 95% interval (compare_bootstrap.hpp) over the recordings of the condition (over its
+// periods when it has a single recording). Writes compare.csv, compare.md (Markdown tables, the
+// command above them) and report.html (self-contained: tables and plots), and prints compare.md.
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "commands.hpp"
+#include "compare_bootstrap.hpp"
+#include "eval_plots.hpp"
+#include "eval_report.hpp"
+#include "percept/output_file.hpp"
+
+extern char** environ;
+
+namespace percept::cli {
+
+namespace {
+
+struct Job {
+  std::string variant;
+  std::filesystem::path recording, out;
+  int code = -1;
+  std::vector<ScoredPeriod> periods;
+  std::string error;
+};
+
+int spawn_and_wait(const std::vector<std::string>& argv, const std::filesystem::path& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return 127;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return 127;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+struct MetricDef {
+  const char* name;
+  const char* title;
+  bool percent;
+  double (Metrics::*value)() const;
+  PairedUnit (*unit)(const Metrics& a, const Metrics& b);
+};
+
+const MetricDef kMetrics[] = {
+    {"accuracy_10deg", "Accuracy within ±10°", true, &Metrics::accuracy_10,
+     [](const Metrics& a, const Metrics& b) {
+       return PairedUnit{double(a.within_10), double(a.periods), double(b.within_10), double(b.periods)};
+     }},
+    {"mae_deg", "Mean absolute error (deg)", false, &Metrics::mae_deg,
+     [](const Metrics& a, const Metrics& b) {
+       return PairedUnit{a.error_sum, double(a.estimated), b.error_sum, double(b.estimated)};
+     }},
+    {"bin_accuracy", "Bin accuracy", true, &Metrics::bin_accuracy,
+     [](const Metrics& a, const Metrics& b) {
+       return PairedUnit{double(a.bin_correct), double(a.periods), double(b.bin_correct), double(b.periods)};
+     }},
+    {"estimated_fraction", "Seconds with an estimate", true, &Metrics::estimated_fraction,
+     [](const Metrics& a, const Metrics& b) {
+       return PairedUnit{double(a.estimated), double(a.periods), double(b.estimated), double(b.periods)};
+     }},
+};
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = text.find(',', start);
+    std::string name = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!name.empty()) out.push_back(name);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int compare_variants(const CompareArgs& args) {
+  const std::vector<std::string> variants = split_names(args.variants);
+  if (variants.empty()) {
+    fmt::print(stderr, "error: --variants names no variant; give a comma-separated list, e.g. --variants bayes_av,audio_only\n");
+    return kExitInvalid;
+  }
+  std::set<std::string> defined{"base"};
+  std::string pipeline_name;
+  try {
+    const PipelineFile header = read_pipeline_header(args.pipeline.path);
+    pipeline_name = header.name;
+    for (const auto& v : header.variants) defined.insert(v.name);
+  } catch (const InvalidPipeline& e) {
+    fmt::print(stderr, "{}", e.diagnostics().format());
+    return kExitInvalid;
+  }
+  for (const auto& v : variants) {
+    std::string rest = v;
+    for (auto& c : rest) c = c == '+' ? ',' : c;  // a+b composes variants
+    for (const auto& name : split_names(rest))
+      if (!defined.count(name)) {
+        const std::vector<std::string> names(defined.begin(), defined.end());
+        const std::string hint = did_you_mean(name, names);
+        fmt::print(stderr, "error: unknown variant '{}' of {}{}\n  fix: variants of this pipeline: {}\n", name, args.pipeline.path,
+                   hint.empty() ? "" : "; " + hint, fmt::join(names, ", "));
+        return kExitInvalid;
+      }
+  }
+  const auto recordings = dataset_recordings(args.dataset, args.split);
+  if (!recordings) return kExitInvalid;
+  const std::filesystem::path out =
+      args.pipeline.out.empty() ? std::filesystem::path("out") / ("compare-" + pipeline_name) : std::filesystem::path(args.pipeline.out);
+
+  // Every variant must build before anything runs (every problem of every variant at once).
+  bool valid = true;
+  for (const auto& v : variants) {
+    PipelineArgs check = args.pipeline;
+    check.variant = v;
+    check.out = (out / "runs" / v).string();
+    check.sets.push_back("input=" + recordings->front().string());
+    PreparedPipeline p;
+    int code = kExitOk;
+    if (!prepare(check, p, code)) valid = false;
+  }
+  if (!valid) return kExitInvalid;
+
+  std::vector<Job> jobs;
+  for (const auto& rec : *recordings)
+    for (const auto& v : variants) jobs.push_back(Job{v, rec, out / "runs" / v / rec.filename(), -1, {}, {}});
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  std::size_t done = 0;
+  auto worker = [&] {
+    for (std::size_t i; (i = next++) < jobs.size();) {
+      Job& job = jobs[i];
+      std::filesystem::create_directories(job.out);
+      std::vector<std::string> argv{
+          "percept",        "run",     args.pipeline.path, "--variant", job.variant, "--out",
+          job.out.string(), "--quiet", "--threads",        "1",         "--set",     "input=" + job.recording.string()};
+      for (const auto& s : args.pipeline.sets) argv.push_back(s);
+      job.code = spawn_and_wait(argv, job.out / "run.log");
+      if (job.code == 0) {
+        try {
+          job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period));
+        } catch (const std::exception& e) {
+          job.error = e.what();
+        }
+      }
+      std::lock_guard lock(print);
+      ++done;
+      fmt::print(stderr, "[{}/{}] {} on {}: {}\n", done, jobs.size(), job.variant, job.recording.filename().string(),
+                 job.code != 0       ? fmt::format("failed (exit {}; see {})", job.code, (job.out / "run.log").string())
+                 : job.error.empty() ? "ok"
+                                     : job.error);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, args.jobs); ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  for (const auto& job : jobs)
+    if (job.code != 0 || !job.error.empty()) {
+      fmt::print(stderr, "error: {} run(s) failed; nothing was compared\n",
+                 std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.code != 0 || !j.error.empty(); }));
+      return kExitFailure;
+    }
+
+  // Conditions, in order of first appearance ("all" first), and the recordings of each.
+  std::vector<std::string> conditions;
+  std::map<std::string, std::vector<std::size_t>> members;  // condition -> recording indices
+  for (std::size_t r = 0; r < recordings->size(); ++r) {
+    std::vector<std::string> labels;
+    try {
+      labels = condition_labels((*recordings)[r]);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "error: {}\n", e.what());
+      return kExitInvalid;
+    }
+    for (const auto& l : labels) {
+      if (!members.count(l)) conditions.push_back(l);
+      members[l].push_back(r);
+    }
+  }
+  // metrics[v][r]: variant v on recording r.
+  std::vector<std::vector<Metrics>> per_recording(variants.size(), std::vector<Metrics>(recordings->size()));
+  for (std::size_t i = 0; i < jobs.size(); ++i) per_recording[i % variants.size()][i / variants.size()] = summarize(jobs[i].periods);
+  auto pooled = [&](std::size_t v, const std::string& c) {
+    Metrics m;
+    for (std::size_t r : members[c]) m.add(per_recording[v][r]);
+    return m;
+  };
+  auto interval = [&](const MetricDef& def, std::size_t v, const std::string& c) {
+    std::vector<PairedUnit> units;
+    const auto& recs = members[c];
+    if (recs.size() >= 2) {
+      for (std::size_t r : recs) units.push_back(def.unit(per_recording[0][r], per_recording[v][r]));
+    } else {
+      const auto& a = jobs[recs[0] * variants.size()].periods;
+      const auto& b = jobs[recs[0] * variants.size() + v].periods;
+      for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+        Metrics ma, mb;
+        ma.add(a[k]);
+        mb.add(b[k]);
+        units.push_back(def.unit(ma, mb));
+      }
+    }
+    return paired_bootstrap(units, args.resamples, args.seed);
+  };
+
+  std::string command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
+                                    args.split == "test" ? "" : " --split " + args.split);
+  for (const auto& s : args.pipeline.sets) command += " --set " + s;
+  std::string csv = "metric,variant,condition,recordings,periods,value,difference,lo95,hi95\n";
+  std::string md = fmt::format(
+      "```sh\n{}\n```\n\n{} recordings of `{}`; differences are to `{}` with paired bootstrap 95% intervals ({} resamples over "
+      "the recordings of each condition, over its seconds when it has one).\n",
+      command, recordings->size(), (std::filesystem::path(args.dataset) / args.split).string(), variants[0], args.resamples);
+  std::string html_tables;
+  for (const MetricDef& def : kMetrics) {
+    auto show = [&](double v) { return def.percent ? percent(v) : fixed(v); };
+    auto show_diff = [&](double v) {
+      if (!std::isfinite(v)) return std::string("-");
+      return def.percent ? fmt::format("{:+.1f}", 100 * v) : fmt::format("{:+.1f}", v);
+    };
+    md += fmt::format("\n**{}**{}\n\n| variant |", def.title, def.percent ? " (differences in percentage points)" : "");
+    html_tables += fmt::format("<h2>{}</h2>\n<table><tr><th>variant</th>", html_escape(def.title));
+    for (const auto& c : conditions) {
+      md += fmt::format(" {} |", c);
+      html_tables += fmt::format("<th>{} <small>({} rec.)</small></th>", html_escape(c), members[c].size());
+    }
+    md += "\n|---|";
+    for (std::size_t i = 0; i < conditions.size(); ++i) md += "---:|";
+    md += "\n";
+    html_tables += "</tr>\n";
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      md += fmt::format("| {} |", variants[v]);
+      html_tables += fmt::format("<tr><td>{}</td>", html_escape(variants[v]));
+      for (const auto& c : conditions) {
+        const Metrics m = pooled(v, c);
+        const double value = (m.*def.value)();
+        std::string cell = show(value);
+        DifferenceInterval d{NAN, NAN, NAN, 0};
+        if (v > 0) {
+          d = interval(def, v, c);
+          cell += fmt::format(" ({} [{}, {}])", show_diff(d.difference), show_diff(d.lo), show_diff(d.hi));
+        }
+        md += " " + cell + " |";
+        html_tables += fmt::format("<td>{}</td>", html_escape(cell));
+        auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.6f}", x) : std::string(); };
+        csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", def.name, variants[v], c, members[c].size(), m.periods, num(value),
+                           num(d.difference), num(d.lo), num(d.hi));
+      }
+      md += "\n";
+      html_tables += "</tr>\n";
+    }
+    html_tables += "</table>\n";
+  }
+
+  // Plots: accuracy and MAE per condition and variant, and each variant on the first recording.
+  std::vector<std::vector<double>> acc(conditions.size(), std::vector<double>(variants.size())), mae = acc;
+  double mae_max = 10;
+  for (std::size_t c = 0; c < conditions.size(); ++c)
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      const Metrics m = pooled(v, conditions[c]);
+      acc[c][v] = m.accuracy_10();
+      mae[c][v] = m.mae_deg();
+      if (std::isfinite(mae[c][v])) mae_max = std::max(mae_max, mae[c][v]);
+    }
+  std::vector<std::pair<std::string, cv::Mat>> plots{
+      {"accuracy.png", bar_chart("accuracy within 10 deg", "fraction", 1.0, conditions, variants, acc)},
+      {"mae.png", bar_chart("mean absolute error", "deg", std::ceil(mae_max / 10) * 10, conditions, variants, mae)}};
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    plots.emplace_back(fmt::format("estimate_vs_truth_{}.png", variants[v]),
+                       estimate_vs_truth_plot(jobs[v].periods, variants[v] + " on " + recordings->front().filename().string()));
+  std::string html = fmt::format(
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>percept compare: "
+      "{}</title>\n<style>body{{font-family:sans-serif;margin:2em}}"
+      "table{{border-collapse:collapse;margin-bottom:1.5em}}td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}"
+      "td:first-child,th:first-child{{text-align:left}}pre{{background:#f4f4f4;padding:8px}}</style></head><body>\n<h1>{}: "
+      "{}</h1>\n<pre>{}</pre>\n"
+      "<p>{} recordings of {}; cells: value (difference to <b>{}</b> [paired bootstrap 95% interval], percentage points for "
+      "rates).</p>\n{}",
+      html_escape(pipeline_name), html_escape(pipeline_name), html_escape(args.variants), html_escape(command), recordings->size(),
+      html_escape((std::filesystem::path(args.dataset) / args.split).string()), html_escape(variants[0]), html_tables);
+  for (const auto& [name, image] : plots) {
+    write_png(image, out / name);
+    html += fmt::format("<p><img alt=\"{}\" src=\"data:image/png;base64,{}\"></p>\n", name, png_base64(image));
+  }
+  html += "</body></html>\n";
+  write_text_file((out / "compare.csv").string(), csv);
+  write_text_file((out / "compare.md").string(), md);
+  write_text_file((out / "report.html").string(), html);
+  fmt::print("{}\nwritten to {} (compare.csv, compare.md, report.html)\n", md, out.string());
+  return kExitOk;
+}
+
+}  // namespace percept::cli

@@ -1,0 +1,63 @@
+// `percept eval RUN_DIR --truth RECORDING`: scores one run folder's estimates.csv against the truth
+// of the recording it ran on (eval_metrics.hpp), per condition of the recording's conditions.json,
+// and writes metrics.csv, metrics.md, periods.csv and two plots (error over time; estimate vs truth)
+// into RUN_DIR/eval (or --out). The Markdown table is printed too.
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "eval_plots.hpp"
+#include "eval_report.hpp"
+#include "percept/output_file.hpp"
+
+namespace percept::cli {
+
+int eval_run(const EvalArgs& args) {
+  std::filesystem::path run = args.run_dir;
+  if (!run.has_filename()) run = run.parent_path();  // "out/x/"
+  const std::filesystem::path estimates = run / "estimates.csv";
+  std::filesystem::path recording = args.truth, truth = recording;
+  if (std::filesystem::is_directory(recording))
+    truth = recording / "truth.csv";
+  else
+    recording = recording.parent_path();
+  if (!std::filesystem::exists(estimates)) {
+    fmt::print(stderr, "error: {} does not exist; a run folder holds estimates.csv (conventions.md \"Run folders\")\n", estimates.string());
+    return kExitInvalid;
+  }
+  if (!std::filesystem::exists(truth)) {
+    fmt::print(stderr, "error: {} does not exist; --truth names a recording folder (with truth.csv) or a truth.csv\n", truth.string());
+    return kExitInvalid;
+  }
+  if (!(args.period > 0)) {
+    fmt::print(stderr, "error: --period must be positive\n");
+    return kExitInvalid;
+  }
+  std::vector<ScoredPeriod> periods;
+  std::vector<std::string> labels;
+  try {
+    periods = score_run(read_estimates_csv(estimates), truth, seconds_to_ns(args.period));
+    labels = condition_labels(recording);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitInvalid;
+  }
+  const Metrics m = summarize(periods);
+  const std::filesystem::path out = args.out.empty() ? run / "eval" : std::filesystem::path(args.out);
+  std::vector<std::pair<std::string, Metrics>> rows;
+  std::string csv = metrics_csv_header();
+  for (const auto& label : labels) {
+    rows.emplace_back(label, m);
+    csv += metrics_csv_row(label, m);
+  }
+  const std::string md = fmt::format("Run `{}` against `{}` (`percept eval`; {} periods of {} s).\n\n{}", run.string(), truth.string(),
+                                     periods.size(), args.period, metrics_markdown(rows));
+  write_text_file((out / "metrics.csv").string(), csv);
+  write_text_file((out / "metrics.md").string(), md);
+  write_text_file((out / "periods.csv").string(), periods_csv(periods));
+  write_png(error_over_time_plot(periods, "absolute error per second: " + run.filename().string()), out / "error_over_time.png");
+  write_png(estimate_vs_truth_plot(periods, "estimate vs truth: " + run.filename().string()), out / "estimate_vs_truth.png");
+  fmt::print("{}\nwritten to {}\n", md, out.string());
+  return kExitOk;
+}
+
+}  // namespace percept::cli

@@ -1,0 +1,190 @@
+// property_tree includes the old boost/bind.hpp, which otherwise prints a deprecation note.
+#define BOOST_BIND_GLOBAL_PLACEHOLDERS
+#include "eval_metrics.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "percept/messages/angle_histogram.hpp"
+#include "period_truth.hpp"
+#include "scene/truth_csv.hpp"
+
+namespace percept::cli {
+
+namespace {
+
+// Cells of one CSV line with their 1-based columns; "quoted" cells keep their text unquoted.
+std::vector<std::pair<std::string, int>> csv_cells(const std::string& line) {
+  std::vector<std::pair<std::string, int>> out;
+  std::string cell;
+  int column = 1;
+  bool quoted = false;
+  for (std::size_t i = 0; i <= line.size(); ++i) {
+    const char c = i < line.size() ? line[i] : ',';
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cell += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back(cell, column);
+      cell.clear();
+      column = static_cast<int>(i) + 2;
+    } else if (c != '\r') {
+      cell += c;
+    }
+  }
+  return out;
+}
+
+const AngleHistogram& head_bins() {
+  static const AngleHistogram bins = AngleHistogram::uniform(18, 0.0, 180.0);
+  return bins;
+}
+
+}  // namespace
+
+std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open the estimates file", path.string()));
+  const std::string file = path.string();
+  auto fail = [&](int line, int column, const std::string& what) {
+    return std::runtime_error(fmt::format("{}:{}:{}: {}", file, line, column, what));
+  };
+  std::string line;
+  if (!std::getline(in, line)) throw fail(1, 1, "the estimates file is empty; it needs a header with t, azimuth_head_deg and evidence");
+  const auto header = csv_cells(line);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t i = 0; i < header.size(); ++i) col.emplace(header[i].first, i);
+  for (const char* required : {"t", "azimuth_head_deg", "evidence"})
+    if (!col.count(required))
+      throw fail(1, 1,
+                 fmt::format("the estimates file has no `{}` column (conventions.md \"Run folders\": t, azimuth_head_deg, "
+                             "azimuth_body_deg, confidence, evidence)",
+                             required));
+  std::vector<EstimateRow> rows;
+  std::optional<Timestamp> last;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const auto cells = csv_cells(line);
+    if (cells.size() != header.size())
+      throw fail(number, 1, fmt::format("the row has {} cells, the header {}", cells.size(), header.size()));
+    const auto& t = cells[col.at("t")];
+    const auto ns = scene::parse_seconds(t.first);
+    if (!ns) throw fail(number, t.second, fmt::format("t must be a time in seconds, got '{}'", t.first));
+    if (last && *ns < *last)
+      throw fail(number, t.second, fmt::format("times must not decrease, but t = {} s follows {} s", t.first, format_seconds(*last)));
+    last = ns;
+    const auto& az = cells[col.at("azimuth_head_deg")];
+    const std::string evidence = cells[col.at("evidence")].first;
+    if (az.first.empty() || evidence == "none") continue;
+    auto number_of = [&](const std::pair<std::string, int>& cell, const char* what) {
+      char* end = nullptr;
+      const double v = std::strtod(cell.first.c_str(), &end);
+      if (end == cell.first.c_str() || *end != '\0' || !std::isfinite(v))
+        throw fail(number, cell.second, fmt::format("{} must be a number, got '{}'", what, cell.first));
+      return v;
+    };
+    EstimateRow r;
+    r.t = *ns;
+    r.azimuth_head_deg = number_of(az, "azimuth_head_deg");
+    r.evidence = evidence;
+    if (col.count("confidence") && !cells[col.at("confidence")].first.empty())
+      r.confidence = number_of(cells[col.at("confidence")], "confidence");
+    if (col.count("bin") && !cells[col.at("bin")].first.empty()) r.bin = static_cast<int>(number_of(cells[col.at("bin")], "bin"));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+double ScoredPeriod::error_deg() const { return truth_deg && estimate_deg ? std::abs(*estimate_deg - *truth_deg) : NAN; }
+
+std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, const std::filesystem::path& truth_csv, Timestamp period) {
+  const std::vector<scene::TruthSample> truth = scene::read_truth_csv(truth_csv);
+  std::vector<ScoredPeriod> out;
+  if (truth.empty()) return out;
+  std::size_t next_truth = 0, next_estimate = 0;
+  for (Timestamp end = period; end - period <= truth.back().t; end += period) {
+    std::vector<TruthRow> rows;
+    while (next_truth < truth.size() && truth[next_truth].t < end) rows.push_back(truth[next_truth++].row);
+    const fusion::PeriodTruth pt = fusion::period_truth(rows);
+    ScoredPeriod p;
+    p.end = end;
+    p.truth_deg = pt.azimuth_head_deg;
+    p.present = pt.present() && pt.azimuth_head_deg.has_value();
+    if (p.truth_deg) p.truth_bin = head_bins().bin_of(*p.truth_deg);
+    while (next_estimate < estimates.size() && estimates[next_estimate].t <= end - period) ++next_estimate;
+    const EstimateRow* chosen = nullptr;
+    while (next_estimate < estimates.size() && estimates[next_estimate].t <= end) chosen = &estimates[next_estimate++];
+    if (chosen) {
+      p.estimate_deg = chosen->azimuth_head_deg;
+      p.estimate_bin = chosen->bin.value_or(head_bins().bin_of(chosen->azimuth_head_deg));
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+void Metrics::add(const ScoredPeriod& p) {
+  if (!p.present) {
+    false_estimates += p.estimate_deg ? 1 : 0;
+    return;
+  }
+  ++periods;
+  if (!p.estimate_deg) return;
+  ++estimated;
+  const double e = p.error_deg();
+  error_sum += e;
+  within_10 += e <= 10.0 ? 1 : 0;
+  bin_correct += p.estimate_bin == p.truth_bin && p.truth_bin >= 0 ? 1 : 0;
+}
+
+void Metrics::add(const Metrics& m) {
+  periods += m.periods;
+  estimated += m.estimated;
+  within_10 += m.within_10;
+  bin_correct += m.bin_correct;
+  error_sum += m.error_sum;
+  false_estimates += m.false_estimates;
+}
+
+double Metrics::mae_deg() const { return estimated ? error_sum / estimated : NAN; }
+double Metrics::accuracy_10() const { return periods ? static_cast<double>(within_10) / periods : NAN; }
+double Metrics::bin_accuracy() const { return periods ? static_cast<double>(bin_correct) / periods : NAN; }
+double Metrics::estimated_fraction() const { return periods ? static_cast<double>(estimated) / periods : NAN; }
+
+Metrics summarize(const std::vector<ScoredPeriod>& periods) {
+  Metrics m;
+  for (const auto& p : periods) m.add(p);
+  return m;
+}
+
+std::vector<std::string> condition_labels(const std::filesystem::path& recording) {
+  std::vector<std::string> labels{"all"};
+  const std::filesystem::path file = recording / "conditions.json";
+  if (!std::filesystem::exists(file)) return labels;
+  boost::property_tree::ptree tree;
+  try {
+    boost::property_tree::read_json(file.string(), tree);
+  } catch (const boost::property_tree::json_parser_error& e) {
+    throw std::runtime_error(fmt::format("{}:{}: {}", file.string(), e.line(), e.message()));
+  }
+  if (const auto c = tree.get_child_optional("conditions"))
+    for (const auto& [key, value] : *c)
+      if (value.empty() && key != "split") labels.push_back(key + "=" + value.data());  // the split is the folder
+  return labels;
+}
+
+}  // namespace percept::cli

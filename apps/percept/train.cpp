@@ -1,0 +1,95 @@
+// `percept train PIPELINE --dataset DIR`: the training phase (algorithms.md §A6) as a command. It
+// runs the pipeline exactly as `percept run` does, once per recording folder of DIR/train (sorted by
+// name, so the tables are reproducible), with `--set input=<recording>`. Every likelihood_trainer
+// node of the pipeline writes the same table file, starting afresh on the first recording and
+// accumulating on the others, and records the data set, the code revision and this command.
+#include <fmt/format.h>
+
+#include <set>
+
+#include "commands.hpp"
+
+#ifndef PERCEPT_REVISION
+#define PERCEPT_REVISION "unknown"
+#endif
+
+namespace percept::cli {
+
+std::optional<std::vector<std::filesystem::path>> dataset_recordings(const std::string& dataset, const std::string& split) {
+  const std::filesystem::path dir = std::filesystem::path(dataset) / split;
+  if (!std::filesystem::is_directory(dir)) {
+    fmt::print(stderr, "error: '{}' is not a folder; a data set holds its recordings in train/, val/ and test/ (conventions.md)\n",
+               dir.string());
+    return std::nullopt;
+  }
+  std::vector<std::filesystem::path> out;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.is_directory() && std::filesystem::exists(entry.path() / "truth.csv")) out.push_back(entry.path());
+  std::sort(out.begin(), out.end());
+  if (out.empty()) {
+    fmt::print(stderr, "error: '{}' holds no recording folder (a sub-folder with truth.csv)\n", dir.string());
+    return std::nullopt;
+  }
+  return out;
+}
+
+int train_pipeline(const TrainArgs& args) {
+  const auto recordings = dataset_recordings(args.dataset, args.split);
+  if (!recordings) return kExitInvalid;
+  PipelineArgs base = args.pipeline;
+  std::set<std::string> variants;
+  try {
+    for (const auto& v : read_pipeline_header(base.path).variants) variants.insert(v.name);
+  } catch (const InvalidPipeline& e) {
+    fmt::print(stderr, "{}", e.diagnostics().format());
+    return kExitInvalid;
+  }
+  if (base.variant.empty() && variants.count("train")) base.variant = "train";
+
+  // The trainer nodes, from the pipeline as this variant builds it (validated on the first recording).
+  std::vector<std::string> trainers;
+  {
+    PipelineArgs check = base;
+    check.sets.push_back("input=" + recordings->front().string());
+    PreparedPipeline p;
+    int code = kExitOk;
+    if (!prepare(check, p, code)) return code;
+    for (const auto& n : p.loaded.nodes)
+      if (n.type == "likelihood_trainer") trainers.push_back(n.name);
+    if (base.out.empty()) base.out = "out/" + p.loaded.file.name + "-train";
+  }
+  if (trainers.empty()) {
+    fmt::print(stderr, "error: {}{} has no likelihood_trainer node, so there is nothing to train\n", base.path,
+               base.variant.empty() ? "" : " (variant " + base.variant + ")");
+    return kExitInvalid;
+  }
+  const std::string tables = args.tables.empty() ? base.out + "/likelihood_tables.yaml" : args.tables;
+  const std::string command =
+      fmt::format("percept train {}{} --dataset {}{}", base.path, base.variant.empty() ? "" : " --variant " + base.variant, args.dataset,
+                  args.split == "train" ? "" : " --split " + args.split);
+
+  for (std::size_t i = 0; i < recordings->size(); ++i) {
+    const std::filesystem::path& rec = (*recordings)[i];
+    RunArgs run;
+    run.pipeline = base;
+    run.pipeline.out = (std::filesystem::path(base.out) / "runs" / rec.filename()).string();
+    run.pipeline.sets.push_back("input=" + rec.string());
+    for (const auto& t : trainers) {
+      run.pipeline.sets.push_back(t + ".path=" + tables);
+      run.pipeline.sets.push_back(t + ".accumulate=" + std::string(i == 0 ? "false" : "true"));
+      run.pipeline.sets.push_back(t + ".dataset=" + args.dataset);
+      run.pipeline.sets.push_back(t + ".recording=" + args.split + "/" + rec.filename().string());
+      run.pipeline.sets.push_back(t + ".revision=" + PERCEPT_REVISION);
+      run.pipeline.sets.push_back(t + ".command=" + command);
+    }
+    run.threads = args.threads;
+    run.quiet = true;
+    fmt::print(stderr, "[{}/{}] {}\n", i + 1, recordings->size(), rec.string());
+    if (const int code = run_pipeline(run); code != kExitOk) return code;
+  }
+  fmt::print("trained on {} recordings of {}: {} (heat maps next to it)\n", recordings->size(),
+             (std::filesystem::path(args.dataset) / args.split).string(), tables);
+  return kExitOk;
+}
+
+}  // namespace percept::cli

@@ -1,0 +1,157 @@
+# The seed's speaker localizer end to end (algorithms.md §A1–A5; seed 000): on one recording folder
+# (conventions.md: `${input}/audio.wav`, `${input}/video.avi`, `${input}/head_camera.yaml`),
+#   wav_source → gcc_phat, energy_gate → doa_histogram ─┐ p(A)
+#   video_source → proto_objects → visual_histogram ────┤ p(V)   → fusion rule → estimates.csv
+#   (the gate's voice flags) ───────────────────────────┘
+# Writes `estimates.csv` (t, azimuth_head_deg, azimuth_body_deg, confidence, evidence, bin, head_pan_deg,
+# posterior_0 … posterior_17; one row per second, stamped at its end) and the histograms of each stream
+# (`histograms.csv` audio, `histograms_visual.csv`, `histograms_fused.csv`; t, stream, bin_0 … bin_17,
+# observed_mask, has_evidence).
+#
+#   percept run pipelines/speaker_localization.yaml --set input=DIR --out out/x
+#   percept run pipelines/speaker_localization.yaml --set input=DIR --variant product_av
+#   percept train pipelines/speaker_localization.yaml --dataset DATA --tables config/fusion/likelihood_tables.yaml
+#   percept compare pipelines/speaker_localization.yaml --dataset DATA \
+#       --variants base,product_av,bayes_filter,product,weighted_sum,max,audio_only,vision_only,face_baseline
+#
+# The base rule is the seed's `bayes_av`; the shipped default is to be chosen on val/ (docs/results.md).
+# The trained rules read `${tables}` (train them first; `percept train` uses the `train` variant).
+pipeline: speaker_localization
+doc: audio-visual speaker localization on a robot head (GCC-PHAT, proto-objects, Bayesian fusion of angle histograms)
+defaults:
+  input: config/recordings/speaker_demo
+  tables: config/fusion/likelihood_tables.yaml
+  channels: 2
+  window: 1024
+  hop: 512
+  weighting: phat
+  interpolation: 16
+  mic_distance: 0.135
+  margin_db: 10
+  period: 1.0
+nodes:
+  mic:
+    type: wav_source
+    params: {path: "${input}/audio.wav", window: "${window}", hop: "${hop}", expect_channels: "${channels}"}
+  doa:
+    type: gcc_phat
+    inputs: {frames: mic.frames}
+    params: {weighting: "${weighting}", interpolation: "${interpolation}", mic_distance: "${mic_distance}"}
+  gate:
+    type: energy_gate
+    inputs: {frames: mic.frames}
+    params: {calibration: 1.0, margin_db: "${margin_db}"}
+  audio_hist:
+    type: doa_histogram
+    inputs: {direction: doa.direction, voice: gate.voice}
+    params: {period: "${period}", bins: 18}
+  video:
+    type: video_source
+    params: {source: "${input}/video.avi", live: "no"}
+  objects:
+    type: proto_objects
+    inputs: {image: video.image}
+  visual_hist:
+    type: visual_histogram
+    inputs: {objects: objects.objects}
+    params: {camera: "${input}/head_camera.yaml", period: "${period}", bins: 18}
+  fusion:
+    type: bayes_av
+    inputs: {audio: audio_hist.histogram, vision: visual_hist.histogram, voice: gate.voice}
+    params: {tables: "${tables}"}
+  split:
+    type: split_estimate
+    inputs: {estimate: fusion.estimate}
+  estimates:
+    type: csv_sink
+    inputs: {in: fusion.estimate}
+    params: {path: "${out}/estimates.csv"}
+  histograms:
+    type: csv_sink
+    inputs: {in: audio_hist.histogram}
+    params: {path: "${out}/histograms.csv", stream: audio}
+  visual_histograms:
+    type: csv_sink
+    inputs: {in: visual_hist.histogram}
+    params: {path: "${out}/histograms_visual.csv", stream: vision}
+  fused_histograms:
+    type: csv_sink
+    inputs: {in: split.posterior}
+    params: {path: "${out}/histograms_fused.csv", stream: fused}
+variants:
+  bayes_av:
+    doc: the seed's rule ½·(P(S|A)·p(A) + P(S|V)·p(V)) (the base pipeline; named for --variants lists)
+    nodes:
+      fusion: {params: {tables: "${tables}"}}
+  product_av:
+    doc: conditional-independence product of the trained posteriors
+    nodes:
+      fusion: {type: product_av, params: {tables: "${tables}"}}
+  bayes_filter:
+    doc: the trained posteriors through a discrete Bayes filter over time
+    nodes:
+      fusion: {type: bayes_filter, params: {tables: "${tables}"}}
+  product:
+    doc: untrained bin-wise product of the histograms
+    nodes:
+      fusion: {type: product}
+  weighted_sum:
+    doc: untrained average of the histograms
+    nodes:
+      fusion: {type: weighted_sum}
+  max:
+    doc: untrained bin-wise maximum of the histograms
+    nodes:
+      fusion: {type: max}
+  audio_only:
+    doc: the audio histogram alone
+    nodes:
+      fusion: {type: audio_only}
+  vision_only:
+    doc: the proto-object histogram alone
+    nodes:
+      fusion: {type: vision_only}
+  face_baseline:
+    doc: the seed's baseline, OpenCV's face detector alone (its detections' histogram)
+    nodes:
+      faces:
+        type: face_detector
+        inputs: {image: video.image}
+      face_hist:
+        type: detections_to_histogram
+        inputs: {detections: faces.faces}
+        params: {camera: "${input}/head_camera.yaml", period: "${period}", bins: 18}
+      fusion: {type: vision_only, inputs: {vision: face_hist.histogram}}
+  block:
+    doc: "accumulated-GCC audio front end: cross-spectra summed over each gated second, the GCC as p(A)"
+    nodes:
+      doa:
+        type: gcc_block
+        inputs: {voice: gate.voice}
+        params: {weighting: "${weighting}", interpolation: "${interpolation}", mic_distance: "${mic_distance}", period: "${period}",
+                 histogram: likelihood}
+      audio_hist: null
+      fusion: {inputs: {audio: doa.histogram}}
+      histograms: {inputs: {in: doa.histogram}}
+  overlay:
+    doc: also write the annotated video (estimate as a red circle, histogram strips)
+    nodes:
+      overlay:
+        type: overlay_writer
+        inputs: {image: video.image, audio: audio_hist.histogram, visual: visual_hist.histogram, fused: split.posterior,
+                 estimate: split.direction}
+        params: {path: "${out}/overlay.mp4", camera: "${input}/head_camera.yaml"}
+  train:
+    doc: "the training phase (§A6): the likelihood trainer in place of the fusion rule (percept train)"
+    nodes:
+      truth:
+        type: truth_source
+        params: {path: "${input}"}
+      fusion: null
+      split: null
+      estimates: null
+      fused_histograms: null
+      trainer:
+        type: likelihood_trainer
+        inputs: {audio: audio_hist.histogram, vision: visual_hist.histogram, truth: truth.rows}
+        params: {path: "${out}/likelihood_tables.yaml", period: "${period}"}

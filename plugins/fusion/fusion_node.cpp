@@ -1,0 +1,63 @@
+#include "fusion_node.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "estimate.hpp"
+
+namespace percept::fusion {
+
+NodeContract FusionNode::fusion_contract(std::string type, std::string doc) {
+  return NodeContract(std::move(type), std::move(doc))
+      .optional_input(kAudio)
+      .optional_input(kVision)
+      .optional_input(kVoice)
+      .optional_input(kPan)
+      .output(kEstimate)
+      .param(
+          ParamSpec::real("min_voice_fraction", "share of a period's gate flags that must say voice for the audio to count (at least one)")
+              .defaults_to(0.0)
+              .range(0, 1));
+}
+
+void FusionNode::open(Context& ctx) {
+  if (!ctx.connected(kAudio.name) && !ctx.connected(kVision.name))
+    ctx.fail("neither `audio` nor `vision` is connected: a fusion rule needs at least one histogram stream");
+  min_voice_fraction_ = ctx.param<double>("min_voice_fraction");
+  configure(ctx);
+}
+
+void FusionNode::process(Context& ctx) {
+  if (const HeadCommand* pan = ctx.get(kPan)) pan_deg_ = pan->pan_deg;
+  const AngleHistogram* audio = ctx.get(kAudio);
+  const AngleHistogram* vision = ctx.get(kVision);
+  if (audio != nullptr || vision != nullptr) {
+    try {
+      if (audio && vision) require_same_edges(audio->edges_deg, "audio histogram", vision->edges_deg, "visual histogram");
+      std::optional<Evidence> a = audio ? evidence_of(*audio, "audio") : std::nullopt;
+      std::optional<Evidence> v = vision ? evidence_of(*vision, "visual") : std::nullopt;
+      if (!use_audio_) a.reset();
+      if (!use_vision_) v.reset();
+      if (ctx.connected(kVoice.name)) {
+        const bool voice = voiced_ > 0 && static_cast<double>(voiced_) >= min_voice_fraction_ * static_cast<double>(windows_);
+        if (!voice) a.reset();
+      }
+      const std::vector<double>& edges = audio ? audio->edges_deg : vision->edges_deg;
+      const FusionInput in{ctx.timestamp(), a ? &*a : nullptr, v ? &*v : nullptr, &edges};
+      const char* used = a && v ? "both" : a ? "audio" : v ? "vision" : "none";
+      FusedEstimate e = (a || v) ? make_estimate(fuse(in), edges, used) : make_estimate({}, edges, "none");
+      if (pan_deg_) e.set_head_pan(*pan_deg_);
+      ctx.emit(kEstimate, ctx.timestamp(), std::move(e));
+    } catch (const std::invalid_argument& e) {
+      ctx.fail(fmt::format("at t = {} s: {}", format_seconds(ctx.timestamp()), e.what()));
+    }
+    voiced_ = windows_ = 0;
+  }
+  if (const Flag* voice = ctx.get(kVoice)) {
+    ++windows_;
+    voiced_ += voice->value ? 1 : 0;
+  }
+}
+
+}  // namespace percept::fusion

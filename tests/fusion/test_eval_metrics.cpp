@@ -1,0 +1,139 @@
+// `percept eval`'s metrics on a hand-made run against a hand-made truth, the bad-input errors of its
+// files, and the paired bootstrap of `percept compare` on cases whose answer is known.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "compare_bootstrap.hpp"
+#include "eval_metrics.hpp"
+#include "pipeline_runner.hpp"
+
+namespace {
+
+using namespace percept;
+using namespace percept::cli;
+using ::testing::HasSubstr;
+
+constexpr const char* kTruthHeader =
+    "t,speaker_azimuth_head_deg,speaker_elevation_head_deg,speaker_azimuth_body_deg,speaking,in_view,head_pan_deg\n";
+
+class EvalMetrics : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = percept::testing::fresh_temp_dir("eval"); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  // 10 truth rows per second for `seconds` seconds; speaking and azimuth per second.
+  void write_truth(const std::vector<double>& azimuth, const std::vector<int>& speaking) {
+    std::ofstream f(dir_ / "truth.csv");
+    f << kTruthHeader;
+    for (std::size_t s = 0; s < azimuth.size(); ++s)
+      for (int i = 0; i < 10; ++i) f << fmt::format("{}.{},{},0,{},{},,0\n", s, i, azimuth[s], azimuth[s], speaking[s]);
+  }
+  std::filesystem::path write_estimates(const std::string& rows) {
+    std::ofstream(dir_ / "estimates.csv") << "t,azimuth_head_deg,azimuth_body_deg,confidence,evidence\n" << rows;
+    return dir_ / "estimates.csv";
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(EvalMetrics, HandMadeRunAgainstHandMadeTruth) {
+  // Seconds [0,1) … [4,5): truth 45°, 45°, 95°, 95° (speaking), then silence.
+  write_truth({45, 45, 95, 95, 95}, {1, 1, 1, 1, 0});
+  // Estimates at the ends of the periods: 47° (err 2, same bin), 58° (err 13, other bin), none in
+  // [2,3), 91° (err 4, bin 9 = truth bin 9), and one in the silent second (a false estimate).
+  const auto est = write_estimates("1,47,,0.9,audio\n2,58,,0.5,audio\n3,,,0,none\n4,91,,0.8,both\n5,30,,0.3,audio\n");
+  const auto periods = score_run(read_estimates_csv(est), dir_ / "truth.csv");
+  ASSERT_EQ(periods.size(), 5u);
+  const Metrics m = summarize(periods);
+  EXPECT_EQ(m.periods, 4);
+  EXPECT_EQ(m.estimated, 3);
+  EXPECT_DOUBLE_EQ(m.mae_deg(), (2.0 + 13.0 + 4.0) / 3);
+  EXPECT_DOUBLE_EQ(m.accuracy_10(), 2.0 / 4);   // 47 and 91; the miss counts against
+  EXPECT_DOUBLE_EQ(m.bin_accuracy(), 2.0 / 4);  // 47 in bin 4 like 45; 58 in bin 5; 91 in bin 9 like 95
+  EXPECT_DOUBLE_EQ(m.estimated_fraction(), 3.0 / 4);
+  EXPECT_EQ(m.false_estimates, 1);
+}
+
+TEST_F(EvalMetrics, TruthWithMissingColumnsOrTimesOutOfOrderIsAClearError) {
+  write_estimates("1,47,,0.9,audio\n");
+  std::ofstream(dir_ / "truth.csv") << "t,speaker_azimuth_head_deg,speaking\n0,45,1\n";
+  try {
+    score_run(read_estimates_csv(dir_ / "estimates.csv"), dir_ / "truth.csv");
+    FAIL() << "a truth file without in_view was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("truth.csv:1:"));
+    EXPECT_THAT(e.what(), HasSubstr("in_view"));
+  }
+  std::ofstream(dir_ / "truth.csv") << kTruthHeader << "0.5,45,0,45,1,,0\n0.2,45,0,45,1,,0\n";
+  try {
+    score_run(read_estimates_csv(dir_ / "estimates.csv"), dir_ / "truth.csv");
+    FAIL() << "times out of order were accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("truth.csv:3:1"));
+    EXPECT_THAT(e.what(), HasSubstr("increase"));
+  }
+}
+
+TEST_F(EvalMetrics, EstimatesWithoutRequiredColumnsOrWithBadCellsAreErrors) {
+  std::ofstream(dir_ / "estimates.csv") << "t,azimuth\n1,40\n";
+  EXPECT_THROW(
+      {
+        try {
+          read_estimates_csv(dir_ / "estimates.csv");
+        } catch (const std::runtime_error& e) {
+          EXPECT_THAT(e.what(), HasSubstr("estimates.csv:1:1: the estimates file has no `azimuth_head_deg` column"));
+          throw;
+        }
+      },
+      std::runtime_error);
+  write_estimates("1,forty,,0.5,audio\n");
+  EXPECT_THROW(
+      {
+        try {
+          read_estimates_csv(dir_ / "estimates.csv");
+        } catch (const std::runtime_error& e) {
+          EXPECT_THAT(e.what(), HasSubstr("estimates.csv:2:3: azimuth_head_deg must be a number, got 'forty'"));
+          throw;
+        }
+      },
+      std::runtime_error);
+}
+
+TEST_F(EvalMetrics, ConditionLabelsComeFromConditionsJson) {
+  std::ofstream(dir_ / "conditions.json")
+      << R"({"scene": "x", "snr_db": 0, "conditions": {"lighting": "night", "split": "test"}, "noise": []})";
+  EXPECT_EQ(condition_labels(dir_), (std::vector<std::string>{"all", "lighting=night"}));  // the split is the folder
+  std::ofstream(dir_ / "conditions.json") << "{\"conditions\": ";
+  EXPECT_THROW(condition_labels(dir_), std::runtime_error);
+}
+
+TEST(PairedBootstrap, ConstantDifferenceGivesADegenerateInterval) {
+  // Every unit: variant a right 1 of 2, variant b right 2 of 2 → difference 0.5 in every resample.
+  const std::vector<PairedUnit> units(30, PairedUnit{1, 2, 2, 2});
+  const DifferenceInterval d = paired_bootstrap(units, 500, 7);
+  EXPECT_DOUBLE_EQ(d.difference, 0.5);
+  EXPECT_DOUBLE_EQ(d.lo, 0.5);
+  EXPECT_DOUBLE_EQ(d.hi, 0.5);
+}
+
+TEST(PairedBootstrap, BernoulliDifferenceMatchesTheNormalApproximation) {
+  // b is right where a is wrong on half of 400 periods, equal elsewhere: the difference is 0.5 and
+  // its 95% interval is about 0.5 ± 1.96·√(0.25/400) = 0.5 ± 0.049.
+  std::vector<PairedUnit> units;
+  for (int i = 0; i < 400; ++i) units.push_back(i % 2 ? PairedUnit{0, 1, 1, 1} : PairedUnit{1, 1, 1, 1});
+  const DifferenceInterval d = paired_bootstrap(units, 4000, 11);
+  EXPECT_DOUBLE_EQ(d.difference, 0.5);
+  EXPECT_NEAR(d.lo, 0.5 - 0.049, 0.008);
+  EXPECT_NEAR(d.hi, 0.5 + 0.049, 0.008);
+  EXPECT_EQ(d.resamples, 4000);
+  // Paired: the same draw for both variants. Unpaired noise (a and b right on unrelated halves)
+  // would give an interval about √2 wider; identical variants give exactly zero.
+  std::vector<PairedUnit> same;
+  for (int i = 0; i < 400; ++i) same.push_back(i % 2 ? PairedUnit{0, 1, 0, 1} : PairedUnit{1, 1, 1, 1});
+  const DifferenceInterval z = paired_bootstrap(same, 1000, 3);
+  EXPECT_DOUBLE_EQ(z.lo, 0.0);
+  EXPECT_DOUBLE_EQ(z.hi, 0.0);
+}
+
+}  // namespace

@@ -1,0 +1,149 @@
+// `percept train`, `eval` and `compare` as processes on a small audio-only data set written by the
+// audio tests' recording generator (far-field sources at known azimuths): the trained tables, the
+// scores of the angle conventions end to end (a mirrored azimuth scores 0%), the comparison's files,
+// and the bad-input errors (unknown variant with the valid names, truth without its columns).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "audio/recording_writer.hpp"
+#include "likelihood_tables.hpp"
+#include "pipeline_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// The acoustic branch of pipelines/speaker_localization.yaml with a fusion rule at its end.
+constexpr const char* kPipeline = R"(pipeline: fusion_cli_test
+defaults:
+  input: none
+  tables: none
+nodes:
+  mic: {type: wav_source, params: {path: "${input}/audio.wav", window: 1024, hop: 512, expect_channels: 2}}
+  doa: {type: gcc_phat, inputs: {frames: mic.frames}, params: {interpolation: 16}}
+  gate: {type: energy_gate, inputs: {frames: mic.frames}, params: {calibration: 1.0, margin_db: 10}}
+  hist: {type: doa_histogram, inputs: {direction: doa.direction, voice: gate.voice}}
+  fusion: {type: audio_only, inputs: {audio: hist.histogram, voice: gate.voice}}
+  estimates: {type: csv_sink, inputs: {in: fusion.estimate}, params: {path: "${out}/estimates.csv"}}
+variants:
+  weighted:
+    doc: untrained weighted sum
+    nodes: {fusion: {type: weighted_sum}}
+  bayes:
+    doc: the seed's rule through the trained tables
+    nodes: {fusion: {type: bayes_av, params: {tables: "${tables}"}}}
+  train:
+    doc: the likelihood trainer instead of a fusion rule
+    nodes:
+      truth: {type: truth_source, params: {path: "${input}"}}
+      fusion: null
+      estimates: null
+      trainer: {type: likelihood_trainer, inputs: {audio: hist.histogram, truth: truth.rows}, params: {path: "${out}/tables.yaml"}}
+)";
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+class FusionCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(percept::testing::fresh_temp_dir("fusion_cli"));
+    std::ofstream(*dir_ / "pipeline.yaml") << kPipeline;
+    const std::pair<const char*, double> recordings[] = {{"train/r045", 45}, {"train/r135", 135}, {"test/a045", 45}, {"test/b135", 135}};
+    unsigned seed = 1;
+    for (const auto& [name, az] : recordings) {
+      percept::testing::RecordingSpec spec;
+      spec.azimuth_deg = az;
+      spec.seed = seed++;
+      percept::testing::write_recording(*dir_ / "data" / name, spec);
+    }
+    std::ofstream(*dir_ / "data/test/a045/conditions.json") << R"({"conditions": {"side": "right"}})";
+    std::ofstream(*dir_ / "data/test/b135/conditions.json") << R"({"conditions": {"side": "left"}})";
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static Result cli(const std::string& args) {
+    const fs::path out = *dir_ / "stdout.txt", err = *dir_ / "stderr.txt";
+    const std::string command = "cd '" + dir_->string() + "' && PERCEPT_PLUGIN_PATH='" + PERCEPT_PLUGIN_DIR + "' '" + PERCEPT_CLI + "' " +
+                                args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    return Result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, percept::testing::read_file(out), percept::testing::read_file(err)};
+  }
+  static inline fs::path* dir_ = nullptr;
+};
+
+TEST_F(FusionCli, TrainThenCompareVariantsOnTheTestSplit) {
+  const Result train = cli("train pipeline.yaml --dataset data --out out/train --tables out/tables.yaml");
+  ASSERT_EQ(train.code, 0) << train.err;
+  EXPECT_THAT(train.out, HasSubstr("trained on 2 recordings"));
+  const auto tables = percept::fusion::load_likelihood_tables(*dir_ / "out/tables.yaml");
+  EXPECT_GT(tables.audio.samples[4], 0);   // 45° is bin 4
+  EXPECT_GT(tables.audio.samples[13], 0);  // 135° is bin 13
+  EXPECT_EQ(tables.audio.samples[9], 0);
+  EXPECT_EQ(tables.provenance.at("dataset"), "data");
+  EXPECT_EQ(tables.provenance.at("recordings"), "train/r045,train/r135");
+  EXPECT_THAT(tables.provenance.at("command"), HasSubstr("percept train pipeline.yaml --variant train --dataset data"));
+  EXPECT_TRUE(fs::exists(*dir_ / "out/tables_audio.png"));
+
+  const Result cmp =
+      cli("compare pipeline.yaml --variants base,weighted,bayes --dataset data --jobs 2 --set tables=out/tables.yaml --out out/cmp");
+  ASSERT_EQ(cmp.code, 0) << cmp.err;
+  for (const char* f : {"compare.csv", "compare.md", "report.html", "accuracy.png", "runs/bayes/a045/estimates.csv"})
+    EXPECT_TRUE(fs::exists(*dir_ / "out/cmp" / f)) << f;
+  const std::string csv = percept::testing::read_file(*dir_ / "out/cmp/compare.csv");
+  // Both recordings' speech (seconds [1, 2) and [2, 3)) within ±10° for every variant: the sources
+  // at 45° (right) and 135° (left) come out on their own sides.
+  for (const char* v : {"base", "weighted", "bayes"})
+    for (const char* c : {"all", "side=right", "side=left"}) {
+      const std::string prefix = fmt::format("accuracy_10deg,{},{},", v, c);
+      const auto at = csv.find(prefix);
+      ASSERT_NE(at, std::string::npos) << prefix << "\n" << csv;
+      const std::string row = csv.substr(at, csv.find('\n', at) - at);
+      EXPECT_THAT(row, HasSubstr(",1.000000,")) << row;
+    }
+  EXPECT_THAT(percept::testing::read_file(*dir_ / "out/cmp/report.html"), HasSubstr("data:image/png;base64,"));
+  EXPECT_THAT(cmp.out, HasSubstr("| weighted |"));
+
+  const Result eval = cli("eval out/cmp/runs/base/b135 --truth data/test/b135");
+  ASSERT_EQ(eval.code, 0) << eval.err;
+  EXPECT_THAT(eval.out, HasSubstr("| side=left |"));
+  for (const char* f : {"metrics.csv", "metrics.md", "periods.csv", "error_over_time.png", "estimate_vs_truth.png"})
+    EXPECT_TRUE(fs::exists(*dir_ / "out/cmp/runs/base/b135/eval" / f)) << f;
+}
+
+TEST_F(FusionCli, UnknownVariantIsAnErrorListingTheValidNames) {
+  const Result r = cli("compare pipeline.yaml --variants base,wieghted --dataset data");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown variant 'wieghted'"));
+  EXPECT_THAT(r.err, HasSubstr("did you mean 'weighted'"));
+  EXPECT_THAT(r.err, HasSubstr("base, bayes, train, weighted"));
+}
+
+TEST_F(FusionCli, EvalOfATruthWithoutItsColumnsIsAnInvalidInput) {
+  fs::create_directories(*dir_ / "bad/run");
+  std::ofstream(*dir_ / "bad/run/estimates.csv") << "t,azimuth_head_deg,azimuth_body_deg,confidence,evidence\n1,40,,0.5,audio\n";
+  std::ofstream(*dir_ / "bad/truth.csv") << "t,speaker_azimuth_head_deg\n0,40\n";
+  const Result r = cli("eval bad/run --truth bad/truth.csv");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("truth.csv:1:"));
+  EXPECT_THAT(r.err, HasSubstr("speaking"));
+}
+
+TEST_F(FusionCli, TrainWithoutATrainerOrWithoutRecordingsIsAnInvalidInput) {
+  const Result no_trainer = cli("train pipeline.yaml --variant weighted --dataset data");
+  EXPECT_EQ(no_trainer.code, 2);
+  EXPECT_THAT(no_trainer.err, HasSubstr("no likelihood_trainer node"));
+  const Result no_data = cli("train pipeline.yaml --dataset nowhere");
+  EXPECT_EQ(no_data.code, 2);
+  EXPECT_THAT(no_data.err, HasSubstr("nowhere/train"));
+}
+
+}  // namespace
