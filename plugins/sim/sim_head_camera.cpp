@@ -3,10 +3,9 @@
 // time and emitted as Image packets at their capture times (frame k at k/fps). `pan` turns the head
 // on its body (positive to the left): the view turns, the room stays.
 //
-// Closed loop: the head pan should come from a head controller through a back-edge. The executor
-// steps a node only as a source (no inputs) or per input set, and a node whose only input is a
-// back-edge has no input set to be stepped on, so the pan is a parameter until the executor can
-// step such a node as a source (see plugins/sim/README.md).
+// Closed loop: `head_pan` is a control input (the node is a source with NodeContract::source()),
+// connected as a back-edge from the simulated head joint; each frame is rendered at the latest pan
+// the head reported before it. Left unconnected, the head stays at the scene's pan plus `pan`.
 #include <fmt/format.h>
 
 #include "percept/node.hpp"
@@ -19,9 +18,12 @@ namespace percept::sim {
 
 class SimHeadCamera final : public Node {
  public:
+  static constexpr Input<HeadCommand> kPan{"head_pan", "the head's current pan (pan_deg, positive to the left), through a back-edge"};
   static constexpr Output<Image> kImage{"image", "the head camera's frames (BGR, 8 bits) at the scene's frame rate"};
   static NodeContract contract() {
     return NodeContract("sim_head_camera", "renders a scene file's head camera on simulated time (as `percept simulate` writes video.avi)")
+        .source()
+        .input(kPan, HeadCommand{})
         .output(kImage)
         .param(ParamSpec::path("scene", "the scene file (docs/scenes.md); it must have a `camera`"))
         .param(ParamSpec::integer("seed", "random seed of the appearance and sensor noise; -1: the scene's own `seed`")
@@ -57,7 +59,7 @@ class SimHeadCamera final : public Node {
 
   void process(Context& ctx) override {
     if (next_ >= frames_) return ctx.stop();
-    scene::HeadFrame f = renderer_->render(next_, pan_);
+    scene::HeadFrame f = renderer_->render(next_, pan_ + ctx.get(kPan)->pan_deg);
     Image image;
     image.capture_time = renderer_->frame_time(next_);
     image.camera_id = "head";

@@ -18,4 +18,4 @@ add_dependencies(test_audio percept_audio)
 # `scripts/doa_accuracy.py DATASET --markdown docs/results.md` (docs/results.md says how it was made).
 add_test(NAME DoaAccuracy.QuickDatasetsMeetTheFloor
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/doa_accuracy_floor.sh $<TARGET_FILE:percept> ${CMAKE_CURRENT_BINARY_DIR}/doa_accuracy)
-set_tests_properties(DoaAccuracy.QuickDatasetsMeetTheFloor PROPERTIES LABELS accuracy TIMEOUT 600)
+set_tests_properties(DoaAccuracy.QuickDatasetsMeetTheFloor PROPERTIES LABELS accuracy TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -6,8 +6,13 @@ set -eu
 percept=$1
 work=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
+data=$root/../shared/data
+if [ ! -f "$data/audio/noise/doing_the_dishes.wav" ] || [ ! -d "$data/audio/speech" ]; then
+  echo "skipped: the shared speech and noise recordings are not at $data (../shared/data/README.md)"
+  exit 77
+fi
 rm -rf "$work"
 for seed in 1 2; do
-  "$percept" simulate --dataset audio --quick --seed "$seed" --out "$work/seed$seed" > /dev/null
+  "$percept" simulate --dataset audio --quick --seed "$seed" --data "$data" --out "$work/seed$seed" > /dev/null
 done
 exec python3 "$root/scripts/doa_accuracy.py" "$work/seed1" "$work/seed2" --splits train,val,test --percept "$percept" --check

@@ -39,6 +39,7 @@ std::string score_pipeline(const std::filesystem::path& tracks, const std::files
 // EXPECTED.md, TUD-Campus: py-motmetrics' values with IoU >= 0.5.
 TEST_F(TrackingNodes, StoredTudCampusOutputScoresThePeerMotaThroughAPipeline) {
   require_tud();
+  if (IsSkipped()) return;  // GTEST_SKIP in a helper returns from the helper only
   auto run = run_yaml(score_pipeline(kClearMotData / "TUD-Campus" / "test.txt", kClearMotData / "TUD-Campus" / "gt.txt"));
   const YAML::Node m = YAML::LoadFile((run.out / "metrics" / "clear_mot.json").string());
   EXPECT_EQ(m["rule"].as<std::string>(), "iou");
@@ -56,6 +57,7 @@ TEST_F(TrackingNodes, StoredTudCampusOutputScoresThePeerMotaThroughAPipeline) {
 
 TEST_F(TrackingNodes, MotSinkWritesBackTheRowsMotSourceRead) {
   require_tud();
+  if (IsSkipped()) return;  // GTEST_SKIP in a helper returns from the helper only
   const auto original = kClearMotData / "TUD-Campus" / "test.txt";
   auto run = run_yaml(
       "pipeline: copy_tracks\nnodes:\n"
