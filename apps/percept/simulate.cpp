@@ -77,14 +77,18 @@ int SimulateCommand::run() const {
       last = clock::now();
     }
   };
-  if (dataset_ == "speaker") {
-    scene::SpeakerDatasetOptions options;
+  // The options both data sets take.
+  const auto fill = [&](auto& options) {
     options.out = out_;
     options.data = data_;
     options.seed = seed_option_->count() > 0 ? seed_ : 1;
     options.quick = quick_;
     options.jobs = jobs_;
     options.progress = progress;
+  };
+  if (dataset_ == "speaker") {
+    scene::SpeakerDatasetOptions options;
+    fill(options);
     try {
       const auto summary = scene::make_speaker_dataset(options);
       const double wall = std::chrono::duration<double>(clock::now() - begin).count();
@@ -100,12 +104,7 @@ int SimulateCommand::run() const {
     }
   }
   scene::AudioDatasetOptions options;
-  options.out = out_;
-  options.data = data_;
-  options.seed = seed_option_->count() > 0 ? seed_ : 1;
-  options.quick = quick_;
-  options.jobs = jobs_;
-  options.progress = progress;
+  fill(options);
   try {
     const auto summary = scene::make_audio_dataset(options);
     const double wall = std::chrono::duration<double>(clock::now() - begin).count();

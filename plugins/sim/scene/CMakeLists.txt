@@ -7,6 +7,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 pkg_check_modules(SIM_SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 add_library(percept_scene STATIC
   audio_dataset.cpp
+  dataset_runner.cpp
   audio_file.cpp
   diffuse_noise.cpp
   espeak.cpp

@@ -2,16 +2,13 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "scene/audio_file.hpp"
+#include "scene/dataset_runner.hpp"
 #include "scene/head.hpp"
 #include "scene/json_writer.hpp"
 #include "scene/random.hpp"
@@ -185,44 +182,9 @@ AudioDatasetSummary make_audio_dataset(const AudioDatasetOptions& options) {
       }
   }
 
-  for (const auto& p : plan) {
-    std::error_code ec;
-    fs::create_directories(p.dir, ec);
-    if (ec) throw std::runtime_error(fmt::format("cannot create '{}': {}", p.dir.string(), ec.message()));
-    std::ofstream(p.dir / "scene.yaml", std::ios::binary | std::ios::trunc) << p.scene_text;
-  }
-
-  // Recordings are independent: simulate them on `jobs` threads; the files do not depend on the order.
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex mutex;
-  std::exception_ptr failure;
-  auto work = [&] {
-    while (true) {
-      const std::size_t i = next++;
-      if (i >= plan.size()) return;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (failure) return;
-      }
-      try {
-        simulate_recording(plan[i].dir / "scene.yaml", plan[i].dir, std::nullopt);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        return;
-      }
-      const std::size_t d = ++done;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(mutex);
-        options.progress(d, plan.size());
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 1; j < std::max(1, options.jobs); ++j) threads.emplace_back(work);
-  work();
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  std::vector<PlannedRecording> recordings;
+  for (const auto& p : plan) recordings.push_back({p.dir, p.scene_text});
+  simulate_planned(recordings, options.jobs, options.progress);
 
   AudioDatasetSummary summary;
   std::string index = "split,recording,t60_s,snr_db,azimuth_deg,distance_m,room,utterance,duration_s\n";

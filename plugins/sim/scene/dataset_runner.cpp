@@ -1,0 +1,58 @@
+#include "scene/dataset_runner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "scene/recording.hpp"
+
+namespace percept::scene {
+
+void simulate_planned(const std::vector<PlannedRecording>& plan, int jobs,
+                      const std::function<void(std::size_t done, std::size_t total)>& progress) {
+  for (const auto& p : plan) {
+    std::error_code ec;
+    std::filesystem::create_directories(p.dir, ec);
+    if (ec) throw std::runtime_error(fmt::format("cannot create '{}': {}", p.dir.string(), ec.message()));
+    std::ofstream(p.dir / "scene.yaml", std::ios::binary | std::ios::trunc) << p.scene_text;
+  }
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto work = [&] {
+    while (true) {
+      const std::size_t i = next++;
+      if (i >= plan.size()) return;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (failure) return;
+      }
+      try {
+        simulate_recording(plan[i].dir / "scene.yaml", plan[i].dir, std::nullopt);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        return;
+      }
+      const std::size_t d = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(mutex);
+        progress(d, plan.size());
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < std::max(1, jobs); ++j) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace percept::scene
