@@ -12,14 +12,17 @@
 #   percept run pipelines/speaker_localization.yaml --set input=DIR --variant product_av
 #   percept train pipelines/speaker_localization.yaml --dataset DATA --tables config/fusion/likelihood_tables.yaml
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA \
-#       --variants base,product_av,bayes_filter,product,weighted_sum,max,audio_only,vision_only,face_baseline
+#       --variants bayes_filter,bayes_av,product_av,product,weighted_sum,max,audio_only,vision_only,face_baseline,block
 #
-# The base rule is the seed's `bayes_av`; the shipped default is to be chosen on val/ (docs/results.md).
-# The trained rules read `${tables}` (train them first; `percept train` uses the `train` variant).
+# The base (default) rule is `bayes_filter`, chosen on val/ for the best accuracy within ±10° over all
+# conditions (docs/results.md); the seed's own rule is the `bayes_av` variant. The trained rules read
+# `${tables}`, shipped in config/fusion/ (regenerate: the `percept train` line above; it uses the
+# `train` variant). Without --set input=DIR the pipeline runs on the README's demo recording, which
+# `bash scripts/demo.sh` simulates.
 pipeline: speaker_localization
 doc: audio-visual speaker localization on a robot head (GCC-PHAT, proto-objects, Bayesian fusion of angle histograms)
 defaults:
-  input: config/recordings/speaker_demo
+  input: out/speaker_demo/recording
   tables: config/fusion/likelihood_tables.yaml
   channels: 2
   window: 1024
@@ -56,7 +59,7 @@ nodes:
     inputs: {objects: objects.objects}
     params: {camera: "${input}/head_camera.yaml", period: "${period}", bins: 18}
   fusion:
-    type: bayes_av
+    type: bayes_filter
     inputs: {audio: audio_hist.histogram, vision: visual_hist.histogram, voice: gate.voice}
     params: {tables: "${tables}"}
   split:
@@ -80,17 +83,17 @@ nodes:
     params: {path: "${out}/histograms_fused.csv", stream: fused}
 variants:
   bayes_av:
-    doc: the seed's rule ½·(P(S|A)·p(A) + P(S|V)·p(V)) (the base pipeline; named for --variants lists)
+    doc: the seed's rule ½·(P(S|A)·p(A) + P(S|V)·p(V)), one second at a time
     nodes:
-      fusion: {params: {tables: "${tables}"}}
+      fusion: {type: bayes_av, params: {tables: "${tables}"}}
   product_av:
     doc: conditional-independence product of the trained posteriors
     nodes:
       fusion: {type: product_av, params: {tables: "${tables}"}}
   bayes_filter:
-    doc: the trained posteriors through a discrete Bayes filter over time
+    doc: the trained posteriors through a discrete Bayes filter over time (the base pipeline; named for --variants lists)
     nodes:
-      fusion: {type: bayes_filter, params: {tables: "${tables}"}}
+      fusion: {params: {tables: "${tables}"}}
   product:
     doc: untrained bin-wise product of the histograms
     nodes:
@@ -122,6 +125,10 @@ variants:
         inputs: {detections: faces.faces}
         params: {camera: "${input}/head_camera.yaml", period: "${period}", bins: 18}
       fusion: {type: vision_only, inputs: {vision: face_hist.histogram}}
+      face_boxes:
+        type: csv_sink
+        inputs: {in: faces.faces}
+        params: {path: "${out}/detections.csv"}
   block:
     doc: "accumulated-GCC audio front end: cross-spectra summed over each gated second, the GCC as p(A)"
     nodes:

@@ -21,6 +21,7 @@
 
 #include "commands.hpp"
 #include "compare_bootstrap.hpp"
+#include "eval_faces.hpp"
 #include "eval_plots.hpp"
 #include "eval_report.hpp"
 #include "percept/output_file.hpp"
@@ -191,7 +192,11 @@ int compare_variants(const CompareArgs& args) {
       return kExitFailure;
     }
 
-  // Conditions, in order of first appearance ("all" first), and the recordings of each.
+  // Conditions, in order of first appearance ("all" first), and the recordings of each; only the
+  // keys asked for make columns (every key of conditions.json would repeat each recording many times).
+  std::set<std::string> keys;
+  for (const auto& k : split_names(args.by)) keys.insert(k);
+  auto grouped_by = [&](const std::string& label) { return keys.count("*") || keys.count(label.substr(0, label.find('='))); };
   std::vector<std::string> conditions;
   std::map<std::string, std::vector<std::size_t>> members;  // condition -> recording indices
   for (std::size_t r = 0; r < recordings->size(); ++r) {
@@ -203,6 +208,7 @@ int compare_variants(const CompareArgs& args) {
       return kExitInvalid;
     }
     for (const auto& l : labels) {
+      if (l != "all" && !grouped_by(l)) continue;
       if (!members.count(l)) conditions.push_back(l);
       members[l].push_back(r);
     }
@@ -235,7 +241,10 @@ int compare_variants(const CompareArgs& args) {
 
   std::string command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
                                     args.split == "test" ? "" : " --split " + args.split);
+  if (args.by != "condition") command += " --by " + args.by;
   for (const auto& s : args.pipeline.sets) command += " --set " + s;
+  // With one key the columns read better as its values alone.
+  auto column = [&](const std::string& c) { return keys.size() == 1 && !keys.count("*") && c != "all" ? c.substr(c.find('=') + 1) : c; };
   std::string csv = "metric,variant,condition,recordings,periods,value,difference,lo95,hi95\n";
   std::string md = fmt::format(
       "```sh\n{}\n```\n\n{} recordings of `{}`; differences are to `{}` with paired bootstrap 95% intervals ({} resamples over "
@@ -251,8 +260,8 @@ int compare_variants(const CompareArgs& args) {
     md += fmt::format("\n**{}**{}\n\n| variant |", def.title, def.percent ? " (differences in percentage points)" : "");
     html_tables += fmt::format("<h2>{}</h2>\n<table><tr><th>variant</th>", html_escape(def.title));
     for (const auto& c : conditions) {
-      md += fmt::format(" {} |", c);
-      html_tables += fmt::format("<th>{} <small>({} rec.)</small></th>", html_escape(c), members[c].size());
+      md += fmt::format(" {} |", column(c));
+      html_tables += fmt::format("<th>{} <small>({} rec.)</small></th>", html_escape(column(c)), members[c].size());
     }
     md += "\n|---|";
     for (std::size_t i = 0; i < conditions.size(); ++i) md += "---:|";
@@ -281,6 +290,28 @@ int compare_variants(const CompareArgs& args) {
     }
     html_tables += "</table>\n";
   }
+  // Variants with a face detector (a detections.csv in their runs) are also scored box by box.
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    FaceScore faces;
+    bool scored = false;
+    for (std::size_t r = 0; r < recordings->size(); ++r) {
+      const Job& job = jobs[r * variants.size() + v];
+      if (!std::filesystem::exists(job.out / "detections.csv") || !std::filesystem::exists(job.recording / "faces.csv")) continue;
+      try {
+        faces.add(score_faces(job.out / "detections.csv", job.recording));
+      } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return kExitInvalid;
+      }
+      scored = true;
+    }
+    if (!scored) continue;
+    const std::string table = fmt::format("`{}` over all recordings. {}", variants[v], face_score_markdown(faces));
+    md += "\n" + table;
+    html_tables += fmt::format("<h2>Face detections of {}</h2>\n<pre>{}</pre>\n", html_escape(variants[v]), html_escape(table));
+    csv += fmt::format("face_recall,{},all,{},{},{:.6f},,,\n", variants[v], recordings->size(), faces.frames, faces.recall());
+    csv += fmt::format("face_precision,{},all,{},{},{:.6f},,,\n", variants[v], recordings->size(), faces.frames, faces.precision());
+  }
 
   // Plots: accuracy and MAE per condition and variant, and each variant on the first recording.
   std::vector<std::vector<double>> acc(conditions.size(), std::vector<double>(variants.size())), mae = acc;
@@ -292,9 +323,11 @@ int compare_variants(const CompareArgs& args) {
       mae[c][v] = m.mae_deg();
       if (std::isfinite(mae[c][v])) mae_max = std::max(mae_max, mae[c][v]);
     }
+  std::vector<std::string> columns;
+  for (const auto& c : conditions) columns.push_back(column(c));
   std::vector<std::pair<std::string, cv::Mat>> plots{
-      {"accuracy.png", bar_chart("accuracy within 10 deg", "fraction", 1.0, conditions, variants, acc)},
-      {"mae.png", bar_chart("mean absolute error", "deg", std::ceil(mae_max / 10) * 10, conditions, variants, mae)}};
+      {"accuracy.png", bar_chart("accuracy within 10 deg", "fraction", 1.0, columns, variants, acc)},
+      {"mae.png", bar_chart("mean absolute error", "deg", std::ceil(mae_max / 10) * 10, columns, variants, mae)}};
   for (std::size_t v = 0; v < variants.size(); ++v)
     plots.emplace_back(fmt::format("estimate_vs_truth_{}.png", variants[v]),
                        estimate_vs_truth_plot(jobs[v].periods, variants[v] + " on " + recordings->front().filename().string()));

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "eval_faces.hpp"
 #include "eval_plots.hpp"
 #include "eval_report.hpp"
 #include "percept/output_file.hpp"
@@ -49,8 +50,20 @@ int eval_run(const EvalArgs& args) {
     rows.emplace_back(label, m);
     csv += metrics_csv_row(label, m);
   }
-  const std::string md = fmt::format("Run `{}` against `{}` (`percept eval`; {} periods of {} s).\n\n{}", run.string(), truth.string(),
-                                     periods.size(), args.period, metrics_markdown(rows));
+  std::string md = fmt::format("Run `{}` against `{}` (`percept eval`; {} periods of {} s).\n\n{}", run.string(), truth.string(),
+                               periods.size(), args.period, metrics_markdown(rows));
+  // A face detector's run (detections.csv) is also scored box by box against faces.csv.
+  if (std::filesystem::exists(run / "detections.csv") && std::filesystem::exists(recording / "faces.csv")) {
+    FaceScore faces;
+    try {
+      faces = score_faces(run / "detections.csv", recording);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "error: {}\n", e.what());
+      return kExitInvalid;
+    }
+    md += "\n" + face_score_markdown(faces);
+    write_text_file((out / "faces.csv").string(), face_score_csv(faces));
+  }
   write_text_file((out / "metrics.csv").string(), csv);
   write_text_file((out / "metrics.md").string(), md);
   write_text_file((out / "periods.csv").string(), periods_csv(periods));

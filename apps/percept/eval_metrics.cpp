@@ -11,6 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "csv_cells.hpp"
 #include "percept/messages/angle_histogram.hpp"
 #include "period_truth.hpp"
 #include "scene/truth_csv.hpp"
@@ -18,36 +19,6 @@
 namespace percept::cli {
 
 namespace {
-
-// Cells of one CSV line with their 1-based columns; "quoted" cells keep their text unquoted.
-std::vector<std::pair<std::string, int>> csv_cells(const std::string& line) {
-  std::vector<std::pair<std::string, int>> out;
-  std::string cell;
-  int column = 1;
-  bool quoted = false;
-  for (std::size_t i = 0; i <= line.size(); ++i) {
-    const char c = i < line.size() ? line[i] : ',';
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back(cell, column);
-      cell.clear();
-      column = static_cast<int>(i) + 2;
-    } else if (c != '\r') {
-      cell += c;
-    }
-  }
-  return out;
-}
 
 const AngleHistogram& head_bins() {
   static const AngleHistogram bins = AngleHistogram::uniform(18, 0.0, 180.0);

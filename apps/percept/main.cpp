@@ -4,8 +4,8 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "simulate.hpp"
 #include "recording.hpp"
+#include "simulate.hpp"
 
 int main(int argc, char** argv) {
   using namespace percept::cli;
@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--out", compare.pipeline.out, "the output folder (default out/compare-<pipeline name>)");
   compare_cmd->add_option("--resamples", compare.resamples, "bootstrap resamples")->check(CLI::Range(100, 1000000))->capture_default_str();
   compare_cmd->add_option("--seed", compare.seed, "bootstrap seed")->capture_default_str();
+  compare_cmd->add_option("--by", compare.by, "conditions.json keys whose values make the columns, comma-separated; * for every key")
+      ->capture_default_str();
   compare_cmd->add_option("--period", compare.period, "the estimates' period in seconds")->capture_default_str();
 
   SimulateCommand simulate(app);

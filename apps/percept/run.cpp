@@ -11,10 +11,7 @@
 
 #include "commands.hpp"
 #include "percept/runtime/executor.hpp"
-
-#ifndef PERCEPT_REVISION
-#define PERCEPT_REVISION "unknown"
-#endif
+#include "revision.hpp"
 
 namespace percept::cli {
 
@@ -69,7 +66,7 @@ std::string json_string(const std::string& s) {
 void write_summary(const std::filesystem::path& file, const PreparedPipeline& p, const std::string& variant, const RunSummary& s) {
   std::ofstream out(file);
   out << "{\n  \"pipeline\": " << json_string(p.loaded.file.name) << ",\n  \"file\": " << json_string(p.loaded.file.path.string())
-      << ",\n  \"variant\": " << json_string(variant.empty() ? "base" : variant) << ",\n  \"revision\": " << json_string(PERCEPT_REVISION)
+      << ",\n  \"variant\": " << json_string(variant.empty() ? "base" : variant) << ",\n  \"revision\": " << json_string(code_revision())
       << ",\n  \"interrupted\": " << (s.interrupted ? "true" : "false")
       << ",\n  \"wall_seconds\": " << fmt::format("{:.6f}", s.wall_seconds) << ",\n  \"variables\": {";
   bool first = true;
@@ -89,8 +86,9 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
   out << "\n  ],\n  \"edges\": [";
   for (std::size_t i = 0; i < s.edges.size(); ++i) {
     const auto& e = s.edges[i];
-    out << (i ? "," : "") << "\n    {\"from\": " << json_string(e.from) << ", \"to\": " << json_string(e.to) << ", \"capacity\": " << e.capacity
-        << ", \"policy\": " << json_string(e.policy) << ", \"drops\": " << e.drops << ", \"max_queued\": " << e.max_queued << "}";
+    out << (i ? "," : "") << "\n    {\"from\": " << json_string(e.from) << ", \"to\": " << json_string(e.to)
+        << ", \"capacity\": " << e.capacity << ", \"policy\": " << json_string(e.policy) << ", \"drops\": " << e.drops
+        << ", \"max_queued\": " << e.max_queued << "}";
   }
   out << "\n  ]\n}\n";
 }

@@ -8,10 +8,7 @@
 #include <set>
 
 #include "commands.hpp"
-
-#ifndef PERCEPT_REVISION
-#define PERCEPT_REVISION "unknown"
-#endif
+#include "revision.hpp"
 
 namespace percept::cli {
 
@@ -79,7 +76,7 @@ int train_pipeline(const TrainArgs& args) {
       run.pipeline.sets.push_back(t + ".accumulate=" + std::string(i == 0 ? "false" : "true"));
       run.pipeline.sets.push_back(t + ".dataset=" + args.dataset);
       run.pipeline.sets.push_back(t + ".recording=" + args.split + "/" + rec.filename().string());
-      run.pipeline.sets.push_back(t + ".revision=" + PERCEPT_REVISION);
+      run.pipeline.sets.push_back(t + ".revision=" + code_revision());
       run.pipeline.sets.push_back(t + ".command=" + command);
     }
     run.threads = args.threads;

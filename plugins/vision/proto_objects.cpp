@@ -3,7 +3,7 @@
 // the regions weaker than the scene's mean saliency are dropped. That mean is measured over the first
 // `calibration` seconds: the mean saliency of the proto-objects found in those frames (the mean of
 // the saliency map when there were none). The calibration frames are held back until it is known,
-// then filtered like every later frame, so the output is stamped up to `calibration` late.
+// then filtered like every later frame, so the output is stamped up to twice `calibration` late.
 #include <deque>
 
 #include "image_checks.hpp"
@@ -48,7 +48,10 @@ class ProtoObjects final : public Node {
     segmenter_ = ProtoObjectSegmenter(p);
     calibration_ = seconds_to_ns(ctx.param<double>("calibration"));
     calibrated_ = calibration_ == 0;
-    ctx.set_output_lag(calibration_);
+    // Held frames are released by the first frame at or after the calibration's end, which can lie up
+    // to one frame gap beyond it (container timestamps are rounded to milliseconds): the lag allows
+    // any gap shorter than the calibration itself.
+    ctx.set_output_lag(2 * calibration_);
   }
 
   void process(Context& ctx) override {

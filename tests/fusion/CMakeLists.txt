@@ -3,7 +3,10 @@
 percept_test(test_fusion_math unit
   test_fusion_math.cpp
   test_eval_metrics.cpp
+  test_eval_faces.cpp
   ${PROJECT_SOURCE_DIR}/apps/percept/eval_metrics.cpp
+  ${PROJECT_SOURCE_DIR}/apps/percept/eval_faces.cpp
+  ${PROJECT_SOURCE_DIR}/apps/percept/csv_cells.cpp
   ${PROJECT_SOURCE_DIR}/apps/percept/compare_bootstrap.cpp)
 target_include_directories(test_fusion_math PRIVATE ${PROJECT_SOURCE_DIR}/apps/percept)
 target_link_libraries(test_fusion_math PRIVATE percept_fusion_math percept_scene)

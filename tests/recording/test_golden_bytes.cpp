@@ -90,6 +90,26 @@ std::vector<Golden> goldens() {
                "010000000000c04b40"   // azimuth_body_deg 55.5
                "04000000626f7468"});  // evidence "both"
 
+  FusedEstimate fused;
+  fused.posterior = h;
+  fused.posterior.observed = {1, 1};
+  fused.azimuth_head_deg = 120;
+  fused.bin = 1;
+  fused.confidence = 0.75;
+  fused.evidence = "both";
+  fused.set_head_pan(10);
+  g.push_back({Packet::make(0, fused),
+               "03000000000000000000000000000000008056400000000000806640"  // posterior edges 0, 90, 180
+               "02000000000000000000d03f000000000000e83f"                  // probability 0.25, 0.75
+               "020000000101"                                              // observed 1, 1
+               "01"                                                        // has_evidence
+               "0000000000005e40"                                          // f64 azimuth_head_deg 120
+               "01000000"                                                  // i32 bin 1
+               "000000000000e83f"                                          // f64 confidence 0.75
+               "04000000626f7468"                                          // evidence "both"
+               "010000000000002440"                                        // head_pan_deg 10
+               "010000000000406040"});                                     // azimuth_body_deg 130
+
   g.push_back({Packet::make(0, TimeDifferences{{TimeDifference{0, 1, 0.000125, 0.5}}}),
                "01000000"                             // u32 1 pair
                "0000000001000000"                     // i32 mic_a 0, mic_b 1
@@ -129,19 +149,12 @@ std::vector<Golden> goldens() {
 TEST(GoldenBytes, EveryStandardTypeIsCovered) {
   std::set<std::string> covered;
   for (const auto& g : goldens()) covered.insert(g.packet.type().name);
-  const std::set<std::string> standard{message_type<AudioFrame>().name,
-                                       message_type<Image>().name,
-                                       message_type<AngleHistogram>().name,
-                                       message_type<DirectionEstimate>().name,
-                                       message_type<TimeDifferences>().name,
-                                       message_type<Detections>().name,
-                                       message_type<Tracks>().name,
-                                       message_type<Pose2D>().name,
-                                       message_type<ParticleSet>().name,
-                                       message_type<Flag>().name,
-                                       message_type<HeadCommand>().name,
-                                       message_type<BaseVelocity>().name,
-                                       message_type<Event>().name};
+  const std::set<std::string> standard{
+      message_type<AudioFrame>().name,        message_type<Image>().name,         message_type<AngleHistogram>().name,
+      message_type<DirectionEstimate>().name, message_type<FusedEstimate>().name, message_type<TimeDifferences>().name,
+      message_type<Detections>().name,        message_type<Tracks>().name,        message_type<Pose2D>().name,
+      message_type<ParticleSet>().name,       message_type<Flag>().name,          message_type<HeadCommand>().name,
+      message_type<BaseVelocity>().name,      message_type<Event>().name};
   EXPECT_EQ(covered, standard);
   for (const auto& type : standard) EXPECT_NE(find_serializer(type), nullptr) << type;
 }

@@ -1,0 +1,13 @@
+// The cells of one CSV line (RFC 4180 quoting) with the 1-based column where each starts, so the
+// readers of `percept eval` can report file:line:column.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace percept::cli {
+
+std::vector<std::pair<std::string, int>> csv_cells(const std::string& line);
+
+}  // namespace percept::cli
