@@ -4,7 +4,7 @@
 // background, four clutter objects, video.avi, faces.csv: issue 6's head scene). A speaker talks the six CMU ARCTIC utterances in turn,
 // standing still or walking across the room at 1 m/s; the dishes recording plays from a corner, with diffuse and sensor noise (the audio
 // data set's mix at 10 dB). Target: at least 10× real time on one core (the simulator is single-threaded; counter `realtime_factor` is per
-// CPU second).
+// CPU second). BM_CeilingScene60s_640x480_15fps is issue 6's ceiling scene (below).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -90,6 +90,29 @@ void BM_Scene60s_TwoMics_T60_0_4s(benchmark::State& state) {
   state.SetLabel(std::string(state.range(0) != 0 ? "walking" : "still") + (camera ? ", head camera 640x480 at 30 fps" : ""));
 }
 BENCHMARK(BM_Scene60s_TwoMics_T60_0_4s)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Unit(benchmark::kSecond)->Iterations(1);
+
+// Issue 6's ceiling scene: 60 s of the KSERA preset config/scenes/ksera_distracter.yaml (640×480
+// fish-eye at 15 fps, day light with the sunlit window patch, four pieces of furniture, the target
+// and a distracter walking, the robot driving its schedule), from the parsed scene to ceiling.avi,
+// gt.txt, robot_pose.csv and the rest written. Target: faster than real time on one core.
+void BM_CeilingScene60s_640x480_15fps(benchmark::State& state) {
+  if (!fs::exists("/usr/share/doc/opencv-doc/examples/data/board.jpg")) {
+    state.SkipWithError("opencv-doc's sample photos are absent");
+    return;
+  }
+  const fs::path dir = fs::temp_directory_path() / fmt::format("percept_bench_ceiling_{}", ::getpid());
+  const Scene scene = read_scene(fs::path(PERCEPT_SOURCE_DIR) / "config" / "scenes" / "ksera_distracter.yaml");
+  double seconds = 0;
+  for (auto _ : state) {
+    const Simulation sim = simulate(scene, scene.seed);
+    write_recording(scene, sim, scene.seed, dir);
+    seconds += sim.duration;
+  }
+  fs::remove_all(dir);
+  state.counters["realtime_factor"] = benchmark::Counter(seconds, benchmark::Counter::kIsRate);
+  state.SetLabel("ceiling camera 640x480 at 15 fps, two people, robot, fish-eye");
+}
+BENCHMARK(BM_CeilingScene60s_640x480_15fps)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime();
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // `percept simulate SCENE.yaml --out DIR [--seed N]` writes one recording folder (conventions.md);
-// `percept simulate --dataset audio|speaker --out DIR [--seed N] [--quick]` a data set of them in
+// `percept simulate --dataset audio|speaker|ksera --out DIR [--seed N] [--quick]` a data set of them in
 // train/, val/ and test/. Problems in a scene are listed like a pipeline's, with file:line:column (exit 2).
 #include "simulate.hpp"
 
@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "scene/audio_dataset.hpp"
+#include "scene/ksera_dataset.hpp"
 #include "scene/recording.hpp"
 #include "scene/scene_parser.hpp"
 #include "scene/speaker_dataset.hpp"
@@ -26,7 +27,7 @@ SimulateCommand::SimulateCommand(CLI::App& app) {
   cmd_->add_option("scene", scene_, "the scene file (docs/scenes.md)");
   cmd_->add_option("--out", out_, "the recording folder (or the data set's folder) to write")->required();
   seed_option_ = cmd_->add_option("--seed", seed_, "random seed (default: the scene's `seed`; data sets: 1)");
-  cmd_->add_option("--dataset", dataset_, "build a data set instead of one scene")->check(CLI::IsMember({"audio", "speaker"}));
+  cmd_->add_option("--dataset", dataset_, "build a data set instead of one scene")->check(CLI::IsMember({"audio", "speaker", "ksera"}));
   cmd_->add_flag("--quick", quick_, "with --dataset: a small subset of every cell, for CI tests");
   jobs_ = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   cmd_->add_option("--jobs", jobs_, "with --dataset: recordings simulated at once (the files do not depend on it)")
@@ -44,7 +45,7 @@ std::optional<int> SimulateCommand::dispatch() const {
 int SimulateCommand::run() const {
   using clock = std::chrono::steady_clock;
   if (scene_.empty() == dataset_.empty()) {
-    fmt::print(stderr, "error: give either a scene file or --dataset audio|speaker\n");
+    fmt::print(stderr, "error: give either a scene file or --dataset audio|speaker|ksera\n");
     return kExitInvalid;
   }
   if (quick_ && dataset_.empty()) {
@@ -59,8 +60,9 @@ int SimulateCommand::run() const {
       const double wall = std::chrono::duration<double>(clock::now() - begin).count();
       std::string snr;
       for (double v : sim.snr_measured_db()) snr += fmt::format("{}{:.2f}", snr.empty() ? "" : ", ", v);
-      fmt::print("{}: {:.2f} s of {}-channel audio{} in {:.2f} s ({:.1f}x real time); recording in {}\n", scene_, sim.duration,
-                 sim.audio.size(), snr.empty() ? "" : ", SNR " + snr + " dB", wall, sim.duration / std::max(wall, 1e-9), out_);
+      const std::string what = sim.audio.empty() ? std::string("without sound") : fmt::format("of {}-channel audio", sim.audio.size());
+      fmt::print("{}: {:.2f} s {}{} in {:.2f} s ({:.1f}x real time); recording in {}\n", scene_, sim.duration, what,
+                 snr.empty() ? "" : ", SNR " + snr + " dB", wall, sim.duration / std::max(wall, 1e-9), out_);
       return kExitOk;
     } catch (const scene::InvalidScene& e) {
       fmt::print(stderr, "{}", e.diagnostics().format());
@@ -93,6 +95,27 @@ int SimulateCommand::run() const {
       const auto summary = scene::make_speaker_dataset(options);
       const double wall = std::chrono::duration<double>(clock::now() - begin).count();
       fmt::print("speaker data set{}: {} recordings, {:.1f} s of audio and video in {:.1f} s ({:.2f}x real time, {} jobs); in {}\n",
+                 quick_ ? " (quick)" : "", summary.recordings, summary.seconds, wall, summary.seconds / std::max(wall, 1e-9), jobs_, out_);
+      return kExitOk;
+    } catch (const scene::InvalidScene& e) {
+      fmt::print(stderr, "{}", e.diagnostics().format());
+      return kExitFailure;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "error: {}\n", e.what());
+      return kExitFailure;
+    }
+  }
+  if (dataset_ == "ksera") {
+    scene::KseraDatasetOptions options;
+    options.out = out_;
+    options.seed = seed_option_->count() > 0 ? seed_ : 1;
+    options.quick = quick_;
+    options.jobs = jobs_;
+    options.progress = progress;
+    try {
+      const auto summary = scene::make_ksera_dataset(options);
+      const double wall = std::chrono::duration<double>(clock::now() - begin).count();
+      fmt::print("ksera data set{}: {} recordings, {:.1f} s of ceiling video in {:.1f} s ({:.2f}x real time, {} jobs); in {}\n",
                  quick_ ? " (quick)" : "", summary.recordings, summary.seconds, wall, summary.seconds / std::max(wall, 1e-9), jobs_, out_);
       return kExitOk;
     } catch (const scene::InvalidScene& e) {

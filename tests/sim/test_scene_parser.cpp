@@ -266,15 +266,39 @@ TEST_F(SceneParser, ShippedExampleScenesAreValid) {
   EXPECT_GE(count, 17) << "the part 1 examples and the speaker presets";
 }
 
-TEST_F(SceneParser, PlaceholderSectionsAreAcceptedAndListedAsNotRendered) {
+TEST_F(SceneParser, CeilingSectionsAreReadWithTheirValues) {
   const Diagnostics d = check(R"yaml(scene: s
-room: {size: [6, 5, 3], t60: 0.3}
-head: {position: [3, 2, 1.2]}
-ceiling_camera: {height: 3}
-robot: {speed: 0.2}
+duration: 5
+room: {size: [6, 5, 3]}
+ceiling_camera: {image_size: [320, 240], fps: 10, height: 2.8, position: [3, 2], horizontal_fov: 100, fisheye: [0.1, 0, 0, 0]}
+floor: {texture: aloe, tile: 2}
+furniture: [{name: t, shape: round, position: [1, 1], size: [1, 0.5], height: 0.7, colour: [1, 2, 3], moves: [{t: 2, yaw: 45}]}]
+people:
+  - {name: p, trajectory: [{t: 0, position: [1, 2]}, {t: 3, position: [2, 2], posture: sitting, facing: 45}]}
+robot: {start: {u: 10, v: 20, heading: 30}, radius: 0.3, height: 0.5, commands: [{t: 0, speed: 0.1, turn_rate: 0.2}]}
+light_switches: [{t: 1, lighting: night}]
 )yaml");
   ASSERT_TRUE(d.empty()) << d.format();
-  EXPECT_EQ(scene_.not_rendered, (std::vector<std::string>{"ceiling_camera", "robot"}));
+  EXPECT_FALSE(scene_.has_audio());
+  ASSERT_TRUE(scene_.ceiling.has_value());
+  const CeilingScene& c = *scene_.ceiling;
+  EXPECT_EQ(c.camera.width, 320);
+  EXPECT_EQ(c.camera.fps, 10);
+  EXPECT_EQ(c.camera.height, 2.8);
+  EXPECT_EQ(c.camera.fisheye->at(0), 0.1);
+  EXPECT_EQ(c.floor.texture, "aloe");
+  ASSERT_EQ(c.furniture.size(), 1u);
+  ASSERT_EQ(c.furniture[0].placements.size(), 2u);
+  EXPECT_EQ(c.furniture[0].placements[1].x, 1.0) << "a move keeps what it does not change";
+  EXPECT_EQ(c.furniture[0].placements[1].yaw_deg, 45.0);
+  EXPECT_EQ(scene_.people[0].trajectory[0].position.z, 1.5) << "a floor point places a 1.7-m person's mouth";
+  EXPECT_EQ(scene_.people[0].trajectory[1].pose.posture, Posture::kSitting);
+  EXPECT_EQ(scene_.people[0].trajectory[1].pose.facing_deg, std::optional<double>(45.0));
+  ASSERT_TRUE(c.robot.has_value());
+  EXPECT_EQ(c.robot->start_pixel->at(1), 20.0);
+  EXPECT_EQ(c.robot->commands.at(0).turn_rate, 0.2);
+  ASSERT_EQ(c.light_switches.size(), 1u);
+  EXPECT_EQ(c.light_switches[0].lighting.preset, "night");
 }
 
 }  // namespace

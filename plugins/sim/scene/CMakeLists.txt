@@ -9,14 +9,19 @@ add_library(percept_scene STATIC
   audio_dataset.cpp
   dataset_runner.cpp
   audio_file.cpp
+  ceiling_camera.cpp
+  ceiling_video.cpp
   diffuse_noise.cpp
   espeak.cpp
   head_camera.cpp
   head_video.cpp
   image_library.cpp
+  ksera_dataset.cpp
   lighting.cpp
+  person_motion.cpp
   recording.cpp
   resample.cpp
+  robot_motion.cpp
   scene.cpp
   scene_parser.cpp
   simulation.cpp

@@ -8,8 +8,10 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "scene/frame_clock.hpp"
 #include "scene/image_library.hpp"
 #include "scene/lighting.hpp"
+#include "scene/palette.hpp"
 #include "scene/random.hpp"
 
 namespace percept::scene {
@@ -18,29 +20,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Skin tones, light to dark (RGB): the crop is tinted 70% of the way from its own mean skin colour.
-constexpr std::array<std::array<double, 3>, 5> kSkinTones = {{
-    {232, 196, 172},
-    {210, 160, 124},
-    {184, 136, 96},
-    {138, 92, 62},
-    {92, 62, 44},
-}};
+// The crop is tinted 70% of the way from its own mean skin colour to the tone (palette.hpp).
 constexpr double kTint = 0.7;
-
-// Clothing colours the seed draws from (RGB): varied hues, some close to skin (the hard case).
-constexpr std::array<std::array<int, 3>, 10> kClothing = {{
-    {40, 70, 150},
-    {170, 30, 40},
-    {30, 120, 60},
-    {200, 170, 60},
-    {90, 90, 95},
-    {230, 230, 225},
-    {20, 20, 25},
-    {200, 120, 80},
-    {110, 60, 140},
-    {60, 150, 170},
-}};
 
 struct Basis {
   Vec3 right, up;  // unit vectors of the plane facing the camera
@@ -94,7 +75,7 @@ HeadCameraRenderer::HeadCameraRenderer(const Scene& scene, std::uint64_t seed)
     r.face = a.face.empty() ? ids[pick] : a.face;
     const int tone = static_cast<int>(rng.below(kSkinTones.size()));
     r.skin_tone = a.skin_tone >= 0 ? a.skin_tone : tone;
-    const auto& c = kClothing[rng.below(kClothing.size())];
+    const auto& c = kClothingColours[rng.below(kClothingColours.size())];
     r.clothing = a.clothing.value_or(std::array<int, 3>{c[0], c[1], c[2]});
     const double mouth = paths_[i] ? paths_[i]->at(0).z : 1.5;
     r.height_m = a.height_m > 0 ? a.height_m : mouth + 0.2;
@@ -161,20 +142,9 @@ HeadCameraRenderer::HeadCameraRenderer(const Scene& scene, std::uint64_t seed)
   (void)load_background(scene_.visuals.background.file.empty() ? scene_.visuals.background.image : scene_.visuals.background.file.string());
 }
 
-std::int64_t HeadCameraRenderer::frame_count(double duration) const {
-  std::int64_t n = 0;
-  const Timestamp end = seconds_to_ns(duration);
-  while (frame_time(n) < end) ++n;
-  return n;
-}
+std::int64_t HeadCameraRenderer::frame_count(double duration) const { return frame_count_for(duration, fps_); }
 
-Timestamp HeadCameraRenderer::frame_time(std::int64_t k) const {
-  if (fps_ == std::floor(fps_)) {
-    const auto f = static_cast<std::int64_t>(fps_);
-    return (k * kNanosPerSecond * 2 + f) / (2 * f);  // k/fps exactly, rounded
-  }
-  return static_cast<Timestamp>(std::llround(static_cast<double>(k) * 1e9 / fps_));
-}
+Timestamp HeadCameraRenderer::frame_time(std::int64_t k) const { return frame_time_ns(k, fps_); }
 
 std::optional<cv::Point2d> HeadCameraRenderer::project(const Vec3& room_point, double pan_deg, double* depth) const {
   return project_to_head_camera(camera_, scene_.head.panned(pan_deg), room_point, depth);

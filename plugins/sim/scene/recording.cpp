@@ -8,6 +8,7 @@
 
 #include "acoustics/renderer.hpp"
 #include "scene/audio_file.hpp"
+#include "scene/ceiling_video.hpp"
 #include "scene/json_writer.hpp"
 #include "scene/scene_parser.hpp"
 #include "scene/truth.hpp"
@@ -103,6 +104,102 @@ void visual_conditions(JsonWriter& j, const Scene& scene, const VideoReport& vid
   j.value("target_in_view_fraction", round4(video.target_in_view));
 }
 
+void lighting_conditions(JsonWriter& j, const LightingSpec& l) {
+  j.value("preset", l.preset);
+  j.value("illumination", l.illumination);
+  j.value("gain", l.gain);
+  j.value("colour_temperature_k", l.colour_temperature_k);
+  if (l.window) {
+    j.begin_object("window");
+    j.value("azimuth_deg", l.window->azimuth_deg);
+    j.value("width_deg", l.window->width_deg);
+    j.value("strength", l.window->strength);
+    j.end_object();
+  } else {
+    j.null("window");
+  }
+  j.value("noise_sigma", l.noise_sigma);
+  j.value("blur_sigma_px", l.blur_sigma);
+}
+
+// Hue (degrees on OpenCV's 0-360 scale) of an RGB colour.
+double hue_deg(const std::array<int, 3>& rgb) {
+  const double r = rgb[0] / 255.0, g = rgb[1] / 255.0, b = rgb[2] / 255.0;
+  const double hi = std::max({r, g, b}), lo = std::min({r, g, b}), d = hi - lo;
+  if (d <= 0) return 0;
+  double h = hi == r ? std::fmod((g - b) / d, 6.0) : hi == g ? (b - r) / d + 2 : (r - g) / d + 4;
+  h *= 60;
+  return h < 0 ? h + 360 : h;
+}
+
+// The ceiling camera's conditions: fixed by the scene before anything is tuned on them (issue 6),
+// and what the rendered frames measured.
+void ceiling_conditions(JsonWriter& j, const Scene& scene, const CeilingVideoReport& video) {
+  const CeilingScene& c = *scene.ceiling;
+  j.begin_object("ceiling_camera");
+  j.numbers("image_size", {static_cast<double>(video.width), static_cast<double>(video.height)});
+  j.value("fps", video.fps);
+  j.value("height_m", c.camera.height);
+  j.value("horizontal_fov_deg", round4(CeilingCameraRenderer::camera_model(c.camera, scene.room.size).horizontal_fov_deg()));
+  j.value("fisheye", c.camera.fisheye.has_value());
+  j.value("frames", video.frames);
+  j.end_object();
+  j.begin_object("floor");
+  j.value("texture", c.floor.texture);
+  j.value("tile_m", c.floor.tile);
+  j.end_object();
+  j.begin_object("ceiling_lighting");
+  lighting_conditions(j, scene.visuals.lighting);
+  j.begin_array("switches");
+  for (const auto& s : c.light_switches) {
+    j.begin_object();
+    j.value("t", s.t);
+    lighting_conditions(j, s.lighting);
+    j.end_object();
+  }
+  j.end_array();
+  j.numbers("mean_luminance", round4(video.luminance_by_lighting));
+  j.value("saturated_fraction", round4(video.saturated));
+  j.end_object();
+  int moved = 0;
+  for (const auto& f : c.furniture) moved += f.placements.size() > 1 ? 1 : 0;
+  j.begin_object("furniture");
+  j.value("pieces", static_cast<int>(c.furniture.size()));
+  j.value("moved", moved);
+  j.end_object();
+  j.begin_array("tracked_people");
+  std::optional<double> target_hue;
+  for (const auto& l : video.looks)
+    if (l.target) target_hue = hue_deg(l.clothing);
+  for (const auto& l : video.looks) {
+    j.begin_object();
+    j.value("id", l.id);
+    j.value("name", l.name);
+    j.value("role", l.target ? "target" : "distracter");
+    j.numbers("clothing_rgb", {static_cast<double>(l.clothing[0]), static_cast<double>(l.clothing[1]), static_cast<double>(l.clothing[2])});
+    j.value("height_m", l.height_m);
+    if (!l.target && target_hue) {
+      const double d = std::fabs(hue_deg(l.clothing) - *target_hue);
+      j.value("clothing_hue_difference_deg", round4(std::min(d, 360 - d)));
+    }
+    j.end_object();
+  }
+  j.end_array();
+  j.value("target_visible_fraction", round4(video.target_visible));
+  if (c.robot) {
+    j.begin_object("robot");
+    j.value("id", kRobotId);
+    j.value("radius_m", c.robot->radius);
+    j.value("height_m", c.robot->height);
+    j.value("commands", static_cast<int>(c.robot->commands.size()));
+    j.value("travelled_m", round4(video.robot_travelled_m));
+    j.value("pixels_per_metre", round4(video.robot_pixels_per_metre));
+    j.end_object();
+  } else {
+    j.null("robot");
+  }
+}
+
 }  // namespace
 
 std::string microphones_yaml(const Scene& scene, const Simulation& sim) {
@@ -124,13 +221,27 @@ std::string microphones_yaml(const Scene& scene, const Simulation& sim) {
   return out;
 }
 
-std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint64_t seed, const VideoReport* video) {
+std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint64_t seed, const VideoReport* video,
+                            const CeilingVideoReport* ceiling) {
   JsonWriter j;
   j.begin_object();
   j.value("scene", scene.name);
   if (!scene.doc.empty()) j.value("doc", scene.doc);
   j.value("seed", seed);
   j.value("duration_s", sim.duration);
+  j.value("audio", scene.has_audio());
+  if (!scene.has_audio()) {
+    j.begin_object("room");
+    j.numbers("size_m", {scene.room.size.x, scene.room.size.y, scene.room.size.z});
+    j.end_object();
+    j.value("people", static_cast<int>(scene.people.size()));
+    if (ceiling != nullptr) ceiling_conditions(j, scene, *ceiling);
+    j.begin_object("conditions");
+    for (const auto& [k, v] : scene.conditions) j.value(k, v);
+    j.end_object();
+    j.end_object();
+    return j.str();
+  }
   j.value("sample_rate", sim.sample_rate);
   j.value("channels", static_cast<int>(sim.microphones.size()));
   j.value("sample_format", to_string(scene.format));
@@ -184,10 +295,10 @@ std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint
   j.end_array();
   j.value("head_pan_deg", scene.head.pan_deg);
   if (video != nullptr) visual_conditions(j, scene, *video);
+  if (ceiling != nullptr) ceiling_conditions(j, scene, *ceiling);
   j.begin_object("conditions");
   for (const auto& [k, v] : scene.conditions) j.value(k, v);
   j.end_object();
-  j.strings("not_rendered", scene.not_rendered);
   j.end_object();
   return j.str();
 }
@@ -196,12 +307,18 @@ void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t se
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(fmt::format("cannot create the output folder '{}': {}", dir.string(), ec.message()));
-  write_wav(dir / "audio.wav", sim.audio, sim.sample_rate, scene.format);
-  write_file(dir / "microphones.yaml", microphones_yaml(scene, sim));
-  write_file(dir / "truth.csv", format_truth_csv(truth_rows(scene, sim)));
+  // A scene without sound (a ceiling scene with no head) has no audio.wav, microphones.yaml or
+  // truth.csv: there is no speaker to localize.
+  if (scene.has_audio()) {
+    write_wav(dir / "audio.wav", sim.audio, sim.sample_rate, scene.format);
+    write_file(dir / "microphones.yaml", microphones_yaml(scene, sim));
+    write_file(dir / "truth.csv", format_truth_csv(truth_rows(scene, sim)));
+  }
   std::optional<VideoReport> video;
   if (scene.visuals.camera) video = write_head_video(scene, seed, sim.duration, dir);
-  write_file(dir / "conditions.json", conditions_json(scene, sim, seed, video ? &*video : nullptr));
+  std::optional<CeilingVideoReport> ceiling;
+  if (scene.ceiling) ceiling = write_ceiling_video(scene, seed, sim.duration, dir);
+  write_file(dir / "conditions.json", conditions_json(scene, sim, seed, video ? &*video : nullptr, ceiling ? &*ceiling : nullptr));
   write_file(dir / "scene.yaml", scene.text);
 }
 

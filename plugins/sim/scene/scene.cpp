@@ -47,6 +47,10 @@ const char* to_string(acoustics::T60Formula formula) {
   return "?";
 }
 
+const char* to_string(FurnitureShape s) { return s == FurnitureShape::kRound ? "round" : "box"; }
+
+const char* to_string(Posture p) { return p == Posture::kSitting ? "sitting" : "standing"; }
+
 const char* to_string(ClutterShape s) { return s == ClutterShape::kRound ? "round" : "box"; }
 
 const char* to_string(OccluderSide s) {

@@ -18,6 +18,7 @@
 
 #include "acoustics/room.hpp"
 #include "percept/runtime/diagnostics.hpp"
+#include "scene/ceiling.hpp"
 #include "scene/head.hpp"
 #include "scene/visual.hpp"
 
@@ -47,7 +48,8 @@ struct MicrophoneSpec {
 // Where a person is at a time: a room position, or a direction and distance from the head.
 struct Waypoint {
   double t = 0;
-  Vec3 position;  // room frame (resolved from a head-relative placement when parsed)
+  Vec3 position;      // room frame (resolved from a head-relative placement when parsed)
+  WaypointPose pose;  // what the ceiling camera sees of the person's posture (ceiling.hpp)
   SourceLocation where;
 };
 
@@ -115,8 +117,12 @@ struct Scene {
   std::vector<Person> people;
   std::vector<NoiseSpec> noise;
   Visuals visuals;                                // the head camera and what it sees (visual.hpp)
+  std::optional<CeilingScene> ceiling;            // the ceiling camera and what it sees (ceiling.hpp)
   std::map<std::string, std::string> conditions;  // free labels for conditions.json
-  std::vector<std::string> not_rendered;          // placeholder sections not simulated yet (robot, ceiling_camera)
+
+  // Whether the scene has sound: a ceiling scene without a `head` has no microphones.
+  bool has_audio() const { return has_head; }
+  bool has_head = true;
 
   // The target person (the one marked `target`, else the first); nullptr when there is nobody.
   const Person* target() const;

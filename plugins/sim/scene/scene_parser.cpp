@@ -21,8 +21,8 @@ namespace {
 // yaml-cpp's non-const operator[] mutates documents (platform-facts.md): every node here is const.
 using Yaml = const YAML::Node;
 
-// Sections of the ceiling-camera scenes, accepted and listed as not rendered until they are.
-const std::set<std::string> kPlaceholders = {"robot", "ceiling_camera"};
+// A person placed by a floor point alone ([x, y], ceiling scenes): the mouth of someone 1.7 m tall.
+constexpr double kFloorPlacedMouthHeight = 1.5;
 
 class SceneParser {
  public:
@@ -31,12 +31,13 @@ class SceneParser {
   Scene parse(Scene scene) {
     const std::optional<YAML::Node> root = r_.load("scene file");
     if (!root) return scene;
-    std::set<std::string> allowed = {"scene",         "doc",    "seed",     "duration",    "sample_rate", "speed_of_sound",
-                                     "sample_format", "room",   "head",     "microphones", "people",      "noise",
-                                     "conditions",    "camera", "lighting", "background",  "clutter",     "occluders"};
-    allowed.insert(kPlaceholders.begin(), kPlaceholders.end());
+    const std::set<std::string> allowed = {"scene",          "doc",    "seed",      "duration",    "sample_rate",   "speed_of_sound",
+                                           "sample_format",  "room",   "head",      "microphones", "people",        "noise",
+                                           "conditions",     "camera", "lighting",  "background",  "clutter",       "occluders",
+                                           "ceiling_camera", "floor",  "furniture", "robot",       "light_switches"};
     if (!r_.check_map(*root, "", allowed, "the scene")) return scene;
     Yaml& top = *root;
+    ceiling_ = static_cast<bool>(top["ceiling_camera"]);
     scene.name = scene.path.stem().string();
     if (Yaml n = top["scene"]) scene.name = r_.scalar(n, "scene", "`scene`").value_or(scene.name);
     if (Yaml d = top["doc"]) scene.doc = r_.scalar(d, "doc", "`doc`").value_or("");
@@ -67,29 +68,41 @@ class SceneParser {
       auto v = choice(f, "sample_format", "the sample format", {"float32", "pcm16"});
       if (v) scene.format = *v == "pcm16" ? SampleFormat::kPcm16 : SampleFormat::kFloat32;
     }
-    for (const auto& [key, value] : YamlReader::entries(top))
-      if (kPlaceholders.count(key.Scalar())) scene.not_rendered.push_back(key.Scalar());
-
+    Yaml head = top["head"];
+    // A ceiling scene may go without the robot head: then it has no microphones and no sound.
+    scene.has_head = head || !ceiling_;
+    has_head_ = scene.has_head;
     Yaml room = top["room"];
     if (!room)
       r_.error(top, "", "the scene has no `room`", "add `room: {size: [6, 5, 3], t60: 0.4}`");
     else
-      room_ok_ = parse_room(room, scene.room);
-    Yaml head = top["head"];
-    if (!head)
+      room_ok_ = parse_room(room, scene.room, scene.has_head);
+    if (!head && !ceiling_)
       r_.error(top, "", "the scene has no `head`", "add `head: {position: [x, y, z], yaw: 0}`: the robot head the microphones sit on");
-    else
+    else if (head)
       head_ok_ = parse_head(head, scene.head);
     head_ = scene.head;
+    if (!scene.has_head) {
+      for (const char* key : {"microphones", "noise", "camera"})
+        if (Yaml x = top[key])
+          r_.error(x, key, fmt::format("`{}` belongs to the robot head, and this ceiling scene has no `head`", key),
+                   "add `head: {position: [x, y, z]}` to simulate sound and the head camera too");
+      if (!top["duration"]) r_.error(top, "", "a scene without sound needs a `duration`", "add `duration: <seconds>`");
+    }
     scene.microphones.preset = "robot_head";
     scene.microphones.where = head ? r_.at(head, "head") : r_.at(top, "");  // where the presets put them
-    if (Yaml m = top["microphones"]) parse_microphones(m, scene.microphones);
-    if (scene.microphones.positions.empty() && scene.microphones.preset == "robot_head") apply_preset(scene.microphones, 0.135);
-    if (head_ok_) check_microphones(scene);
+    if (scene.has_head) {
+      if (Yaml m = top["microphones"]) parse_microphones(m, scene.microphones);
+      if (scene.microphones.positions.empty() && scene.microphones.preset == "robot_head") apply_preset(scene.microphones, 0.135);
+      if (head_ok_) check_microphones(scene);
+    } else {
+      scene.microphones.preset.clear();
+    }
 
     if (Yaml people = top["people"]) parse_people(people, scene);
-    if (Yaml noise = top["noise"]) parse_noise(noise, scene);
+    if (Yaml noise = top["noise"]; noise && scene.has_head) parse_noise(noise, scene);
     parse_visuals(top, scene);
+    parse_ceiling(top, scene);
     if (Yaml c = top["conditions"]; c && r_.check_map(c, "conditions", {}, "`conditions`"))
       for (const auto& [key, value] : YamlReader::entries(c))
         if (auto v = r_.scalar(value, "conditions." + key.Scalar(), "a condition")) scene.conditions[key.Scalar()] = *v;
@@ -148,7 +161,8 @@ class SceneParser {
                                   "with {azimuth: <deg>, distance: <m>}");
   }
 
-  bool parse_room(Yaml& room, RoomSpec& out) {
+  // `acoustic`: the scene has sound, so the room needs its T60 or absorption.
+  bool parse_room(Yaml& room, RoomSpec& out, bool acoustic) {
     out.where = r_.at(room, "room");
     if (!r_.check_map(room, "room", {"size", "t60", "absorption", "t60_formula", "max_order", "high_pass"}, "`room`")) return false;
     bool ok = true;
@@ -177,7 +191,7 @@ class SceneParser {
         out.t60 = *v;
     } else if (absorption) {
       out.absorption = parse_absorption(absorption);
-    } else {
+    } else if (acoustic) {
       r_.error(room, "room", "the room has neither `t60` nor `absorption`",
                "add `t60: 0.4` (seconds; 0 is anechoic) or `absorption: 0.3` (energy absorbed per reflection)");
     }
@@ -354,8 +368,20 @@ class SceneParser {
       auto d = positive(dist, path + ".distance", "the distance (m)");
       double h = 0;
       if (Yaml hh = node["height"]) h = r_.real(hh, path + ".height", "the height above the head centre (m)").value_or(0.0);
+      if (!has_head_ && a && d) {
+        r_.error(node, path, fmt::format("{} is placed relative to the head, but the scene has no `head`", what),
+                 "give a floor point [x, y] or a room point [x, y, z] (m)");
+        return std::nullopt;
+      }
       if (!a || !d || !head_ok_) return std::nullopt;
       const Vec3 p = head_.to_room(head_point(*a, *d, h));
+      require_inside(p, node, path, what);
+      return p;
+    }
+    if (ceiling_ && node.IsSequence() && node.size() == 2) {
+      auto xy = r_.reals(node, path, what, 2);
+      if (!xy) return std::nullopt;
+      const Vec3 p{(*xy)[0], (*xy)[1], kFloorPlacedMouthHeight};
       require_inside(p, node, path, what);
       return p;
     }
@@ -375,7 +401,8 @@ class SceneParser {
       Person p;
       p.where = r_.at(node, path);
       p.name = fmt::format("person{}", i);
-      if (!r_.check_map(node, path, {"name", "target", "position", "trajectory", "utterances", "level_db", "espeak", "appearance"},
+      if (!r_.check_map(node, path,
+                        {"name", "target", "position", "trajectory", "utterances", "level_db", "espeak", "appearance", "posture", "facing"},
                         "a person")) {
         scene.visuals.appearance.emplace_back();
         continue;
@@ -383,21 +410,29 @@ class SceneParser {
       if (Yaml n = node["name"]) p.name = r_.scalar(n, path + ".name", "`name`").value_or(p.name);
       if (Yaml t = node["target"]) p.target = r_.boolean(t, path + ".target", "`target`").value_or(false);
       if (Yaml l = node["level_db"]) p.level_db = r_.real(l, path + ".level_db", "the speech level (dB)").value_or(p.level_db);
+      WaypointPose pose;
+      parse_pose(node, path, pose);
       Yaml position = node["position"], trajectory = node["trajectory"];
       if (position && trajectory) {
         r_.error(trajectory, path + ".trajectory", "give either `position` (standing still) or `trajectory`, not both");
       } else if (position) {
         if (auto v = placement(position, path + ".position", "the person's mouth"))
-          p.trajectory.push_back({0.0, *v, r_.at(position, path)});
+          p.trajectory.push_back({0.0, *v, pose, r_.at(position, path)});
       } else if (trajectory) {
-        parse_trajectory(trajectory, path + ".trajectory", p);
+        parse_trajectory(trajectory, path + ".trajectory", pose, p);
       } else {
         r_.error(node, path, fmt::format("person '{}' has neither `position` nor `trajectory`", p.name),
                  "add `position: [x, y, z]` or `position: {azimuth: 60, distance: 1.5}`");
       }
       Voice defaults;
       if (Yaml e = node["espeak"]) parse_espeak(e, path + ".espeak", defaults);
-      if (Yaml u = node["utterances"]) parse_utterances(u, path + ".utterances", defaults, p);
+      if (Yaml u = node["utterances"]) {
+        if (scene.has_head)
+          parse_utterances(u, path + ".utterances", defaults, p);
+        else if (u.IsSequence() && u.size() > 0)
+          r_.error(u, path + ".utterances", "nobody hears an utterance: this ceiling scene has no `head` (microphones)",
+                   "add `head: {position: [x, y, z]}`, or remove the utterances");
+      }
       Appearance look;
       look.where = p.where;
       if (Yaml a = node["appearance"]) parse_appearance(a, path + ".appearance", look);
@@ -406,7 +441,20 @@ class SceneParser {
     }
   }
 
-  void parse_trajectory(Yaml& node, const std::string& path, Person& p) {
+  // `posture` (standing | sitting) and `facing` (deg, room frame) of a person or a waypoint.
+  void parse_pose(Yaml& node, const std::string& path, WaypointPose& pose) {
+    if (Yaml x = node["posture"]) {
+      if (!ceiling_) r_.error(x, path + ".posture", "`posture` is what the ceiling camera sees; the scene has no `ceiling_camera`");
+      if (auto v = choice(x, path + ".posture", "posture", {"standing", "sitting"}))
+        pose.posture = *v == "sitting" ? Posture::kSitting : Posture::kStanding;
+    }
+    if (Yaml x = node["facing"]) {
+      if (!ceiling_) r_.error(x, path + ".facing", "`facing` is what the ceiling camera sees; the scene has no `ceiling_camera`");
+      if (auto v = r_.real(x, path + ".facing", "the facing direction (deg, 0 along +x, counter-clockwise)")) pose.facing_deg = *v;
+    }
+  }
+
+  void parse_trajectory(Yaml& node, const std::string& path, const WaypointPose& defaults, Person& p) {
     if (!node.IsSequence() || node.size() == 0) {
       r_.error(node, path, "`trajectory` must be a list of timed waypoints", "write `- {t: 0, position: [x, y, z]}` for each");
       return;
@@ -414,7 +462,7 @@ class SceneParser {
     for (std::size_t i = 0; i < node.size(); ++i) {
       Yaml w = node[i];
       const std::string wpath = YamlReader::join(path, i);
-      if (!r_.check_map(w, wpath, {"t", "position"}, "a waypoint")) continue;
+      if (!r_.check_map(w, wpath, {"t", "position", "posture", "facing"}, "a waypoint")) continue;
       Yaml t = w["t"], pos = w["position"];
       if (!t || !pos) {
         r_.error(w, wpath, "a waypoint needs `t` (s) and `position`");
@@ -427,7 +475,9 @@ class SceneParser {
         r_.error(t, wpath + ".t", fmt::format("waypoint times must increase, but {} s follows {} s", *tv, p.trajectory.back().t));
         continue;
       }
-      p.trajectory.push_back({*tv, *pv, r_.at(w, wpath)});
+      WaypointPose pose = defaults;
+      parse_pose(w, wpath, pose);
+      p.trajectory.push_back({*tv, *pv, pose, r_.at(w, wpath)});
     }
   }
 
@@ -642,11 +692,11 @@ class SceneParser {
     if (Yaml c = top["camera"]) parse_camera(c, v);
     v.lighting = lighting_preset("day");
     v.lighting.where = r_.at(top, "");
-    if (Yaml l = top["lighting"]) parse_lighting(l, v.lighting);
+    if (Yaml l = top["lighting"]) parse_lighting(l, v.lighting, "lighting");
     if (Yaml b = top["background"]) parse_background(b, v.background);
     if (Yaml c = top["clutter"]) parse_clutter(c, v.clutter);
     if (Yaml o = top["occluders"]) parse_occluders(o, scene);
-    const bool visual = top["lighting"] || top["background"] || top["clutter"] || top["occluders"];
+    const bool visual = (top["lighting"] && !ceiling_) || top["background"] || top["clutter"] || top["occluders"];
     if (visual && !v.camera)
       r_.error(top, "", "the scene sets up what the head camera sees but has no `camera`",
                "add `camera: {image_size: [640, 480], fps: 30}`");
@@ -703,8 +753,7 @@ class SceneParser {
     v.camera = c;
   }
 
-  void parse_lighting(Yaml& node, LightingSpec& out) {
-    const std::string path = "lighting";
+  void parse_lighting(Yaml& node, LightingSpec& out, const std::string& path) {
     if (node.IsScalar()) {
       if (auto p = choice(node, path, "lighting preset", {"day", "night", "custom"})) {
         out = lighting_preset(*p);
@@ -910,12 +959,350 @@ class SceneParser {
     if (Yaml h = node["height"]) out.height_m = bounded(h, path + ".height", "the body height (m)", 0.5, 2.5).value_or(0.0);
   }
 
+  // --- The ceiling camera and what it sees (ceiling.hpp, docs/scenes.md "Ceiling scenes") ---
+
+  std::optional<std::array<double, 2>> floor_point(Yaml& node, const std::string& path, const std::string& what) {
+    auto v = r_.reals(node, path, what + " [x, y] (m)", 2);
+    if (!v) return std::nullopt;
+    if (room_ok_ && ((*v)[0] < 0 || (*v)[1] < 0 || (*v)[0] > room_size_.x || (*v)[1] > room_size_.y)) {
+      r_.error(node, path,
+               fmt::format("{} at ({:.3f}, {:.3f}) m is outside the room's floor of {} × {} m", what, (*v)[0], (*v)[1], room_size_.x,
+                           room_size_.y),
+               "floor coordinates run from a corner at the origin to `room.size`");
+      return std::nullopt;
+    }
+    return std::array<double, 2>{(*v)[0], (*v)[1]};
+  }
+
+  std::optional<std::array<int, 3>> colour(Yaml& node, const std::string& path, const std::string& what) {
+    auto v = r_.reals(node, path, what + " [r, g, b] (0-255)", 3);
+    if (!v) return std::nullopt;
+    if (std::any_of(v->begin(), v->end(), [](double x) { return x < 0 || x > 255; })) {
+      r_.error(node, path, fmt::format("{} is [r, g, b] with each within 0-255", what));
+      return std::nullopt;
+    }
+    return std::array<int, 3>{static_cast<int>((*v)[0]), static_cast<int>((*v)[1]), static_cast<int>((*v)[2])};
+  }
+
+  void parse_ceiling(Yaml& top, Scene& scene) {
+    Yaml cam = top["ceiling_camera"];
+    if (!cam) {
+      for (const char* key : {"floor", "furniture", "robot", "light_switches"})
+        if (Yaml x = top[key])
+          r_.error(x, key, fmt::format("`{}` is what the ceiling camera sees, but the scene has no `ceiling_camera`", key),
+                   "add `ceiling_camera: {image_size: [640, 480], fps: 15, height: 2.9}`");
+      return;
+    }
+    CeilingScene c;
+    parse_ceiling_camera(cam, c.camera);
+    c.floor.where = r_.at(top, "");
+    if (Yaml f = top["floor"]) parse_floor(f, c.floor);
+    if (Yaml f = top["furniture"]) parse_furniture(f, c);
+    if (Yaml r = top["robot"]) parse_robot(r, c);
+    if (Yaml l = top["light_switches"]) parse_light_switches(l, c);
+    // Everyone must stay below the lens (with room for the head's top to be seen).
+    for (std::size_t i = 0; i < scene.people.size(); ++i) {
+      const Person& p = scene.people[i];
+      const double height = i < scene.visuals.appearance.size() && scene.visuals.appearance[i].height_m > 0
+                                ? scene.visuals.appearance[i].height_m
+                            : p.trajectory.empty() ? 0.0
+                                                   : p.trajectory.front().position.z + 0.2;
+      if (height > c.camera.height - 0.3)
+        diag_.error(
+            p.where,
+            fmt::format("'{}' is {:.2f} m tall, too tall for the ceiling camera {} m above the floor", p.name, height, c.camera.height),
+            "people must stay at least 0.3 m below the lens: mount the camera higher or make the person shorter");
+    }
+    scene.ceiling = std::move(c);
+  }
+
+  void parse_ceiling_camera(Yaml& node, CeilingCameraSpec& c) {
+    const std::string path = "ceiling_camera";
+    c.where = r_.at(node, path);
+    if (!r_.check_map(node, path, {"image_size", "fps", "height", "position", "horizontal_fov", "intrinsics", "fisheye"},
+                      "`ceiling_camera`"))
+      return;
+    if (Yaml s = node["image_size"]) {
+      if (auto size = r_.reals(s, path + ".image_size", "the image size [width, height]", 2)) {
+        if ((*size)[0] < 16 || (*size)[1] < 16 || (*size)[0] > 4096 || (*size)[1] > 4096 || (*size)[0] != std::floor((*size)[0]) ||
+            (*size)[1] != std::floor((*size)[1]))
+          r_.error(s, path + ".image_size", "the image size must be whole pixels within 16-4096", "e.g. [640, 480]");
+        else {
+          c.width = static_cast<int>((*size)[0]);
+          c.height_px = static_cast<int>((*size)[1]);
+        }
+      }
+    }
+    if (Yaml f = node["fps"]) c.fps = bounded(f, path + ".fps", "the frame rate (Hz)", 1, 120).value_or(c.fps);
+    if (room_ok_) c.height = std::min(c.height, room_size_.z);
+    if (Yaml h = node["height"]) {
+      if (auto v = bounded(h, path + ".height", "the lens's height above the floor (m)", 1.0, 10.0)) {
+        if (room_ok_ && *v > room_size_.z)
+          r_.error(h, path + ".height", fmt::format("the ceiling camera at {} m is above the room's ceiling ({} m)", *v, room_size_.z),
+                   "mount it at most at `room.size`'s height");
+        else
+          c.height = *v;
+      }
+    }
+    if (Yaml p = node["position"]) c.position = floor_point(p, path + ".position", "the floor point below the lens");
+    Yaml fov = node["horizontal_fov"], k = node["intrinsics"];
+    if (fov && k) {
+      r_.error(k, path + ".intrinsics", "give either `horizontal_fov` or `intrinsics`, not both");
+    } else if (fov) {
+      c.horizontal_fov_deg =
+          bounded(fov, path + ".horizontal_fov", "the horizontal field of view (deg)", 5, 170).value_or(c.horizontal_fov_deg);
+    } else if (k && r_.check_map(k, path + ".intrinsics", {"fx", "fy", "cx", "cy"}, "`intrinsics`")) {
+      std::array<double, 4> x{};
+      bool ok = true;
+      const char* keys[] = {"fx", "fy", "cx", "cy"};
+      for (int i = 0; i < 4; ++i) {
+        Yaml e = k[keys[i]];
+        const std::string kpath = fmt::format("{}.intrinsics.{}", path, keys[i]);
+        if (!e) {
+          r_.error(k, path + ".intrinsics", fmt::format("`intrinsics` needs `{}`", keys[i]), "give fx, fy, cx, cy in pixels");
+          ok = false;
+          continue;
+        }
+        auto val = i < 2 ? positive(e, kpath, fmt::format("{} (px)", keys[i])) : r_.real(e, kpath, fmt::format("{} (px)", keys[i]));
+        ok = ok && val.has_value();
+        x[static_cast<std::size_t>(i)] = val.value_or(0);
+      }
+      if (ok) c.intrinsics = x;
+    }
+    if (Yaml f = node["fisheye"]) {
+      if (auto v = r_.reals(f, path + ".fisheye", "the fisheye coefficients [k1, k2, k3, k4]", 4)) {
+        if (std::any_of(v->begin(), v->end(), [](double x) { return std::fabs(x) > 1.0; }))
+          r_.error(f, path + ".fisheye", "fisheye coefficients must be within -1-1", "e.g. [-0.05, 0.002, 0, 0] (OpenCV's fisheye model)");
+        else
+          c.fisheye = std::array<double, 4>{(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
+      }
+    }
+  }
+
+  // A shipped texture or background photo (image_library.hpp) for the floor.
+  void parse_floor(Yaml& node, FloorSpec& out) {
+    out.where = r_.at(node, "floor");
+    if (!r_.check_map(node, "floor", {"texture", "tile"}, "`floor`")) return;
+    if (Yaml t = node["texture"]) {
+      std::vector<std::string> names = texture_names();
+      for (const auto& b : background_names())
+        if (std::find(names.begin(), names.end(), b) == names.end()) names.push_back(b);
+      out.texture = choice(t, "floor.texture", "floor texture", names).value_or(out.texture);
+    }
+    if (Yaml t = node["tile"]) out.tile = bounded(t, "floor.tile", "the floor tile's width (m)", 0.05, 20).value_or(out.tile);
+  }
+
+  void parse_furniture(Yaml& node, CeilingScene& c) {
+    if (!node.IsSequence()) {
+      r_.error(node, "furniture", "`furniture` must be a list",
+               "write `- {name: table, position: [2, 3], size: [1.2, 0.8], height: 0.75}`");
+      return;
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      Yaml f = node[i];
+      const std::string path = YamlReader::join("furniture", i);
+      if (!r_.check_map(f, path, {"name", "shape", "position", "yaw", "size", "height", "colour", "moves"}, "a piece of furniture"))
+        continue;
+      FurnitureSpec spec;
+      spec.where = r_.at(f, path);
+      spec.name = fmt::format("furniture{}", i);
+      if (Yaml n = f["name"]) spec.name = r_.scalar(n, path + ".name", "`name`").value_or(spec.name);
+      if (Yaml s = f["shape"])
+        if (auto v = choice(s, path + ".shape", "furniture shape", {"box", "round"}))
+          spec.shape = *v == "round" ? FurnitureShape::kRound : FurnitureShape::kBox;
+      Yaml pos = f["position"];
+      if (!pos) {
+        r_.error(f, path, fmt::format("furniture '{}' needs `position`: the floor point of its centre", spec.name),
+                 "e.g. `position: [2, 3]`");
+        continue;
+      }
+      FurniturePlacement first;
+      first.where = r_.at(pos, path + ".position");
+      if (auto p = floor_point(pos, path + ".position", "the furniture")) {
+        first.x = (*p)[0];
+        first.y = (*p)[1];
+      } else {
+        continue;
+      }
+      if (Yaml y = f["yaw"]) first.yaw_deg = r_.real(y, path + ".yaw", "the yaw (deg)").value_or(0.0);
+      spec.placements.push_back(first);
+      if (Yaml sz = f["size"]) {
+        if (auto v = r_.reals(sz, path + ".size", "the size [length, width] (m)", 2)) {
+          if ((*v)[0] <= 0 || (*v)[1] <= 0 || (*v)[0] > 10 || (*v)[1] > 10)
+            r_.error(sz, path + ".size", "a piece of furniture's length and width must be within 0-10 m");
+          else {
+            spec.length = (*v)[0];
+            spec.width = (*v)[1];
+          }
+        }
+      }
+      if (Yaml h = f["height"]) {
+        spec.height = bounded(h, path + ".height", "the furniture's height (m)", 0.01, 2.5).value_or(spec.height);
+        if (spec.height > c.camera.height - 0.3)
+          r_.error(h, path + ".height",
+                   fmt::format("furniture {} m tall reaches too close to the ceiling camera at {} m", spec.height, c.camera.height));
+      }
+      if (Yaml col = f["colour"]) spec.colour = colour(col, path + ".colour", "the furniture's colour").value_or(spec.colour);
+      if (Yaml moves = f["moves"]) {
+        if (!moves.IsSequence()) {
+          r_.error(moves, path + ".moves", "`moves` must be a list", "write `- {t: 20, position: [4, 1], yaw: 90}`");
+        } else {
+          for (std::size_t k = 0; k < moves.size(); ++k) {
+            Yaml m = moves[k];
+            const std::string mpath = YamlReader::join(path + ".moves", k);
+            if (!r_.check_map(m, mpath, {"t", "position", "yaw"}, "a move")) continue;
+            Yaml t = m["t"];
+            if (!t) {
+              r_.error(m, mpath, "a move needs `t` (s): when the furniture stands at its new place");
+              continue;
+            }
+            FurniturePlacement next = spec.placements.back();
+            next.where = r_.at(m, mpath);
+            auto tv = at_least(t, mpath + ".t", "the move's time (s)", 0.0);
+            if (!tv) continue;
+            if (!(*tv > spec.placements.back().t)) {
+              r_.error(t, mpath + ".t",
+                       fmt::format("moves must be in time order after 0 s, but {} s follows {} s", *tv, spec.placements.back().t));
+              continue;
+            }
+            next.t = *tv;
+            if (Yaml p = m["position"]) {
+              auto xy = floor_point(p, mpath + ".position", "the furniture");
+              if (!xy) continue;
+              next.x = (*xy)[0];
+              next.y = (*xy)[1];
+            }
+            if (Yaml y = m["yaw"]) next.yaw_deg = r_.real(y, mpath + ".yaw", "the yaw (deg)").value_or(next.yaw_deg);
+            spec.placements.push_back(next);
+          }
+        }
+      }
+      c.furniture.push_back(std::move(spec));
+    }
+  }
+
+  void parse_robot(Yaml& node, CeilingScene& c) {
+    const std::string path = "robot";
+    RobotSpec r;
+    r.where = r_.at(node, path);
+    if (!r_.check_map(node, path, {"start", "radius", "height", "commands"}, "`robot`")) return;
+    Yaml start = node["start"];
+    if (!start) {
+      r_.error(node, path, "the robot needs a `start`",
+               "add `start: {x: 1, y: 1, heading: 0}` (m, deg) or `start: {u: 100, v: 380, heading: 0}` (px)");
+      return;
+    }
+    if (!r_.check_map(start, path + ".start", {"x", "y", "u", "v", "heading"}, "the robot's start")) return;
+    const bool floor = start["x"] || start["y"], pixel = start["u"] || start["v"];
+    if (floor == pixel) {
+      r_.error(start, path + ".start", "the robot's start needs either `x` and `y` (floor, m) or `u` and `v` (image, px)");
+      return;
+    }
+    const char* a = floor ? "x" : "u";
+    const char* b = floor ? "y" : "v";
+    Yaml na = start[a], nb = start[b];
+    if (!na || !nb) {
+      r_.error(start, path + ".start", fmt::format("the robot's start needs both `{}` and `{}`", a, b));
+      return;
+    }
+    auto va = r_.real(na, fmt::format("{}.start.{}", path, a), fmt::format("`{}`", a));
+    auto vb = r_.real(nb, fmt::format("{}.start.{}", path, b), fmt::format("`{}`", b));
+    if (!va || !vb) return;
+    if (floor) {
+      if (room_ok_ && (*va < 0 || *vb < 0 || *va > room_size_.x || *vb > room_size_.y)) {
+        r_.error(
+            start, path + ".start",
+            fmt::format("the robot's start ({}, {}) m is outside the room's floor of {} × {} m", *va, *vb, room_size_.x, room_size_.y));
+        return;
+      }
+      r.start_floor = std::array<double, 2>{*va, *vb};
+    } else {
+      if (*va < 0 || *vb < 0 || *va > c.camera.width - 1 || *vb > c.camera.height_px - 1) {
+        r_.error(
+            start, path + ".start",
+            fmt::format("the robot's start pixel ({}, {}) is outside the {} × {} image", *va, *vb, c.camera.width, c.camera.height_px));
+        return;
+      }
+      r.start_pixel = std::array<double, 2>{*va, *vb};
+    }
+    if (Yaml h = start["heading"]) r.heading_deg = r_.real(h, path + ".start.heading", "the heading (deg)").value_or(0.0);
+    if (Yaml x = node["radius"]) r.radius = bounded(x, path + ".radius", "the robot's radius (m)", 0.05, 1.0).value_or(r.radius);
+    if (Yaml x = node["height"]) {
+      r.height = bounded(x, path + ".height", "the robot's height (m)", 0.05, 2.0).value_or(r.height);
+      if (r.height > c.camera.height - 0.3)
+        r_.error(x, path + ".height",
+                 fmt::format("a robot {} m tall reaches too close to the ceiling camera at {} m", r.height, c.camera.height));
+    }
+    if (Yaml cmds = node["commands"]) {
+      if (!cmds.IsSequence()) {
+        r_.error(cmds, path + ".commands", "`commands` must be a list", "write `- {t: 0, speed: 0.2, turn_rate: 0}` (m/s, rad/s)");
+      } else {
+        for (std::size_t i = 0; i < cmds.size(); ++i) {
+          Yaml cmd = cmds[i];
+          const std::string cpath = YamlReader::join(path + ".commands", i);
+          if (!r_.check_map(cmd, cpath, {"t", "speed", "turn_rate"}, "a velocity command")) continue;
+          Yaml t = cmd["t"];
+          if (!t) {
+            r_.error(cmd, cpath, "a velocity command needs `t` (s): when it takes effect");
+            continue;
+          }
+          RobotCommand rc;
+          rc.where = r_.at(cmd, cpath);
+          auto tv = at_least(t, cpath + ".t", "the command's time (s)", 0.0);
+          if (!tv) continue;
+          if (!r.commands.empty() && !(*tv > r.commands.back().t)) {
+            r_.error(t, cpath + ".t", fmt::format("command times must increase, but {} s follows {} s", *tv, r.commands.back().t));
+            continue;
+          }
+          rc.t = *tv;
+          if (Yaml s = cmd["speed"]) rc.speed = bounded(s, cpath + ".speed", "the forward speed (m/s)", -2, 2).value_or(0.0);
+          if (Yaml w = cmd["turn_rate"])
+            rc.turn_rate = bounded(w, cpath + ".turn_rate", "the turn rate (rad/s, positive turns left)", -6.3, 6.3).value_or(0.0);
+          r.commands.push_back(rc);
+        }
+      }
+    }
+    c.robot = r;
+  }
+
+  void parse_light_switches(Yaml& node, CeilingScene& c) {
+    if (!node.IsSequence()) {
+      r_.error(node, "light_switches", "`light_switches` must be a list", "write `- {t: 20, lighting: night}`");
+      return;
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      Yaml s = node[i];
+      const std::string path = YamlReader::join("light_switches", i);
+      if (!r_.check_map(s, path, {"t", "lighting"}, "a light switch")) continue;
+      Yaml t = s["t"], l = s["lighting"];
+      if (!t || !l) {
+        r_.error(s, path, "a light switch needs `t` (s) and `lighting` (as the scene's `lighting`)", "e.g. `- {t: 20, lighting: night}`");
+        continue;
+      }
+      LightSwitch ls;
+      ls.where = r_.at(s, path);
+      auto tv = positive(t, path + ".t", "the switch's time (s)");
+      if (!tv) continue;
+      if (!c.light_switches.empty() && !(*tv > c.light_switches.back().t)) {
+        r_.error(t, path + ".t",
+                 fmt::format("light switches must be in time order, but {} s follows {} s", *tv, c.light_switches.back().t));
+        continue;
+      }
+      ls.t = *tv;
+      ls.lighting = lighting_preset("day");
+      parse_lighting(l, ls.lighting, path + ".lighting");
+      c.light_switches.push_back(ls);
+    }
+  }
+
   static constexpr double kMinDistance = 0.1;
 
   YamlReader r_;
   Diagnostics& diag_;
   fs::path base_;
   bool room_ok_ = false, head_ok_ = false;
+  bool ceiling_ = false;  // the scene has a `ceiling_camera`
+  bool has_head_ = true;  // the scene has a `head` (sound)
   double speed_of_sound_ = acoustics::kSpeedOfSound;
   Vec3 room_size_;
   HeadPose head_;

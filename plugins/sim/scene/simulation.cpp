@@ -147,6 +147,14 @@ std::optional<double> requested_snr_db(const Scene& scene) {
 }
 
 Simulation simulate(const Scene& scene, std::uint64_t seed) {
+  if (!scene.has_audio()) {
+    // A ceiling scene without the robot head: no microphones, nothing to hear (the parser has made
+    // sure the duration is given).
+    Simulation silent;
+    silent.sample_rate = scene.sample_rate;
+    silent.duration = scene.duration.value_or(0.0);
+    return silent;
+  }
   Diagnostics diag;
   Assets assets(scene, diag);
   const int rate = scene.sample_rate;

@@ -57,7 +57,8 @@ struct Simulation {
 };
 
 // Throws InvalidScene (scene_parser.hpp) when a voice or recording cannot be loaded, utterances
-// overlap, or the duration is unknown; std::runtime_error when the mix would clip.
+// overlap, or the duration is unknown; std::runtime_error when the mix would clip. A scene without
+// sound (Scene::has_audio) gives its duration and no channels.
 Simulation simulate(const Scene& scene, std::uint64_t seed);
 
 // The requested total SNR of every noise source with `snr_db` together, if any has one.
