@@ -1,5 +1,5 @@
 add_subdirectory(io)
-foreach(family tracking sim audio vision fusion actuators ksera)
+foreach(family tracking sim audio vision fusion actuators)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
     add_subdirectory(${family})
   endif()

@@ -47,7 +47,7 @@ percept_test(test_cli integration
   integration/test_cli.cpp)
 
 # One folder of tests per plugin family, using percept_test() above.
-foreach(family tracking sim audio recording vision fusion actuators ksera)
+foreach(family tracking sim audio recording vision fusion actuators)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
     add_subdirectory(${family})
   endif()

@@ -75,6 +75,7 @@ struct CompareArgs {
   int resamples = 2000;
   std::uint64_t seed = 1;
   double period = 1.0;
+  bool resume = false;           // keep the runs an interrupted compare into the same --out completed
   std::string by = "condition";  // the conditions.json keys that make the columns, comma-separated
 };
 int compare_variants(const CompareArgs& args);

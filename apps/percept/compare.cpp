@@ -14,6 +14,8 @@
 #include <sys/wait.h>
 
 #include <atomic>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <set>
@@ -39,6 +41,16 @@ struct Job {
   std::vector<ScoredPeriod> periods;
   std::string error;
 };
+
+// With --resume: a run folder whose summary.json says the variant ran to its end (not interrupted;
+// a failed run writes no summary) is kept instead of run again.
+bool completed_run(const std::filesystem::path& summary, const std::string& variant) {
+  std::ifstream in(summary);
+  if (!in) return false;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("\"interrupted\": false") != std::string::npos &&
+         text.find(fmt::format("\"variant\": \"{}\"", variant)) != std::string::npos;
+}
 
 int spawn_and_wait(const std::vector<std::string>& argv, const std::filesystem::path& log) {
   posix_spawn_file_actions_t actions;
@@ -162,11 +174,12 @@ int compare_variants(const CompareArgs& args) {
     for (std::size_t i; (i = next++) < jobs.size();) {
       Job& job = jobs[i];
       std::filesystem::create_directories(job.out);
+      const bool reused = args.resume && completed_run(job.out / "summary.json", job.variant);
       std::vector<std::string> argv{
           "percept",        "run",     args.pipeline.path, "--variant", job.variant, "--out",
           job.out.string(), "--quiet", "--threads",        "1",         "--set",     "input=" + job.recording.string()};
       for (const auto& s : args.pipeline.sets) argv.push_back(s);
-      job.code = spawn_and_wait(argv, job.out / "run.log");
+      job.code = reused ? 0 : spawn_and_wait(argv, job.out / "run.log");
       if (job.code == 0) {
         try {
           job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period));
@@ -178,7 +191,7 @@ int compare_variants(const CompareArgs& args) {
       ++done;
       fmt::print(stderr, "[{}/{}] {} on {}: {}\n", done, jobs.size(), job.variant, job.recording.filename().string(),
                  job.code != 0       ? fmt::format("failed (exit {}; see {})", job.code, (job.out / "run.log").string())
-                 : job.error.empty() ? "ok"
+                 : job.error.empty() ? (reused ? "ok (kept from an earlier run)" : "ok")
                                      : job.error);
     }
   };

@@ -40,7 +40,8 @@ void read_boxes(const std::filesystem::path& path, const std::string& key, const
     return std::runtime_error(fmt::format("{}:{}:{}: {}", path.string(), line, column, what));
   };
   std::string line;
-  if (!std::getline(in, line)) throw fail(1, 1, fmt::format("the file is empty; it needs a header with {}", key));
+  // csv_sink writes its header with the first row: an empty file is one without rows.
+  if (!std::getline(in, line)) return;
   const auto header = csv_cells(line);
   std::map<std::string, std::size_t> col;
   for (std::size_t i = 0; i < header.size(); ++i) col.emplace(header[i].first, i);

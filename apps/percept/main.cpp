@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--out", compare.pipeline.out, "the output folder (default out/compare-<pipeline name>)");
   compare_cmd->add_option("--resamples", compare.resamples, "bootstrap resamples")->check(CLI::Range(100, 1000000))->capture_default_str();
   compare_cmd->add_option("--seed", compare.seed, "bootstrap seed")->capture_default_str();
+  compare_cmd->add_flag("--resume", compare.resume, "keep the runs an earlier compare into the same --out completed, run the rest");
   compare_cmd->add_option("--by", compare.by, "conditions.json keys whose values make the columns, comma-separated; * for every key")
       ->capture_default_str();
   compare_cmd->add_option("--period", compare.period, "the estimates' period in seconds")->capture_default_str();

@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <bit>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <mutex>
 #include <thread>
@@ -19,6 +22,7 @@ struct Stream {
   std::vector<std::pair<int, int>> consumers;  // (node, declared input index)
   Timestamp bound = kTimestampMin;             // nothing will be emitted before this
   bool closed = false;
+  const MessageType* checked_type = nullptr;  // the payload type last found to match `type`
 };
 
 struct BackInput {
@@ -26,6 +30,46 @@ struct BackInput {
   int from_node = 0, from_port = 0;
   InputQueue input;
   Packet initial;
+};
+
+// A set of positions in the topological order, as bits: the scheduler finds the lowest or highest
+// member in a few word operations instead of visiting every node.
+class NodeSet {
+ public:
+  void reset(std::size_t size) { words_.assign((size + 63) / 64, 0); }
+  void insert(int pos) { words_[static_cast<std::size_t>(pos) >> 6] |= bit(pos); }
+  void erase(int pos) { words_[static_cast<std::size_t>(pos) >> 6] &= ~bit(pos); }
+  // Removes and passes each member to `f` in increasing order, including members that `f` inserts
+  // above the one it is given (a member inserted below it waits for the next call).
+  template <class F>
+  void drain_ascending(F&& f) {
+    for (std::size_t w = 0; w < words_.size(); ++w)
+      while (words_[w] != 0) {
+        const int pos = static_cast<int>(w * 64) + std::countr_zero(words_[w]);
+        words_[w] &= words_[w] - 1;
+        f(pos);
+      }
+  }
+  // The highest member at or below `pos`, or -1.
+  int highest_at_or_below(int pos) const {
+    if (pos < 0) return -1;
+    std::size_t w = static_cast<std::size_t>(pos) >> 6;
+    std::uint64_t word = words_[w] & (~std::uint64_t{0} >> (63 - (pos & 63)));
+    while (word == 0) {
+      if (w == 0) return -1;
+      word = words_[--w];
+    }
+    return static_cast<int>(w * 64) + 63 - std::countl_zero(word);
+  }
+
+ private:
+  static std::uint64_t bit(int pos) { return std::uint64_t{1} << (pos & 63); }
+  std::vector<std::uint64_t> words_;
+};
+
+struct Emission {
+  int port;
+  Packet packet;
 };
 
 enum class Phase { kNew, kOpen, kClosed };
@@ -53,18 +97,42 @@ struct NodeRuntime {
   std::optional<InputSet> pending;
   double progress = -1.0;
   NodeStats stats;
-  bool is_source() const { return spec->contract().is_source(); }
+  bool source = false;
+  int position = 0;                     // in the topological order
+  bool ports_are_slots = false;         // every declared input is connected and none is a back-edge
+  std::vector<int> blocking_producers;  // non-source producers on a bounded, blocking edge into this node
+  // Reused from task to task (a node never runs twice at once), so that a hop allocates nothing here.
+  std::vector<Emission> emissions;
+  std::vector<std::pair<int, Timestamp>> advances;
+  std::vector<Packet> spare_packets;
 };
 
-struct Emission {
-  int port;
-  Packet packet;
-};
+// Port names are a few characters long: a byte loop is cheaper than a call to memcmp.
+bool same_name(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) return false;
+  return true;
+}
 
+// Collects what one call of open(), process() or close() produces, in the node's own reusable
+// buffers; they are emptied again when the context ends, so packets live no longer than the call's
+// publication.
 class TaskContext final : public Context {
  public:
   TaskContext(NodeRuntime& n, Timestamp t, std::vector<Packet> inputs, bool opening)
-      : n_(n), timestamp_(t), inputs_(std::move(inputs)), opening_(opening) {}
+      : emissions(n.emissions), advances(n.advances), n_(n), timestamp_(t), inputs_(std::move(inputs)), opening_(opening) {
+    emissions.clear();
+    advances.clear();
+  }
+  ~TaskContext() override {
+    emissions.clear();
+    advances.clear();
+    inputs_.clear();
+    if (inputs_.capacity() > n_.spare_packets.capacity()) n_.spare_packets.swap(inputs_);
+  }
+  TaskContext(const TaskContext&) = delete;
+  TaskContext& operator=(const TaskContext&) = delete;
 
   const std::string& node_name() const override { return n_.spec->name; }
   const Parameters& params() const override { return n_.spec->params; }
@@ -88,8 +156,8 @@ class TaskContext final : public Context {
     fmt::print(stderr, "warning: node '{}' ({}): {}\n", n_.spec->name, n_.spec->contract().type(), message);
   }
 
-  std::vector<Emission> emissions;
-  std::vector<std::pair<int, Timestamp>> advances;
+  std::vector<Emission>& emissions;
+  std::vector<std::pair<int, Timestamp>>& advances;
   bool stop_requested = false;
   double progress = -1.0;
   CloseReason reason = CloseReason::kEndOfStream;
@@ -98,13 +166,13 @@ class TaskContext final : public Context {
   int input_index(std::string_view port) const {
     const auto& ins = n_.spec->contract().inputs();
     for (std::size_t i = 0; i < ins.size(); ++i)
-      if (ins[i].name == port) return static_cast<int>(i);
+      if (same_name(ins[i].name, port)) return static_cast<int>(i);
     throw std::logic_error(fmt::format("node '{}' ({}) read its undeclared input '{}'", n_.spec->name, n_.spec->contract().type(), port));
   }
   int output_index(std::string_view port) const {
     const auto& outs = n_.spec->contract().outputs();
     for (std::size_t i = 0; i < outs.size(); ++i)
-      if (outs[i].name == port) return static_cast<int>(i);
+      if (same_name(outs[i].name, port)) return static_cast<int>(i);
     throw std::logic_error(
         fmt::format("node '{}' ({}) emitted on its undeclared output '{}'", n_.spec->name, n_.spec->contract().type(), port));
   }
@@ -135,9 +203,18 @@ struct Executor::State {
   const ExecutorOptions& options;
   const std::atomic<bool>& stop_requested;
   std::vector<NodeRuntime> nodes;
+  std::vector<int> sources;  // in index order
+  // The scheduler's work lists, by topological position, non-source nodes only. `stale_bounds`: nodes
+  // whose output bounds may have to rise (an input, an upstream bound, the pending set or the task in
+  // flight changed). `candidates`: nodes whose readiness may have changed since pick() last found
+  // them not ready; every other open node is known not to be ready, which lets a hop cost O(1)
+  // instead of a pass over the whole graph.
+  NodeSet stale_bounds, candidates;
+  int open_nodes = 0;
   std::mutex mutex;
   std::condition_variable changed;
   int running = 0;
+  int waiting = 0;  // workers waiting for `changed`
   std::string error;
   bool interrupted = false;
   const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
@@ -194,27 +271,86 @@ struct Executor::State {
         if (const auto& edge = g.nodes[i].inputs[p])
           nodes[static_cast<std::size_t>(edge->from_node)].outputs[static_cast<std::size_t>(edge->from_port)].consumers.emplace_back(
               static_cast<int>(i), static_cast<int>(p));
+    for (std::size_t pos = 0; pos < g.topological_order.size(); ++pos)
+      nodes[static_cast<std::size_t>(g.topological_order[pos])].position = static_cast<int>(pos);
+    for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+      NodeRuntime& n = nodes[i];
+      n.source = n.spec->contract().is_source();
+      if (n.source) sources.push_back(static_cast<int>(i));
+      n.ports_are_slots = n.backs.empty() && n.inputs.size() == n.spec->inputs.size();
+      for (std::size_t p = 0; p < n.spec->inputs.size(); ++p) {
+        const auto& edge = n.spec->inputs[p];
+        if (!edge || n.capacity[p] == 0 || n.policy_of[p] != QueuePolicy::kBlock) continue;
+        const int producer = edge->from_node;
+        if (nodes[static_cast<std::size_t>(producer)].spec->contract().is_source()) continue;  // sources are checked on every pick
+        if (std::find(n.blocking_producers.begin(), n.blocking_producers.end(), producer) == n.blocking_producers.end())
+          n.blocking_producers.push_back(producer);
+      }
+    }
+    stale_bounds.reset(nodes.size());
+    candidates.reset(nodes.size());
+  }
+
+  // Before the first pick(): every open node's bounds and readiness are unknown.
+  void begin() {
+    for (auto& n : nodes) {
+      if (n.phase != Phase::kOpen) continue;
+      ++open_nodes;
+      if (n.source) continue;
+      stale_bounds.insert(n.position);
+      candidates.insert(n.position);
+    }
+  }
+
+  void mark_stale_bounds(int node) {
+    const NodeRuntime& n = nodes[static_cast<std::size_t>(node)];
+    if (!n.source) stale_bounds.insert(n.position);
+  }
+  void mark_candidate(int node) {
+    const NodeRuntime& n = nodes[static_cast<std::size_t>(node)];
+    if (!n.source) candidates.insert(n.position);
+  }
+  // A stream's bound rose, it closed or a packet was queued on it: its consumers' bounds (through
+  // regular edges) and readiness (through any edge, back-edges included) may change.
+  void stream_changed(const Stream& s) {
+    for (auto [c, p] : s.consumers) {
+      mark_candidate(c);
+      if (nodes[static_cast<std::size_t>(c)].slot_of_port[static_cast<std::size_t>(p)] >= 0) mark_stale_bounds(c);
+    }
+  }
+  // `n` consumed from its queues: the producers it blocked may go on.
+  void consumed(const NodeRuntime& n) {
+    for (int producer : n.blocking_producers) mark_candidate(producer);
   }
 
   const Stream& upstream(int node, int port) const { return nodes[static_cast<std::size_t>(node)].outputs[static_cast<std::size_t>(port)]; }
   static Timestamp complete_before(const Stream& s) { return s.closed ? kTimestampMax : s.bound; }
 
-  // Tells consumers that nothing older than each node's earliest possible next output will come.
-  void propagate_bounds() {
-    for (int v : graph.topological_order) {
-      NodeRuntime& n = nodes[static_cast<std::size_t>(v)];
-      if (n.is_source() || n.phase != Phase::kOpen) continue;
-      Timestamp floor = n.in_flight;
-      if (n.pending) floor = std::min(floor, n.pending->timestamp);
-      for (std::size_t s = 0; s < n.inputs.size(); ++s) {
-        const Stream& up = upstream(n.input_from[s].first, n.input_from[s].second);
-        n.inputs[s].complete_before = complete_before(up);
-        floor = std::min(floor, n.inputs[s].queue.empty() ? n.inputs[s].complete_before : n.inputs[s].queue.front().timestamp());
-      }
-      if (floor == kTimestampMax) continue;  // about to close: close() may still emit
-      const Timestamp bound = saturating_sub(floor, n.lag);
-      for (auto& out : n.outputs) out.bound = std::max(out.bound, bound);
+  // Tells consumers that nothing older than the node's earliest possible next output will come.
+  void propagate_bounds(NodeRuntime& n) {
+    if (n.source || n.phase != Phase::kOpen) return;
+    Timestamp floor = n.in_flight;
+    if (n.pending) floor = std::min(floor, n.pending->timestamp);
+    for (std::size_t s = 0; s < n.inputs.size(); ++s) {
+      const Stream& up = upstream(n.input_from[s].first, n.input_from[s].second);
+      n.inputs[s].complete_before = complete_before(up);
+      floor = std::min(floor, n.inputs[s].queue.empty() ? n.inputs[s].complete_before : n.inputs[s].queue.front().timestamp());
     }
+    if (floor == kTimestampMax) return;  // about to close: close() may still emit
+    const Timestamp bound = saturating_sub(floor, n.lag);
+    for (auto& out : n.outputs)
+      if (bound > out.bound) {
+        out.bound = bound;
+        stream_changed(out);
+      }
+  }
+
+  // Brings every bound up to date, in topological order so that one visit per stale node suffices
+  // (a bound that rises marks its consumers, which all come later in that order). Bounds only rise
+  // and depend only on what marks a node stale, so this equals a pass over every node.
+  void propagate_stale_bounds() {
+    stale_bounds.drain_ascending(
+        [this](int pos) { propagate_bounds(nodes[static_cast<std::size_t>(graph.topological_order[static_cast<std::size_t>(pos)])]); });
   }
 
   // The earliest timestamp a source may still emit.
@@ -263,14 +399,23 @@ struct Executor::State {
   }
 
   // Fills the back-edge ports of `out` with their latest values strictly before `t` (zero-order hold).
-  static void hold_back_edges(NodeRuntime& n, Timestamp t, InputSet& out) {
+  void hold_back_edges(NodeRuntime& n, Timestamp t, InputSet& out) {
+    bool popped = false;
     for (auto& b : n.backs) {
       while (!b.input.queue.empty() && b.input.queue.front().timestamp() < t) {
         b.input.held = std::move(b.input.queue.front());
         b.input.queue.pop_front();
+        popped = true;
       }
       out.packets[static_cast<std::size_t>(b.port)] = b.input.held.empty() ? b.initial : b.input.held;
     }
+    if (popped) consumed(n);
+  }
+
+  // An input set with one (empty) packet per declared input, in the node's spare buffer if it has one.
+  static void empty_set(NodeRuntime& n, InputSet& out) {
+    out.packets.swap(n.spare_packets);
+    out.packets.assign(n.spec->inputs.size(), Packet());
   }
 
   // Completes a pending input set with the back-edge values, or says it must wait.
@@ -278,11 +423,15 @@ struct Executor::State {
     const Timestamp t = n.pending->timestamp;
     if (!back_edges_complete(n, t)) return false;
     out.timestamp = t;
-    out.packets.assign(n.spec->inputs.size(), Packet());
-    for (std::size_t s = 0; s < n.inputs.size(); ++s)
-      out.packets[static_cast<std::size_t>(n.input_port[s])] = std::move(n.pending->packets[s]);
-    hold_back_edges(n, t, out);
-    n.pending.reset();
+    if (n.ports_are_slots) {
+      out.packets = std::move(n.pending->packets);  // already one packet per declared input, in order
+    } else {
+      empty_set(n, out);
+      for (std::size_t s = 0; s < n.inputs.size(); ++s)
+        out.packets[static_cast<std::size_t>(n.input_port[s])] = std::move(n.pending->packets[s]);
+      hold_back_edges(n, t, out);
+    }
+    n.pending.reset();  // execute() marks the node's bounds stale as it takes the set
     return true;
   }
 
@@ -291,7 +440,7 @@ struct Executor::State {
   bool source_controls(NodeRuntime& n, InputSet& out) {
     const Timestamp bound = source_bound(n);
     out.timestamp = std::max<Timestamp>(bound, 0);  // what ctx.timestamp() tells a source
-    out.packets.assign(n.spec->inputs.size(), Packet());
+    empty_set(n, out);
     if (!back_edges_complete(n, bound)) return false;
     hold_back_edges(n, bound, out);
     const auto& declared = n.spec->contract().inputs();
@@ -300,38 +449,60 @@ struct Executor::State {
     return true;
   }
 
+  // False when no sync policy can form a set or say it is exhausted: each forms sets only from queued
+  // packets and is exhausted only once an input has ended (sync_policy.hpp). Spares the policy's
+  // calls for the idle nodes that a bound change marked.
+  static bool may_form_a_set(const NodeRuntime& n) {
+    if (n.inputs.empty()) return true;
+    for (const auto& in : n.inputs)
+      if (!in.queue.empty() || in.complete_before == kTimestampMax) return true;
+    return false;
+  }
+
   Task pick() {
-    propagate_bounds();
-    // Drain first (downstream nodes), then feed (sources, least advanced first).
-    for (auto it = graph.topological_order.rbegin(); it != graph.topological_order.rend(); ++it) {
-      NodeRuntime& n = nodes[static_cast<std::size_t>(*it)];
-      if (n.running || n.phase != Phase::kOpen || n.is_source()) continue;
-      if (!error.empty()) continue;
-      if (blocked(n)) continue;
-      if (!n.pending) n.pending = n.policy->next(n.inputs);
-      if (n.pending) {
-        Task task{TaskKind::kProcess, *it, {}};
-        if (complete_back_edges(n, task.set)) return task;
-        continue;
-      }
-      if (n.policy->exhausted(n.inputs) || n.inputs.empty()) return Task{TaskKind::kClose, *it, {}};
-    }
+    propagate_stale_bounds();
     if (!error.empty()) return {};
+    // Drain first (downstream nodes), then feed (sources, least advanced first). Only candidates can
+    // be ready; the others were found not ready and nothing they depend on changed since. Each is
+    // visited once, from the most downstream: a node marked above the one being looked at waits for
+    // the next pick(), as it would in a pass over the whole order.
+    for (int pos = candidates.highest_at_or_below(static_cast<int>(nodes.size()) - 1); pos >= 0;
+         pos = candidates.highest_at_or_below(pos - 1)) {
+      candidates.erase(pos);  // marked again by whatever can change what follows
+      const int v = graph.topological_order[static_cast<std::size_t>(pos)];
+      NodeRuntime& n = nodes[static_cast<std::size_t>(v)];
+      if (n.running || n.phase != Phase::kOpen) continue;  // running: marked again when it ends
+      if (!n.pending && !may_form_a_set(n)) continue;      // marked again when a packet arrives or an input ends
+      if (blocked(n)) continue;                            // marked again when a consumer takes from its queue
+      if (!n.pending) {
+        n.pending = n.policy->next(n.inputs);
+        if (n.pending) {
+          mark_stale_bounds(v);
+          consumed(n);
+        }
+      }
+      if (n.pending) {
+        Task task{TaskKind::kProcess, v, {}};
+        if (complete_back_edges(n, task.set)) return task;
+        continue;  // marked again when a back-edge's producer advances
+      }
+      if (n.policy->exhausted(n.inputs) || n.inputs.empty()) return Task{TaskKind::kClose, v, {}};
+    }
     int best = -1;
     bool best_throttled = true;
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      NodeRuntime& n = nodes[i];
-      if (n.running || n.phase != Phase::kOpen || !n.is_source()) continue;
+    for (int i : sources) {
+      NodeRuntime& n = nodes[static_cast<std::size_t>(i)];
+      if (n.running || n.phase != Phase::kOpen) continue;
       if (n.stopped || stop_requested.load()) {
         if (!n.stopped) interrupted = true;
-        return Task{TaskKind::kClose, static_cast<int>(i), {}};
+        return Task{TaskKind::kClose, i, {}};
       }
       if (blocked(n)) continue;
       if (!back_edges_complete(n, source_bound(n))) continue;  // its controls are not settled yet
       const bool throttled = source_throttled(n);
       if (best < 0 || (best_throttled && !throttled) ||
           (throttled == best_throttled && source_bound(n) < source_bound(nodes[static_cast<std::size_t>(best)]))) {
-        best = static_cast<int>(i);
+        best = i;
         best_throttled = throttled;
       }
     }
@@ -343,11 +514,7 @@ struct Executor::State {
     return {};
   }
 
-  bool finished() const {
-    for (const auto& n : nodes)
-      if (n.phase == Phase::kOpen) return false;
-    return true;
-  }
+  bool finished() const { return open_nodes == 0; }
 
   std::string stall_report() {
     std::string waiting, full;
@@ -370,23 +537,26 @@ struct Executor::State {
   }
 
   // Applies what a task produced; returns an error message or empty.
-  std::string publish(NodeRuntime& n, TaskContext& ctx, Timestamp set_origin) {
-    const Timestamp now = steady_now_ns();
+  // `now`: when the task ended.
+  std::string publish(NodeRuntime& n, TaskContext& ctx, Timestamp set_origin, Timestamp now) {
     for (auto& e : ctx.emissions) {
-      if (e.packet.origin() == kTimestampMin)
-        e.packet = e.packet.with_origin(n.is_source() || set_origin == kTimestampMin ? now : set_origin);
+      if (e.packet.origin() == kTimestampMin) e.packet = e.packet.with_origin(n.source || set_origin == kTimestampMin ? now : set_origin);
       Stream& out = n.outputs[static_cast<std::size_t>(e.port)];
       const std::string& port = n.spec->contract().outputs()[static_cast<std::size_t>(e.port)].name;
       if (e.packet.empty()) return fmt::format("{} emitted an empty packet on '{}'", who(n), port);
-      if (out.type != kAnyType && e.packet.type().name != out.type)
-        return fmt::format("{} emitted a {} on output '{}', which is declared as {}", who(n), e.packet.type().name, port, out.type);
+      if (&e.packet.type() != out.checked_type) {  // descriptors are static: one name comparison per type and stream
+        if (out.type != kAnyType && e.packet.type().name != out.type)
+          return fmt::format("{} emitted a {} on output '{}', which is declared as {}", who(n), e.packet.type().name, port, out.type);
+        out.checked_type = &e.packet.type();
+      }
       if (out.closed || e.packet.timestamp() < out.bound)
         return fmt::format(
             "{} emitted a packet stamped {} s on '{}' after promising nothing before {} s; outputs must be "
             "strictly increasing and no earlier than the input timestamp (less the lag set in open())",
             who(n), format_seconds(e.packet.timestamp()), port, format_seconds(out.bound));
       out.bound = e.packet.timestamp() == kTimestampMax ? kTimestampMax : e.packet.timestamp() + 1;
-      for (auto [c, p] : out.consumers) {
+      for (std::size_t k = 0; k < out.consumers.size(); ++k) {
+        const auto [c, p] = out.consumers[k];
         NodeRuntime& consumer = nodes[static_cast<std::size_t>(c)];
         std::deque<Packet>& queue = queue_of(c, p);
         EdgeStats& stats = consumer.edge_stats[static_cast<std::size_t>(p)];
@@ -395,14 +565,21 @@ struct Executor::State {
           queue.pop_front();
           ++stats.drops;
         }
-        queue.push_back(e.packet);
+        if (k + 1 == out.consumers.size())
+          queue.push_back(std::move(e.packet));  // the last consumer takes the emission's reference
+        else
+          queue.push_back(e.packet);
         stats.max_queued = std::max(stats.max_queued, queue.size());
       }
+      stream_changed(out);
       ++n.stats.packets_out;
     }
     for (auto [port, next] : ctx.advances) {
       Stream& out = n.outputs[static_cast<std::size_t>(port)];
-      out.bound = std::max(out.bound, next);
+      if (next > out.bound) {
+        out.bound = next;
+        stream_changed(out);
+      }
     }
     if (ctx.progress >= 0) n.progress = ctx.progress;
     if (ctx.stop_requested) n.stopped = true;
@@ -411,13 +588,11 @@ struct Executor::State {
 
   double overall_progress() const {
     double p = 1.0;
-    bool any = false;
-    for (const auto& n : nodes)
-      if (n.is_source()) {
-        any = true;
-        p = std::min(p, n.phase == Phase::kClosed ? 1.0 : std::max(0.0, n.progress));
-      }
-    return any ? p : 0.0;
+    for (int i : sources) {
+      const NodeRuntime& n = nodes[static_cast<std::size_t>(i)];
+      p = std::min(p, n.phase == Phase::kClosed ? 1.0 : std::max(0.0, n.progress));
+    }
+    return sources.empty() ? 0.0 : p;
   }
 
   // Runs one task outside the lock; `lock` is held on entry and on return.
@@ -425,7 +600,10 @@ struct Executor::State {
     NodeRuntime& n = nodes[static_cast<std::size_t>(task.node)];
     n.running = true;
     ++running;
-    if (task.kind == TaskKind::kProcess) n.in_flight = task.set.timestamp;
+    if (task.kind == TaskKind::kProcess) {
+      n.in_flight = task.set.timestamp;
+      mark_stale_bounds(task.node);
+    }
     std::int64_t packets_in = 0;
     Timestamp set_origin = kTimestampMin;
     for (const auto& p : task.set.packets) {
@@ -446,17 +624,22 @@ struct Executor::State {
     } catch (const std::exception& e) {
       failure = fmt::format("{} failed in {}: {}", who(n), task.kind == TaskKind::kClose ? "close()" : "process()", e.what());
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const auto ended = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(ended - started).count();
+    // The task's end for latencies and the origin of new packets: one clock read serves both.
+    Timestamp now = std::chrono::duration_cast<std::chrono::nanoseconds>(ended.time_since_epoch()).count();
     if (options.rate > 0 && task.kind == TaskKind::kSourceStep && failure.empty()) {
       // Paced replay: a packet stamped t leaves t / rate after the start of the run.
       Timestamp latest = kTimestampMin;
       for (const auto& e : ctx.emissions) latest = std::max(latest, e.packet.timestamp());
-      if (latest != kTimestampMin)
+      if (latest != kTimestampMin) {
         std::this_thread::sleep_until(start + std::chrono::nanoseconds(static_cast<Timestamp>(static_cast<double>(latest) / options.rate)));
+        now = steady_now_ns();  // the packets leave now, not when process() returned
+      }
     }
     lock.lock();
     if (set_origin != kTimestampMin) {
-      const double latency = static_cast<double>(steady_now_ns() - set_origin) * 1e-9;
+      const double latency = static_cast<double>(now - set_origin) * 1e-9;
       ++n.stats.latency_samples;
       n.stats.latency_total_seconds += latency;
       n.stats.latency_max_seconds = std::max(n.stats.latency_max_seconds, latency);
@@ -464,22 +647,26 @@ struct Executor::State {
     n.running = false;
     --running;
     n.in_flight = kTimestampMax;
+    mark_stale_bounds(task.node);
+    mark_candidate(task.node);
     if (task.kind != TaskKind::kClose) {
       ++n.stats.calls;
       n.stats.packets_in += packets_in;
       n.stats.total_seconds += seconds;
       n.stats.max_seconds = std::max(n.stats.max_seconds, seconds);
     }
-    if (failure.empty()) failure = publish(n, ctx, set_origin);
+    if (failure.empty()) failure = publish(n, ctx, set_origin, now);
     if (task.kind == TaskKind::kClose) {
       n.phase = Phase::kClosed;
+      --open_nodes;
       for (auto& out : n.outputs) {
         out.closed = true;
         out.bound = kTimestampMax;
+        stream_changed(out);
       }
     }
     if (!failure.empty() && error.empty()) error = failure;
-    if (options.on_progress && n.is_source()) options.on_progress(overall_progress());
+    if (options.on_progress && n.source) options.on_progress(overall_progress());
   }
 
   void worker() {
@@ -492,11 +679,13 @@ struct Executor::State {
           if (error.empty()) error = stall_report();
           break;
         }
+        ++waiting;
         changed.wait(lock);
+        --waiting;
         continue;
       }
       execute(std::move(task), lock);
-      changed.notify_all();
+      if (waiting > 0) changed.notify_all();  // `waiting` is read under the lock that wait() releases
     }
     changed.notify_all();
   }
@@ -522,6 +711,7 @@ RunSummary Executor::run() {
     }
   }
   if (error.empty()) {
+    state.begin();
     const int threads = std::max(1, options_.threads);
     std::vector<std::thread> pool;
     for (int i = 1; i < threads; ++i) pool.emplace_back([&] { state.worker(); });

@@ -317,5 +317,61 @@ TEST(Executor, SummaryCountsPacketsPerNode) {
   EXPECT_EQ(run.summary.nodes[3].packets_in, 5);
 }
 
+// The scheduler revisits only the nodes whose inputs, upstream bounds or running state changed. A
+// node that waits only for an upstream bound, which rises without a packet ever arriving on that
+// input (`total` emits nothing until it closes), must run as soon as the bound passes its set, not
+// when the next packet comes: its queue then never holds more than one packet.
+TEST(Executor, ANodeWaitingOnlyForAnUpstreamBoundRunsAsSoonAsItRises) {
+  for (int threads : {1, 2}) {
+    auto run = run_yaml(R"(
+pipeline: bound_wake
+nodes:
+  a: {type: number_source, params: {times: [0, 1, 2, 3, 4]}}
+  b: {type: number_source, params: {times: [0.5, 1.5, 2.5, 3.5, 4.5]}}
+  sum: {type: total, inputs: {in: b.out}}
+  pair: {type: pair, inputs: {a: a.out, b: sum.out}}
+  sink: {type: jsonl_sink, inputs: {in: pair.out}, params: {path: "${out}/sets.jsonl"}}
+)",
+                        threads, "bound_wake" + std::to_string(threads));
+    EXPECT_THAT(event_details(run.files["sets.jsonl"]),
+                ElementsAre("0 1@0 -", "1 2@1 -", "2 3@2 -", "3 4@3 -", "4 5@4 -", "4.500000001 - 15@4.500000001"))
+        << threads << " threads";
+    if (threads == 1) {
+      for (const auto& e : run.summary.edges)
+        if (e.to == "pair.a") {
+          EXPECT_EQ(e.max_queued, 1u) << "pair waited for a packet instead of the bound of 'sum'";
+        }
+    }
+  }
+}
+
+// A node blocked by a full queue is revisited only when its consumer takes from that queue. Here
+// `mid` blocks (pair holds two packets while it waits for `other` to pass t + 3 s) and so does
+// `src` behind it: if taking from pair's queue did not wake `mid`, the run would stall.
+TEST(Executor, AProducerBlockedByAFullQueueGoesOnWhenItsConsumerTakesFromIt) {
+  for (int threads : {1, 2}) {
+    auto run = run_yaml(R"(
+pipeline: unblock
+nodes:
+  src: {type: number_source, params: {times: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]}}
+  other: {type: number_source, params: {times: [0, 5, 10, 15]}}
+  mid: {type: tee, inputs: {in: {from: src.out, queue: 1}}}
+  pair:
+    type: pair
+    inputs: {a: {from: mid.out, queue: 2}, b: other.out}
+    sync: {policy: nearest, tolerance: 3}
+  sink: {type: jsonl_sink, inputs: {in: pair.out}, params: {path: "${out}/sets.jsonl"}}
+)",
+                        threads, "unblock" + std::to_string(threads));
+    EXPECT_THAT(event_details(run.files["sets.jsonl"]), ElementsAre("0 1@0 1@0", "1 2@1 1@0", "2 3@2 1@0", "3 4@3 2@5", "4 5@4 2@5",
+                                                                    "5 6@5 2@5", "6 7@6 2@5", "7 8@7 2@5", "8 9@8 3@10", "9 10@9 3@10"))
+        << threads << " threads";
+    for (const auto& e : run.summary.edges)
+      if (e.capacity > 0) {
+        EXPECT_LE(e.max_queued, e.capacity) << e.to;
+      }
+  }
+}
+
 }  // namespace
 }  // namespace percept::testing

@@ -82,71 +82,133 @@ std::vector<std::vector<float>> MovingSourceRenderer::render(std::span<const flo
   return out;
 }
 
-void MovingSourceRenderer::render_part(const Part& part, std::span<const float> signal, const PlacementAt& placement,
-                                       std::vector<std::vector<float>>& out, RenderStats& stats) const {
-  const std::size_t hop = part.hop, length = part.model.length(), mics = out.size(), total = signal.size();
-  const auto lead = static_cast<long long>(part.model.lead());
-  const int rate = part.model.config().sample_rate;
-  // Anchor j's convolution covers outputs [j·hop − hop, j·hop + hop), which are the convolution's
-  // samples `lead` later (image_source.hpp) and need the inputs from j·hop − hop + lead − (length − 1)
-  // on; an FFT of at least 2·hop + length − 1 holds them without wrap-around (overlap-save: the first
-  // length − 1 outputs of the frame are discarded).
-  const std::size_t span = 2 * hop + length - 1;
-  dsp::RealFft fft(dsp::good_fft_size(span), backend_);
-  const std::size_t n = fft.size();
-  std::vector<float> frame(n), rir(n);
-  std::vector<std::complex<float>> input_spectrum(fft.bins()), product(fft.bins());
-  std::vector<std::vector<std::complex<float>>> rir_spectra(mics, std::vector<std::complex<float>>(fft.bins()));
-  std::vector<Vec3> last_mics(mics);
-  Vec3 last_source;
-  std::vector<bool> have(mics, false);
-
-  std::vector<float> weight(2 * hop);  // cos² over the anchor's two hops, 1 at the anchor
-  for (std::size_t i = 0; i < 2 * hop; ++i) {
-    const double u = (static_cast<double>(i) - static_cast<double>(hop)) / static_cast<double>(hop);
-    const double c = std::cos(0.5 * std::numbers::pi * u);
-    weight[i] = static_cast<float>(c * c);
+// One part's FFTs, RIR spectra and cross-fade weights; anchor(j) adds anchor j's convolution to `out`.
+class MovingSourceRenderer::PartState {
+ public:
+  PartState(const Part& part, std::size_t total, std::size_t mics, dsp::FftBackend backend)
+      : part_(part),
+        hop_(part.hop),
+        length_(part.model.length()),
+        total_(total),
+        lead_(static_cast<long long>(part.model.lead())),
+        rate_(part.model.config().sample_rate),
+        // Anchor j's convolution covers outputs [j·hop − hop, j·hop + hop), which are the convolution's
+        // samples `lead` later (image_source.hpp) and need the inputs from j·hop − hop + lead − (length − 1)
+        // on; an FFT of at least 2·hop + length − 1 holds them without wrap-around (overlap-save: the first
+        // length − 1 outputs of the frame are discarded).
+        span_(2 * hop_ + length_ - 1),
+        fft_(dsp::good_fft_size(span_), backend),
+        frame_(fft_.size()),
+        rir_(fft_.size()),
+        input_spectrum_(fft_.bins()),
+        product_(fft_.bins()),
+        rir_spectra_(mics, std::vector<std::complex<float>>(fft_.bins())),
+        last_mics_(mics),
+        have_(mics, false),
+        weight_(2 * hop_) {  // cos² over the anchor's two hops, 1 at the anchor
+    for (std::size_t i = 0; i < 2 * hop_; ++i) {
+      const double u = (static_cast<double>(i) - static_cast<double>(hop_)) / static_cast<double>(hop_);
+      const double c = std::cos(0.5 * std::numbers::pi * u);
+      weight_[i] = static_cast<float>(c * c);
+    }
   }
 
-  const std::size_t anchors = (total + hop - 1) / hop + 1;
-  for (std::size_t j = 0; j < anchors; ++j) {
-    const auto anchor = static_cast<long long>(j * hop);
-    const Placement p = placement(static_cast<double>(anchor) / rate);
+  std::size_t hop() const { return hop_; }
+  std::size_t anchors() const { return (total_ + hop_ - 1) / hop_ + 1; }
+  double anchor_time(std::size_t j) const { return static_cast<double>(j * hop_) / rate_; }
+
+  void anchor(std::size_t j, const Placement& p, std::span<const float> signal, std::vector<std::vector<float>>& out, RenderStats& stats) {
+    const std::size_t mics = out.size();
+    const auto anchor = static_cast<long long>(j * hop_);
     if (p.mics.size() != mics)
       throw std::invalid_argument(fmt::format("render: the placement has {} microphones at t = {} s, {} at t = 0", p.mics.size(),
-                                              static_cast<double>(anchor) / rate, mics));
+                                              static_cast<double>(anchor) / rate_, mics));
     for (std::size_t m = 0; m < mics; ++m) {
-      if (have[m] && p.source == last_source && p.mics[m] == last_mics[m]) continue;
-      std::fill(rir.begin(), rir.end(), 0.0f);
-      part.model.add_rir(p.source, p.mics[m], rir);
-      fft.forward(rir, rir_spectra[m]);
-      last_mics[m] = p.mics[m];
-      have[m] = true;
+      if (have_[m] && p.source == last_source_ && p.mics[m] == last_mics_[m]) continue;
+      std::fill(rir_.begin(), rir_.end(), 0.0f);
+      part_.model.add_rir(p.source, p.mics[m], rir_);
+      fft_.forward(rir_, rir_spectra_[m]);
+      last_mics_[m] = p.mics[m];
+      have_[m] = true;
       ++stats.rirs;
     }
-    last_source = p.source;
+    last_source_ = p.source;
     ++stats.anchors;
 
-    const long long first_input = anchor - static_cast<long long>(hop) + lead - static_cast<long long>(length - 1);
-    std::fill(frame.begin(), frame.end(), 0.0f);
+    const long long first_input = anchor - static_cast<long long>(hop_) + lead_ - static_cast<long long>(length_ - 1);
+    std::fill(frame_.begin(), frame_.end(), 0.0f);
     const long long lo = std::max<long long>(0, first_input);
-    const long long hi = std::min<long long>(static_cast<long long>(total), first_input + static_cast<long long>(span));
-    for (long long i = lo; i < hi; ++i) frame[static_cast<std::size_t>(i - first_input)] = signal[static_cast<std::size_t>(i)];
-    fft.forward(frame, input_spectrum);
+    const long long hi = std::min<long long>(static_cast<long long>(total_), first_input + static_cast<long long>(span_));
+    for (long long i = lo; i < hi; ++i) frame_[static_cast<std::size_t>(i - first_input)] = signal[static_cast<std::size_t>(i)];
+    fft_.forward(frame_, input_spectrum_);
 
-    const long long first_output = anchor - static_cast<long long>(hop);
+    const long long first_output = anchor - static_cast<long long>(hop_);
     const auto i_lo = static_cast<std::size_t>(std::max<long long>(0, -first_output));
     const auto i_hi =
-        static_cast<std::size_t>(std::clamp<long long>(static_cast<long long>(total) - first_output, 0, 2 * static_cast<long long>(hop)));
-    if (i_lo >= i_hi) continue;
+        static_cast<std::size_t>(std::clamp<long long>(static_cast<long long>(total_) - first_output, 0, 2 * static_cast<long long>(hop_)));
+    if (i_lo >= i_hi) return;
     for (std::size_t m = 0; m < mics; ++m) {
-      for (std::size_t k = 0; k < product.size(); ++k) product[k] = input_spectrum[k] * rir_spectra[m][k];
-      fft.inverse(product, frame);
+      for (std::size_t k = 0; k < product_.size(); ++k) product_[k] = input_spectrum_[k] * rir_spectra_[m][k];
+      fft_.inverse(product_, frame_);
       std::vector<float>& dst = out[m];
-      const float* y = frame.data() + (length - 1);
-      for (std::size_t i = i_lo; i < i_hi; ++i) dst[static_cast<std::size_t>(first_output + static_cast<long long>(i))] += weight[i] * y[i];
+      const float* y = frame_.data() + (length_ - 1);
+      for (std::size_t i = i_lo; i < i_hi; ++i)
+        dst[static_cast<std::size_t>(first_output + static_cast<long long>(i))] += weight_[i] * y[i];
     }
   }
+
+ private:
+  const Part& part_;
+  std::size_t hop_, length_, total_;
+  long long lead_;
+  int rate_;
+  std::size_t span_;
+  dsp::RealFft fft_;
+  std::vector<float> frame_, rir_;
+  std::vector<std::complex<float>> input_spectrum_, product_;
+  std::vector<std::vector<std::complex<float>>> rir_spectra_;
+  std::vector<Vec3> last_mics_;
+  Vec3 last_source_;
+  std::vector<bool> have_;
+  std::vector<float> weight_;
+};
+
+void MovingSourceRenderer::render_part(const Part& part, std::span<const float> signal, const PlacementAt& placement,
+                                       std::vector<std::vector<float>>& out, RenderStats& stats) const {
+  PartState state(part, signal.size(), out.size(), backend_);
+  for (std::size_t j = 0; j < state.anchors(); ++j) state.anchor(j, placement(state.anchor_time(j)), signal, out, stats);
+}
+
+StreamingRender::StreamingRender(const MovingSourceRenderer& renderer, std::vector<float> signal, std::size_t microphones)
+    : signal_(std::move(signal)) {
+  if (microphones == 0) throw std::invalid_argument("render: the placement has no microphones");
+  for (const auto& part : renderer.parts_) {
+    parts_.push_back(std::make_unique<MovingSourceRenderer::PartState>(part, signal_.size(), microphones, renderer.backend_));
+    out_.emplace_back(microphones, std::vector<float>(signal_.size(), 0.0f));
+    next_anchor_.push_back(0);
+  }
+}
+
+StreamingRender::~StreamingRender() = default;
+StreamingRender::StreamingRender(StreamingRender&&) noexcept = default;
+StreamingRender& StreamingRender::operator=(StreamingRender&&) noexcept = default;
+
+void StreamingRender::render_until(std::size_t n, const PlacementAt& placement) {
+  n = std::min(n, signal_.size());
+  RenderStats stats;
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    MovingSourceRenderer::PartState& part = *parts_[k];
+    // Output i is final once every anchor whose two hops cover it is in: anchors up to ⌊i / hop⌋ + 1.
+    const std::size_t needed = n == 0 ? 0 : std::min(part.anchors(), (n - 1) / part.hop() + 2);
+    for (; next_anchor_[k] < needed; ++next_anchor_[k])
+      part.anchor(next_anchor_[k], placement(part.anchor_time(next_anchor_[k])), signal_, out_[k], stats);
+  }
+}
+
+float StreamingRender::sample(std::size_t m, std::size_t i) const {
+  float sum = 0.0f;
+  for (const auto& part : out_) sum += part[m][i];
+  return sum;
 }
 
 }  // namespace percept::acoustics

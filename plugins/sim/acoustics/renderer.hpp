@@ -14,9 +14,14 @@
 //
 // Placements are taken at the reception time of each anchor. The retarded-time correction (the source
 // moved v·d/c while the sound travelled, a few millimetres at walking speed) is not modelled.
+//
+// StreamingRender evaluates the same anchors lazily, for microphones whose placement is only known
+// as the output advances (a head that turns while it listens, in a closed loop): each anchor is
+// rendered with the placement given when the output first needs it.
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -57,6 +62,8 @@ struct RenderStats {
   std::size_t rirs = 0;     // RIRs computed, over all parts and microphones (unchanged placements reuse theirs)
 };
 
+class StreamingRender;
+
 class MovingSourceRenderer {
  public:
   MovingSourceRenderer(const ShoeboxRoom& room, const RirConfig& rir, const RendererConfig& config = {},
@@ -72,16 +79,43 @@ class MovingSourceRenderer {
   std::size_t rir_length() const { return rir_length_; }
 
  private:
+  friend class StreamingRender;
   struct Part {
     ImageSourceModel model;
     std::size_t hop;
   };
+  class PartState;
   void render_part(const Part& part, std::span<const float> signal, const PlacementAt& placement, std::vector<std::vector<float>>& out,
                    RenderStats& stats) const;
 
   std::vector<Part> parts_;
   std::size_t rir_length_ = 0;
   dsp::FftBackend backend_;
+};
+
+// One signal rendered incrementally: render_until(n, placement) makes output samples [0, n) final,
+// rendering every anchor they need that is not rendered yet with `placement` at the anchor's time
+// (so a placement function acts from the first anchor after the previous call on; the early part's anchors lie at most one
+// `block` ahead of n, the late part's one `block · late_every`). With the same placement throughout
+// it renders what MovingSourceRenderer::render renders, up to float rounding (the parts are summed in
+// another order). Keeps `renderer` by reference: it must outlive this object.
+class StreamingRender {
+ public:
+  StreamingRender(const MovingSourceRenderer& renderer, std::vector<float> signal, std::size_t microphones);
+  ~StreamingRender();
+  StreamingRender(StreamingRender&&) noexcept;
+  StreamingRender& operator=(StreamingRender&&) noexcept;
+
+  void render_until(std::size_t n, const PlacementAt& placement);
+  // Sample i of microphone m; final for i < the largest n asked so far.
+  float sample(std::size_t m, std::size_t i) const;
+  std::size_t size() const { return signal_.size(); }
+
+ private:
+  std::vector<float> signal_;
+  std::vector<std::unique_ptr<MovingSourceRenderer::PartState>> parts_;
+  std::vector<std::vector<std::vector<float>>> out_;  // per part, per microphone
+  std::vector<std::size_t> next_anchor_;              // per part
 };
 
 }  // namespace percept::acoustics
