@@ -83,6 +83,12 @@ TargetResult evaluate(const Pointing& p, const Target& target) {
 
 class SpeakerFollowing : public SceneTest {
  protected:
+  // The scripted scenes speak CMU ARCTIC utterances from the shared data folder.
+  void SetUp() override {
+    SceneTest::SetUp();
+    const fs::path speech = kRoot.parent_path() / "shared" / "data" / "audio" / "speech";
+    if (!fs::exists(speech)) GTEST_SKIP() << "shared data not found: " << speech.string() << " (the following scenes speak its recordings)";
+  }
   // Simulates the scene (for its truth and camera file) and runs the following pipeline on it.
   Pointing follow(const std::string& name, double duration) {
     const fs::path scene = kRoot / "config" / "scenes" / (name + ".yaml");

@@ -16,6 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // The acoustic branch of pipelines/speaker_localization.yaml with a fusion rule at its end.
 constexpr const char* kPipeline = R"(pipeline: fusion_cli_test
@@ -93,8 +94,8 @@ TEST_F(FusionCli, TrainThenCompareVariantsOnTheTestSplit) {
   EXPECT_THAT(tables.provenance.at("command"), HasSubstr("percept train pipeline.yaml --variant train --dataset data"));
   EXPECT_TRUE(fs::exists(*dir_ / "out/tables_audio.png"));
 
-  const Result cmp =
-      cli("compare pipeline.yaml --variants base,weighted,bayes --dataset data --jobs 2 --set tables=out/tables.yaml --out out/cmp");
+  const Result cmp = cli(
+      "compare pipeline.yaml --variants base,weighted,bayes --dataset data --jobs 2 --by side --set tables=out/tables.yaml --out out/cmp");
   ASSERT_EQ(cmp.code, 0) << cmp.err;
   for (const char* f : {"compare.csv", "compare.md", "report.html", "accuracy.png", "runs/bayes/a045/estimates.csv"})
     EXPECT_TRUE(fs::exists(*dir_ / "out/cmp" / f)) << f;
@@ -111,6 +112,15 @@ TEST_F(FusionCli, TrainThenCompareVariantsOnTheTestSplit) {
     }
   EXPECT_THAT(percept::testing::read_file(*dir_ / "out/cmp/report.html"), HasSubstr("data:image/png;base64,"));
   EXPECT_THAT(cmp.out, HasSubstr("| weighted |"));
+
+  // --resume keeps the completed runs (none is run again) and compares them to the same table.
+  const Result again = cli(
+      "compare pipeline.yaml --variants base,weighted,bayes --dataset data --jobs 2 --by side --set tables=out/tables.yaml --out out/cmp "
+      "--resume");
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("[6/6] "));
+  EXPECT_THAT(again.err, Not(HasSubstr("ok\n")));
+  EXPECT_EQ(percept::testing::read_file(*dir_ / "out/cmp/compare.csv"), csv);
 
   const Result eval = cli("eval out/cmp/runs/base/b135 --truth data/test/b135");
   ASSERT_EQ(eval.code, 0) << eval.err;
