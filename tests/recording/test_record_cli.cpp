@@ -115,10 +115,12 @@ TEST_F(RecordCli, AKilledRecorderLeavesAFileThatReplaysUpToItsLastPacket) {
 nodes:
   play: {type: player, params: {path: source.prec, rate: 1}}
 )");
-  // exec: $! is then the recorder's own process, not a subshell around it.
+  // exec: $! is then the recorder's own process, not a subshell around it. Killed once the file
+  // holds a few packets (about 8 KB each), however long the start took on a slow machine.
   r = Shell(
       "(exec env -u PERCEPT_PLUGIN_PATH \"$PERCEPT\" record slow.yaml --stream play.out0 -o killed.prec --out slow --quiet) & "
-      "pid=$!; sleep 1.2; kill -9 $pid; wait $pid");
+      "pid=$!; for i in $(seq 400); do [ \"$(stat -c %s killed.prec 2>/dev/null || echo 0)\" -gt 40000 ] && break; sleep 0.05; done; "
+      "kill -9 $pid; wait $pid");
   EXPECT_EQ(r.code, 128 + 9) << Show(r);
 
   percept::RecordingReader reader((dir_ / "killed.prec").string());
@@ -129,7 +131,7 @@ nodes:
     ++packets;
   }
   EXPECT_EQ(reader.end(), percept::RecordingEnd::kCutShort) << reader.problem();
-  EXPECT_GT(packets, 3) << "about 1.2 s of 64 ms frames were recorded";
+  EXPECT_GT(packets, 3) << "killed after about five 64-ms frames were recorded";
   EXPECT_LT(packets, 47);
 
   r = Shell("percept info killed.prec");

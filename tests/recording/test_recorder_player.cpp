@@ -165,9 +165,12 @@ TEST_F(RecorderPlayer, PacedReplayFollowsTheTimestamps) {
     EXPECT_EQ(h.outputs("out0").size(), 10u);
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  (void)wall("0");  // loads the plugin and the file into the caches before anything is timed
   const double real_time = wall("1"), half_speed = wall("0.5"), fast = wall("0");
   EXPECT_GE(real_time, 0.090);
-  EXPECT_LT(real_time, 1.0);
+  // Relative to the unpaced run, so that loading the plugin on a slow (sanitized, loaded) machine
+  // does not count as pacing.
+  EXPECT_LT(real_time, fast + 0.5);
   EXPECT_GE(half_speed, 0.180);
   EXPECT_LT(fast, real_time);
 }
