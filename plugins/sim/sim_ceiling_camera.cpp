@@ -17,6 +17,7 @@
 #include "scene/ceiling_camera.hpp"
 #include "scene/scene_parser.hpp"
 #include "scene/simulation.hpp"
+#include "scene_node_errors.hpp"
 
 namespace percept::sim {
 
@@ -43,7 +44,7 @@ class SimCeilingCamera final : public Node {
 
   void open(Context& ctx) override {
     const std::string path = ctx.param<std::string>("scene");
-    try {
+    open_scene(ctx, path, "rendering", [&] {
       const scene::Scene s = scene::read_scene(path);
       if (!s.ceiling)
         ctx.fail(fmt::format(
@@ -54,13 +55,7 @@ class SimCeilingCamera final : public Node {
       if (duration <= 0) duration = s.duration ? *s.duration : scene::simulate(s, s.seed).duration;
       frames_ = renderer_->frame_count(duration);
       steered_ = ctx.connected(kVelocity.name);
-    } catch (const NodeError&) {
-      throw;
-    } catch (const scene::InvalidScene& e) {
-      ctx.fail(fmt::format("the scene '{}' cannot be simulated:\n{}", path, e.what()));
-    } catch (const std::exception& e) {
-      ctx.fail(fmt::format("rendering '{}' failed: {}", path, e.what()));
-    }
+    });
   }
 
   void process(Context& ctx) override {

@@ -13,6 +13,7 @@
 #include "scene/head_camera.hpp"
 #include "scene/scene_parser.hpp"
 #include "scene/simulation.hpp"
+#include "scene_node_errors.hpp"
 
 namespace percept::sim {
 
@@ -38,7 +39,7 @@ class SimHeadCamera final : public Node {
 
   void open(Context& ctx) override {
     const std::string path = ctx.param<std::string>("scene");
-    try {
+    open_scene(ctx, path, "rendering", [&] {
       const scene::Scene s = scene::read_scene(path);
       if (!s.visuals.camera)
         ctx.fail(fmt::format("the scene '{}' has no `camera`; add `camera: {{image_size: [640, 480], fps: 30}}`", path));
@@ -48,13 +49,7 @@ class SimHeadCamera final : public Node {
       double duration = ctx.param<double>("duration");
       if (duration <= 0) duration = s.duration ? *s.duration : scene::simulate(s, s.seed).duration;
       frames_ = renderer_->frame_count(duration);
-    } catch (const NodeError&) {
-      throw;
-    } catch (const scene::InvalidScene& e) {
-      ctx.fail(fmt::format("the scene '{}' cannot be simulated:\n{}", path, e.what()));
-    } catch (const std::exception& e) {
-      ctx.fail(fmt::format("rendering '{}' failed: {}", path, e.what()));
-    }
+    });
   }
 
   void process(Context& ctx) override {

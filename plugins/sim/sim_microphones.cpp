@@ -26,6 +26,7 @@
 #include "scene/scene_parser.hpp"
 #include "scene/simulation.hpp"
 #include "scene/voices.hpp"
+#include "scene_node_errors.hpp"
 
 namespace percept::sim {
 
@@ -77,17 +78,13 @@ class SimMicrophones final : public Node {
     if (hop_ == 0) hop_ = window_;
     pan_offset_ = ctx.param<double>("pan");
     const std::string path = ctx.param<std::string>("scene");
-    try {
+    open_scene(ctx, path, "simulating", [&] {
       scene_ = scene::read_scene(path);
       const auto seed = ctx.param<std::int64_t>("seed");
       sim_ = scene::simulate(scene_, seed < 0 ? scene_.seed : static_cast<std::uint64_t>(seed));
       for (const auto& n : scene_.microphones.names) names_.push_back(n);
       if (ctx.connected(kPan.name) || pan_offset_ != 0.0) prepare_following();
-    } catch (const scene::InvalidScene& e) {
-      ctx.fail(fmt::format("the scene '{}' cannot be simulated:\n{}", path, e.what()));
-    } catch (const std::exception& e) {
-      ctx.fail(fmt::format("simulating '{}' failed: {}", path, e.what()));
-    }
+    });
     if (sim_.samples() < static_cast<std::size_t>(window_))
       ctx.fail(fmt::format("the scene '{}' lasts {} samples, fewer than one window of {}", path, sim_.samples(), window_));
   }

@@ -39,6 +39,29 @@ std::string yaml_number(double v) {
 }
 std::string yaml_vec(const Vec3& v) { return fmt::format("[{}, {}, {}]", yaml_number(v.x), yaml_number(v.y), yaml_number(v.z)); }
 
+enum class LightingView { kHead, kCeiling };
+
+// The lighting fields of conditions.json; the head camera's window is placed in the body frame and
+// spans elevations, the ceiling camera's only has a direction.
+void lighting_conditions(JsonWriter& j, const LightingSpec& l, LightingView view) {
+  j.value("preset", l.preset);
+  j.value("illumination", l.illumination);
+  j.value("gain", l.gain);
+  j.value("colour_temperature_k", l.colour_temperature_k);
+  if (l.window) {
+    j.begin_object("window");
+    j.value(view == LightingView::kHead ? "azimuth_body_deg" : "azimuth_deg", l.window->azimuth_deg);
+    j.value("width_deg", l.window->width_deg);
+    if (view == LightingView::kHead) j.numbers("elevation_deg", {l.window->elevation_low_deg, l.window->elevation_high_deg});
+    j.value("strength", l.window->strength);
+    j.end_object();
+  } else {
+    j.null("window");
+  }
+  j.value("noise_sigma", l.noise_sigma);
+  j.value("blur_sigma_px", l.blur_sigma);
+}
+
 // The head camera's conditions: fixed by the scene before anything is tuned on them (issue 6), and
 // what the rendered frames measured.
 void visual_conditions(JsonWriter& j, const Scene& scene, const VideoReport& video) {
@@ -49,24 +72,8 @@ void visual_conditions(JsonWriter& j, const Scene& scene, const VideoReport& vid
   j.value("horizontal_fov_deg", round4(HeadCameraRenderer::camera_model(*v.camera).horizontal_fov_deg()));
   j.value("frames", video.frames);
   j.end_object();
-  const LightingSpec& l = v.lighting;
   j.begin_object("lighting");
-  j.value("preset", l.preset);
-  j.value("illumination", l.illumination);
-  j.value("gain", l.gain);
-  j.value("colour_temperature_k", l.colour_temperature_k);
-  if (l.window) {
-    j.begin_object("window");
-    j.value("azimuth_body_deg", l.window->azimuth_deg);
-    j.value("width_deg", l.window->width_deg);
-    j.numbers("elevation_deg", {l.window->elevation_low_deg, l.window->elevation_high_deg});
-    j.value("strength", l.window->strength);
-    j.end_object();
-  } else {
-    j.null("window");
-  }
-  j.value("noise_sigma", l.noise_sigma);
-  j.value("blur_sigma_px", l.blur_sigma);
+  lighting_conditions(j, v.lighting, LightingView::kHead);
   j.value("mean_luminance", round4(video.mean_luminance));
   j.value("saturated_fraction", round4(video.saturated));
   j.end_object();
@@ -104,24 +111,6 @@ void visual_conditions(JsonWriter& j, const Scene& scene, const VideoReport& vid
   j.value("target_in_view_fraction", round4(video.target_in_view));
 }
 
-void lighting_conditions(JsonWriter& j, const LightingSpec& l) {
-  j.value("preset", l.preset);
-  j.value("illumination", l.illumination);
-  j.value("gain", l.gain);
-  j.value("colour_temperature_k", l.colour_temperature_k);
-  if (l.window) {
-    j.begin_object("window");
-    j.value("azimuth_deg", l.window->azimuth_deg);
-    j.value("width_deg", l.window->width_deg);
-    j.value("strength", l.window->strength);
-    j.end_object();
-  } else {
-    j.null("window");
-  }
-  j.value("noise_sigma", l.noise_sigma);
-  j.value("blur_sigma_px", l.blur_sigma);
-}
-
 // Hue (degrees on OpenCV's 0-360 scale) of an RGB colour.
 double hue_deg(const std::array<int, 3>& rgb) {
   const double r = rgb[0] / 255.0, g = rgb[1] / 255.0, b = rgb[2] / 255.0;
@@ -149,12 +138,12 @@ void ceiling_conditions(JsonWriter& j, const Scene& scene, const CeilingVideoRep
   j.value("tile_m", c.floor.tile);
   j.end_object();
   j.begin_object("ceiling_lighting");
-  lighting_conditions(j, scene.visuals.lighting);
+  lighting_conditions(j, scene.visuals.lighting, LightingView::kCeiling);
   j.begin_array("switches");
   for (const auto& s : c.light_switches) {
     j.begin_object();
     j.value("t", s.t);
-    lighting_conditions(j, s.lighting);
+    lighting_conditions(j, s.lighting, LightingView::kCeiling);
     j.end_object();
   }
   j.end_array();
