@@ -88,14 +88,14 @@ int SimulateCommand::run() const {
     options.jobs = jobs_;
     options.progress = progress;
   };
-  if (dataset_ == "speaker") {
-    scene::SpeakerDatasetOptions options;
-    fill(options);
+  // Builds a data set and reports what it made; a generated scene that fails is the program's fault.
+  const auto build = [&](auto make, const auto& options, const char* what, const char* media) {
     try {
-      const auto summary = scene::make_speaker_dataset(options);
+      const auto summary = make(options);
       const double wall = std::chrono::duration<double>(clock::now() - begin).count();
-      fmt::print("speaker data set{}: {} recordings, {:.1f} s of audio and video in {:.1f} s ({:.2f}x real time, {} jobs); in {}\n",
-                 quick_ ? " (quick)" : "", summary.recordings, summary.seconds, wall, summary.seconds / std::max(wall, 1e-9), jobs_, out_);
+      fmt::print("{} data set{}: {} recordings, {:.1f} s of {} in {:.1f} s ({:.2f}x real time, {} jobs); in {}\n", what,
+                 quick_ ? " (quick)" : "", summary.recordings, summary.seconds, media, wall, summary.seconds / std::max(wall, 1e-9), jobs_,
+                 out_);
       return kExitOk;
     } catch (const scene::InvalidScene& e) {
       fmt::print(stderr, "{}", e.diagnostics().format());
@@ -104,6 +104,11 @@ int SimulateCommand::run() const {
       fmt::print(stderr, "error: {}\n", e.what());
       return kExitFailure;
     }
+  };
+  if (dataset_ == "speaker") {
+    scene::SpeakerDatasetOptions options;
+    fill(options);
+    return build(scene::make_speaker_dataset, options, "speaker", "audio and video");
   }
   if (dataset_ == "ksera") {
     scene::KseraDatasetOptions options;
@@ -112,19 +117,7 @@ int SimulateCommand::run() const {
     options.quick = quick_;
     options.jobs = jobs_;
     options.progress = progress;
-    try {
-      const auto summary = scene::make_ksera_dataset(options);
-      const double wall = std::chrono::duration<double>(clock::now() - begin).count();
-      fmt::print("ksera data set{}: {} recordings, {:.1f} s of ceiling video in {:.1f} s ({:.2f}x real time, {} jobs); in {}\n",
-                 quick_ ? " (quick)" : "", summary.recordings, summary.seconds, wall, summary.seconds / std::max(wall, 1e-9), jobs_, out_);
-      return kExitOk;
-    } catch (const scene::InvalidScene& e) {
-      fmt::print(stderr, "{}", e.diagnostics().format());
-      return kExitFailure;
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "error: {}\n", e.what());
-      return kExitFailure;
-    }
+    return build(scene::make_ksera_dataset, options, "ksera", "ceiling video");
   }
   scene::AudioDatasetOptions options;
   fill(options);
