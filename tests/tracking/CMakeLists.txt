@@ -7,3 +7,18 @@ target_link_libraries(test_tracking PRIVATE percept_tracking_algorithms)
 # Tests include the family's headers as "tracking/...".
 target_include_directories(test_tracking PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 add_dependencies(test_tracking percept_tracking)
+
+# KSERA localization: the filter, the cues and Sigma-Pi (unit), then the shipped pipeline on a
+# synthetic recording (integration; it reads video through percept_vision's video_source).
+percept_test(test_ksera_units unit
+  test_particle_filter.cpp
+  test_sigma_pi.cpp
+  test_cues.cpp)
+target_link_libraries(test_ksera_units PRIVATE percept_tracking_algorithms opencv_videoio)
+target_include_directories(test_ksera_units PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+add_dependencies(test_ksera_units percept_tracking)
+percept_test(test_ksera_localization integration
+  test_ksera_localization.cpp)
+target_link_libraries(test_ksera_localization PRIVATE percept_tracking_algorithms opencv_videoio)
+target_include_directories(test_ksera_localization PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+add_dependencies(test_ksera_localization percept_tracking percept_vision)

@@ -1,0 +1,170 @@
+# KSERA person and robot localization from the ceiling camera (issue 10; seed 001, algorithms.md B1,
+# B2, B7): two particle filters, each a pf_predict/pf_update pair closed through a back-edge, four
+# cues scoring the person's particles, Sigma-Pi combining them, CLEAR MOT scoring the person.
+#
+#   video ─┬─> person_predict ─> person_{color,shape,motion,nn} ─> person_weights (sigma_pi) ─> person_update ─> tracks.txt
+#          │      ^  ^ (back-edges: posterior, moving flag)                                        ^ exclude
+#          └─> robot_predict ─> robot_{color,shape,motion} ─> robot_weights ─> robot_update ───────┘─> robot_tracks.txt
+#                 ^ (back-edges: posterior, commanded velocity from robot_commands.csv)
+#
+# The person's filter cannot lock onto the moving robot: the robot's own filter (its known colours,
+# its shape memory, the motion cue and its commanded motion) tracks it, and person_update gives no
+# weight to particles inside the robot's box (`exclude`). shape_nn was also trained with the robot as
+# a negative (config/ksera/README.md).
+#
+#   percept simulate config/scenes/ksera_person_moving.yaml --out rec/ksera_person_moving
+#   percept run pipelines/ksera_localization.yaml --set input=rec/ksera_person_moving --out out/ksera
+#
+# Writes tracks.txt (the person, id 1, MOTChallenge), robot_tracks.txt (id 100), robot_pose.csv (the
+# robot filter's x, y, heading per frame) and clear_mot.json (floor-distance gate 0.3 m, person only).
+pipeline: ksera_localization
+doc: person and robot localization from a ceiling camera (particle filters, four cues, Sigma-Pi; seed 001)
+defaults:
+  input: rec/ksera_person_moving
+  fps: 15
+  particles: 500
+  patch: 40
+  box: 40
+  model: config/ksera/shape_nn.yml
+  camera: "${input}/ceiling_camera.yaml"
+  # ceiling_camera.yaml's pinhole part, for clear_mot's floor-distance rule
+  fx: 250
+  fy: 250
+  cx: 319.5
+  cy: 239.5
+  camera_height: 2.9
+nodes:
+  video:
+    type: video_source
+    params: {source: "${input}/ceiling.avi", timestamps: fps, fps: "${fps}", camera_id: ceiling, live: "no"}
+  commands:
+    type: base_velocity_source
+    params: {path: "${input}/robot_commands.csv"}
+
+  # The person: (x, y) random walk, wide while the motion cue says the person moves.
+  person_predict:
+    type: pf_predict
+    inputs:
+      image: video.image
+      posterior: {from: person_update.particles, back_edge: true}
+      moving: {from: person_motion.moving, back_edge: true}
+    # sigma_moving about a walker's step per frame (0.5 m/s at 15 fps is ~8 px at 640x480 here): the
+    # random walk has no velocity (eq. 3), so a narrower walk lags behind a walking person.
+    params: {model: person, particles: "${particles}", seed: 1, sigma_still: 2, sigma_moving: 12}
+  person_color:
+    type: color_memory
+    inputs: {image: video.image, particles: person_predict.particles, estimate: {from: person_update.tracks, back_edge: true}}
+    # Slow learning, and only at a sure estimate (chosen on the data set's val/ split): a memory that
+    # learns fast at a slightly-off estimate drifts onto the floor or furniture and stays there.
+    params: {patch: "${patch}", target_id: 1, learning_rate: 0.01, learn_confidence: 0.9}
+  person_shape:
+    type: shape_memory
+    inputs: {image: video.image, particles: person_predict.particles, estimate: {from: person_update.tracks, back_edge: true}}
+    params: {patch: "${patch}", target_id: 1, learn_confidence: 0.9}
+  person_motion:
+    type: motion_cue
+    inputs: {image: video.image, particles: person_predict.particles}
+    params: {patch: "${patch}"}
+  person_nn:
+    type: shape_nn
+    inputs: {image: video.image, particles: person_predict.particles}
+    params: {patch: "${patch}", model: "${model}"}
+  person_weights:
+    type: sigma_pi
+    inputs: {color: person_color.scores, shape: person_shape.scores, motion: person_motion.scores, nn: person_nn.scores}
+    params: {combination: sigma_pi, fixed: [motion]}
+  person_update:
+    type: pf_update
+    inputs: {predicted: person_predict.particles, weights: person_weights.weights, exclude: robot_update.tracks}
+    params: {id: 1, box_size: ["${box}", "${box}"], seed: 2, camera: "${camera}", tracked_height: 1.4, target_height: 1.7}
+
+  # The robot: (x, y, heading) moved by its commanded velocity; its appearance is known in advance
+  # (a light grey top with a red heading wedge), and its memories adapt from there.
+  robot_predict:
+    type: pf_predict
+    inputs:
+      image: video.image
+      posterior: {from: robot_update.particles, back_edge: true}
+      velocity: {from: commands.velocity, back_edge: true}
+    params: {model: robot, particles: "${particles}", seed: 3, camera: "${camera}", plane_height: 0.58}
+  robot_color:
+    type: color_memory
+    inputs: {image: video.image, particles: robot_predict.particles, estimate: {from: robot_update.tracks, back_edge: true}}
+    params:
+      patch: "${patch}"
+      target_id: 100
+      reference_bgr: [222, 220, 218, 222, 220, 218, 222, 220, 218, 75, 70, 70, 30, 40, 225]
+      rise: 1.0
+  robot_shape:
+    type: shape_memory
+    inputs: {image: video.image, particles: robot_predict.particles, estimate: {from: robot_update.tracks, back_edge: true}}
+    params: {patch: "${patch}", target_id: 100}
+  robot_motion:
+    type: motion_cue
+    inputs: {image: video.image, particles: robot_predict.particles, foreground: person_motion.foreground}
+    params: {patch: "${patch}"}
+  robot_weights:
+    type: sigma_pi
+    inputs: {color: robot_color.scores, shape: robot_shape.scores, motion: robot_motion.scores}
+    params: {combination: sigma_pi, fixed: [motion]}
+  robot_update:
+    type: pf_update
+    inputs: {predicted: robot_predict.particles, weights: robot_weights.weights}
+    params: {id: 100, box_size: ["${box}", "${box}"], seed: 4, camera: "${camera}", tracked_height: 0.58, target_height: 0.58}
+
+  tracks:
+    type: mot_sink
+    inputs: {tracks: person_update.tracks}
+    params: {path: "${out}/tracks.txt", fps: "${fps}"}
+  robot_tracks:
+    type: mot_sink
+    inputs: {tracks: robot_update.tracks}
+    params: {path: "${out}/robot_tracks.txt", fps: "${fps}"}
+  robot_pose:
+    type: csv_sink
+    inputs: {in: robot_update.pose}
+    params: {path: "${out}/robot_pose.csv"}
+  score:
+    type: clear_mot
+    inputs: {tracks: person_update.tracks}
+    params:
+      ground_truth: "${input}/gt.txt"
+      fps: "${fps}"
+      rule: floor_distance
+      gate_m: 0.3
+      fx: "${fx}"
+      fy: "${fy}"
+      cx: "${cx}"
+      cy: "${cy}"
+      camera_height_m: "${camera_height}"
+      target_id: 1
+      path: "${out}/clear_mot.json"
+variants:
+  sigma_pi:
+    doc: the seed's Sigma-Pi (eq. 4) with Hebbian reliabilities (eqs. 6-7); the base pipeline, named for --variants lists
+    nodes:
+      person_weights: {params: {combination: sigma_pi}}
+  sum:
+    doc: the weighted sum of the four activations (no products, no adaptation)
+    nodes:
+      person_weights: {params: {combination: sum}}
+  product:
+    doc: the product of the four activations
+    nodes:
+      person_weights: {params: {combination: product}}
+  color_only:
+    doc: the colour memory alone weighs the person's particles
+    nodes:
+      person_update: {inputs: {weights: person_color.scores}}
+  shape_only:
+    doc: the ORB shape memory alone weighs the person's particles
+    nodes:
+      person_update: {inputs: {weights: person_shape.scores}}
+  motion_only:
+    doc: the motion cue alone weighs the person's particles
+    nodes:
+      person_update: {inputs: {weights: person_motion.scores}}
+  nn_only:
+    doc: the offline-trained shape network alone weighs the person's particles
+    nodes:
+      person_update: {inputs: {weights: person_nn.scores}}

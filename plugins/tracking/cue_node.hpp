@@ -1,0 +1,73 @@
+// What the KSERA cue nodes (color_memory, shape_memory, motion_cue, shape_nn) share as nodes: the
+// detection-level parameters, the filter's previous estimate they learn at, and checked access to
+// the frame and to a particle's patch. The cue convention (README.md): a cue emits the predicted
+// ParticleSet unchanged but for each particle's weight, which is the cue's value at that particle.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <opencv2/core.hpp>
+#include <optional>
+
+#include "cue_common.hpp"
+#include "percept/messages/image.hpp"
+#include "percept/messages/tracks.hpp"
+#include "percept/node.hpp"
+
+namespace percept::tracking {
+
+// The cue's value rises by `rise` per detecting frame up to `cap` (B2), and falls by `fall` otherwise.
+inline NodeContract with_detection_level(NodeContract c, double detect_threshold) {
+  c.param(ParamSpec::real("rise", "detection level gained per frame the cue detects").defaults_to(0.25).range(0, 1))
+      .param(ParamSpec::real("fall", "detection level lost per frame it does not").defaults_to(0.1).range(0, 1))
+      .param(ParamSpec::real("cap", "the most the detection level (and the cue's value) reaches").defaults_to(1.0).greater_than(0))
+      .param(ParamSpec::real("detect_threshold", "best similarity over the particles that counts as detecting")
+                 .defaults_to(detect_threshold)
+                 .range(0, 1));
+  return c;
+}
+
+inline DetectionLevel detection_level(const Context& ctx) {
+  return DetectionLevel(ctx.param<double>("rise"), ctx.param<double>("fall"), ctx.param<double>("cap"),
+                        ctx.param<double>("detect_threshold"));
+}
+
+// Learning happens at the filter's own estimate, and only when the filter is sure of it, so that a
+// memory never learns the floor while the particles are still spread out.
+inline NodeContract with_learning(NodeContract c) {
+  c.param(ParamSpec::integer("target_id", "the track id of the estimate to learn at").defaults_to(1).at_least(1))
+      .param(ParamSpec::real("learn_confidence", "learn only at an estimate at least this confident").defaults_to(0.7).range(0, 1));
+  return c;
+}
+
+// The estimate's centre when it is the target's, confident, and stamped `frame_time` (the frame the
+// caller kept from its previous call): a memory learns from the frame the estimate was made on, not
+// from the current one, where the target has already moved on (learning there drags the memory, and
+// with it the filter, behind a walking person).
+inline std::optional<cv::Point2d> confident_estimate(const Context& ctx, const Input<Tracks>& port, std::optional<Timestamp> frame_time) {
+  const Tracks* tracks = ctx.get(port);
+  if (!tracks || !frame_time || ctx.input(port).timestamp() != *frame_time) return std::nullopt;
+  for (const Track& t : tracks->items)
+    if (t.id == ctx.param<std::int64_t>("target_id") && t.confidence >= ctx.param<double>("learn_confidence"))
+      return cv::Point2d(t.box.x + t.box.width / 2, t.box.y + t.box.height / 2);
+  return std::nullopt;
+}
+
+// The frame's pixels (a read-only header) as an 8-bit BGR image, or a failure naming what came.
+inline cv::Mat bgr_of(const Context& ctx, const Input<Image>& port) {
+  const Image& image = *ctx.get(port);
+  if (image.pixels.type() != CV_8UC3)
+    ctx.fail(fmt::format("input '{}' must carry 8-bit BGR images, got {} channel(s) of type {}", port.name, image.pixels.channels(),
+                         image.pixels.type()));
+  return image.pixels.input().getMat();
+}
+
+// patch_at, failing with the node's parameter named when the image is smaller than the patch.
+inline cv::Rect checked_patch(const Context& ctx, cv::Point2d at, int patch, cv::Size image) {
+  if (image.width < patch || image.height < patch)
+    ctx.fail(fmt::format("the image is {}x{}, smaller than parameter 'patch' = {} px: set 'patch' to at most {}", image.width, image.height,
+                         patch, std::min(image.width, image.height)));
+  return patch_at(at.x, at.y, patch, image);
+}
+
+}  // namespace percept::tracking

@@ -1,0 +1,241 @@
+// The four KSERA cues on images with known content, and their errors on bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "percept/harness.hpp"
+#include "percept/messages/image.hpp"
+#include "percept/messages/pose.hpp"
+#include "percept/messages/tracks.hpp"
+#include "pipeline_runner.hpp"
+#include "synthetic_ceiling.hpp"
+#include "tracking/color_histogram.hpp"
+#include "tracking/cue_common.hpp"
+#include "tracking/shape_network.hpp"
+
+namespace percept::testing {
+namespace {
+
+// NodeHarness finds node types on the plugin path.
+[[maybe_unused]] const int kPluginPath = setenv("PERCEPT_PLUGIN_PATH", PERCEPT_PLUGIN_DIR, 1);
+
+using ::testing::HasSubstr;
+using namespace percept::tracking;
+
+Image image_of(cv::Mat bgr) { return Image{ReadOnlyMat(std::move(bgr)), 0, "ceiling"}; }
+
+ParticleSet particles_at(std::vector<cv::Point2d> points) {
+  ParticleSet s;
+  for (const auto& p : points) s.particles.push_back(Particle{p.x, p.y, 0, 1.0 / static_cast<double>(points.size())});
+  return s;
+}
+
+cv::Mat cloth(cv::Scalar bgr, double brightness) {
+  cv::Mat m(32, 32, CV_8UC3, bgr * brightness);
+  cv::Mat noise(m.size(), CV_8UC3);
+  cv::theRNG().state = 4;
+  cv::randu(noise, 0, 12);
+  return m + noise;
+}
+
+// What color_histogram.hpp claims: hue-saturation ignores the brightness a light change scales.
+TEST(ColorMemory, HueSaturationHistogramOfTheSameClothAtHalfTheLightStaysAbovePointNine) {
+  const HsBins bins;
+  const cv::Rect all(0, 0, 32, 32);
+  const auto day = patch_histogram(hs_bin_image(cloth({150, 70, 40}, 1.0), bins), all, bins.count());
+  const auto dusk = patch_histogram(hs_bin_image(cloth({150, 70, 40}, 0.5), bins), all, bins.count());
+  const auto red = patch_histogram(hs_bin_image(cloth({40, 50, 170}, 1.0), bins), all, bins.count());
+  EXPECT_GT(bhattacharyya_coefficient(day, dusk), 0.9);
+  EXPECT_LT(bhattacharyya_coefficient(day, red), 0.2);
+  EXPECT_NEAR(bhattacharyya_coefficient(day, day), 1.0, 1e-6);
+}
+
+TEST(CueCommon, DetectionLevelRisesWhileDetectingAndIsCapped) {
+  DetectionLevel level(0.25, 0.1, 1.0, 0.5);
+  EXPECT_DOUBLE_EQ(level.update(0.9), 0.25);
+  EXPECT_DOUBLE_EQ(level.update(0.9), 0.5);
+  for (int i = 0; i < 10; ++i) level.update(0.9);
+  EXPECT_DOUBLE_EQ(level.level(), 1.0) << "capped";
+  EXPECT_NEAR(level.update(0.1), 0.9, 1e-12) << "falls when nothing is detected";
+}
+
+TEST(CueCommon, PatchAtTheBorderIsShiftedInsideAndAnImageSmallerThanThePatchIsAnError) {
+  EXPECT_EQ(patch_at(2, 300, 32, {320, 240}), cv::Rect(0, 208, 32, 32));
+  EXPECT_THROW(patch_at(5, 5, 32, {16, 16}), std::invalid_argument);
+}
+
+TEST(ColorMemoryNode, ScoresTheRememberedColourAboveTheFloor) {
+  SyntheticCeiling scene;
+  const auto robot = scene.robot_path();
+  const cv::Mat frame = scene.render(0, scene.floor(), robot);
+  const auto person = scene.person_at(0);
+  // The robot's known colours (as pipelines/ksera_localization.yaml gives them): its particle scores, the floor's does not.
+  NodeHarness h("color_memory",
+                {{"patch", "20"}, {"reference_bgr", "[218, 220, 222, 218, 220, 222, 70, 70, 75, 30, 40, 225]"}, {"rise", "1"}});
+  h.feed("image", 0, image_of(frame));
+  h.feed("particles", 0, particles_at({{robot[0].u, robot[0].v}, {person.u, person.v}, {300, 20}}));
+  h.run();
+  const auto s = h.values<ParticleSet>("scores").at(0);
+  EXPECT_GT(s.particles[0].weight, 0.5) << "on the robot";
+  EXPECT_LT(s.particles[1].weight, 0.2) << "on the person";
+  EXPECT_LT(s.particles[2].weight, 0.2) << "on the floor";
+}
+
+TEST(ColorMemoryNode, ImageSmallerThanThePatchIsAnErrorNamingTheParameter) {
+  NodeHarness h("color_memory", {{"patch", "32"}, {"reference_bgr", "[0, 0, 255]"}});
+  h.feed("image", 0, image_of(cv::Mat(16, 16, CV_8UC3, cv::Scalar(0, 0, 255))));
+  h.feed("particles", 0, particles_at({{8, 8}}));
+  try {
+    h.run();
+    FAIL() << "a 16x16 image with a 32-px patch was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("smaller than parameter 'patch' = 32 px"));
+  }
+}
+
+TEST(MotionCueNode, ParticlesOnTheMovingBlobScoreAndRaiseTheMovingFlag) {
+  SyntheticCeiling scene;
+  scene.with_robot = false;
+  cv::theRNG().state = 5;  // the frames' sensor noise, the same whichever tests ran before
+  const cv::Mat floor = scene.floor();
+  NodeHarness h("motion_cue", {{"patch", "20"}, {"rise", "1"}, {"scale", "1"}});
+  const int frames = 40;
+  for (int k = 0; k < frames; ++k) {
+    const Timestamp t = seconds_to_ns(k / scene.fps);
+    // The floor alone first (the background is learnt), then the person walks in.
+    const cv::Mat frame = k < 30 ? floor.clone() : scene.render(k, floor, {});
+    const auto p = scene.person_at(k / scene.fps);
+    h.feed("image", t, image_of(frame));
+    h.feed("particles", t, particles_at({{p.u, p.v}, {p.u + 100 > 300 ? p.u - 100 : p.u + 100, p.v}}));
+  }
+  h.run();
+  const auto scores = h.values<ParticleSet>("scores");
+  const auto moving = h.values<Flag>("moving");
+  ASSERT_EQ(scores.size(), static_cast<std::size_t>(frames));
+  EXPECT_GT(scores.back().particles[0].weight, 0.9) << "on the person";
+  EXPECT_LT(scores.back().particles[1].weight, 0.25) << "100 px away (sensor noise only)";
+  EXPECT_FALSE(moving[20].value) << "static floor";
+  EXPECT_TRUE(moving.back().value);
+}
+
+TEST(ShapeMemoryNode, LearntKeypointsScoreTheTargetInTheNextFrame) {
+  // A textured target (a chessboard patch) on a plain floor moves 3 px between frames.
+  auto frame_with_target = [](int dx) {
+    cv::Mat img(240, 320, CV_8UC3, cv::Scalar(120, 125, 130));
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        if ((r + c) % 2) cv::rectangle(img, cv::Rect(140 + dx + 6 * c, 100 + 6 * r, 6, 6), cv::Scalar(20, 30, 200), cv::FILLED);
+    // A different texture elsewhere: seeded random dots (ORB's edge keypoints on a plain dark disc would
+    // match a chessboard's outer edges; a different texture is what the memory must tell apart).
+    cv::RNG rng(11);
+    for (int i = 0; i < 40; ++i)
+      cv::circle(img, {rng.uniform(44, 76), rng.uniform(164, 196)}, rng.uniform(1, 3), cv::Scalar(rng.uniform(0, 255), 90, 60), cv::FILLED);
+    return img;
+  };
+  NodeHarness h("shape_memory", {{"patch", "32"}, {"rise", "1"}, {"target_id", "1"}, {"learn_confidence", "0.5"}});
+  h.back_edge("estimate");
+  Tracks at_target;
+  at_target.items.push_back(Track{1, Box{140, 100, 24, 24}, 0.9});
+  for (int k = 0; k < 3; ++k) {
+    const Timestamp t = seconds_to_ns(0.1 * (k + 1));
+    // As pf_update would: an estimate stamped with each frame, which the memory learns from in that frame.
+    h.feed("estimate", t, at_target);
+    h.feed("image", t, image_of(frame_with_target(3 * k)));
+    h.feed("particles", t, particles_at({{152.0 + 3 * k, 112}, {60, 180}, {260, 60}}));
+  }
+  h.run();
+  const auto s = h.values<ParticleSet>("scores");
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_GT(s[2].particles[0].weight, 0.5) << "on the learnt target";
+  EXPECT_LT(s[2].particles[1].weight, s[2].particles[0].weight / 2) << "on another texture";
+  EXPECT_DOUBLE_EQ(s[2].particles[2].weight, 0.0) << "on plain floor";
+}
+
+class ShapeNetwork : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = fresh_temp_dir("shape_nn"); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ShapeNetwork, TrainedOnBlobsItScoresABlobAboveTheFloor) {
+  SyntheticCeiling scene;
+  scene.with_robot = false;
+  const cv::Mat floor = scene.floor();
+  std::vector<cv::Rect> patches;
+  std::vector<float> labels;
+  cv::Mat features;
+  for (int k = 0; k < 60; k += 2) {
+    const cv::Mat frame = scene.render(k, floor, {});
+    const auto p = scene.person_at(k / scene.fps);
+    const std::vector<cv::Rect> rects{patch_at(p.u, p.v, 32, frame.size()), patch_at(p.u + 60, p.v + 40, 32, frame.size()),
+                                      patch_at(p.u - 70, p.v - 30, 32, frame.size())};
+    features.push_back(shrunk_patch_features(shrink_for_patches(frame, 32, 12), shrunk_corners(rects, 32, 12), 12));
+    labels.insert(labels.end(), {1.0f, 0.0f, 0.0f});
+  }
+  const auto net = train_shape_network(features, labels, {12, 16}, 200);
+  const cv::Mat test_frame = scene.render(75, floor, {});  // a frame not trained on
+  const auto p = scene.person_at(75 / scene.fps);
+  const std::vector<cv::Rect> rects{patch_at(p.u, p.v, 32, test_frame.size()), patch_at(40, 200, 32, test_frame.size())};
+  const auto s = score_patches(*net, shrunk_patch_features(shrink_for_patches(test_frame, 32, 12), shrunk_corners(rects, 32, 12), 12));
+  EXPECT_GT(s[0], 0.7) << "the person";
+  EXPECT_LT(s[1], 0.3) << "the floor";
+}
+
+TEST_F(ShapeNetwork, ModelFileThatDoesNotMatchTheNetworkIsAnErrorNamingBothLayouts) {
+  cv::Mat features(4, 64, CV_32F);
+  cv::randu(features, 0, 1);
+  const auto net = train_shape_network(features, {1, 0, 1, 0}, {8, 4}, 5);  // side 8: 64 inputs
+  const auto file = dir_ / "side8.yml";
+  net->save(file.string());
+  NodeHarness h("shape_nn", {{"model", file.string()}, {"side", "12"}});
+  try {
+    h.run();
+    FAIL() << "a 64-input network was accepted for 12x12 patches";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("has 64 inputs and 1 outputs, but patches of side 12 need 144 inputs"));
+  }
+  std::ofstream(dir_ / "garbage.yml") << "%YAML:1.0\nnot_a_network: 3\n";
+  NodeHarness g("shape_nn", {{"model", (dir_ / "garbage.yml").string()}});
+  EXPECT_THROW(g.run(), std::exception);
+}
+
+TEST(PfNodes, ZeroParticlesIsRejectedBeforeAnythingRuns) {
+  try {
+    NodeHarness("pf_predict", {{"model", "person"}, {"particles", "0"}}).run();
+    FAIL() << "particles: 0 was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("particles"));
+  }
+}
+
+TEST(PfNodes, WeightsForADifferentParticleSetAreAnError) {
+  NodeHarness h("pf_update");
+  h.feed("predicted", 0, particles_at({{1, 1}, {2, 2}}));
+  h.feed("weights", 0, particles_at({{1, 1}}));
+  try {
+    h.run();
+    FAIL() << "1 weight for 2 particles was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'weights' has 1 particles but 'predicted' has 2"));
+  }
+}
+
+TEST(PfNodes, EmptyPredictedSetIsAnError) {
+  NodeHarness h("pf_update");
+  h.feed("predicted", 0, ParticleSet{});
+  h.feed("weights", 0, ParticleSet{});
+  try {
+    h.run();
+    FAIL() << "an empty particle set was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("predicted particle set is empty"));
+  }
+}
+
+}  // namespace
+}  // namespace percept::testing

@@ -1,0 +1,160 @@
+// The shipped pipelines/ksera_localization.yaml, run by the real executor with the built plugins on
+// a synthetic ceiling recording with known answers (synthetic_ceiling.hpp): the person's filter
+// converges and tracks the blob within a few pixels, never sits on the moving robot, and the robot's
+// filter finds the robot's heading from its commanded motion. The shape network is first trained by
+// shape_nn_trainer on a different synthetic recording (another floor, start and phase).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "pipeline_runner.hpp"
+#include "synthetic_ceiling.hpp"
+#include "tracking/mot_file.hpp"
+
+namespace percept::testing {
+namespace {
+
+constexpr int kConvergedBy = 30;  // frames (2 s at 15 fps)
+
+Graph graph_of_file(const std::filesystem::path& pipeline, const std::map<std::string, std::string>& variables,
+                    const std::string& variant = "") {
+  PipelineRequest request;
+  request.path = pipeline;
+  request.variables = variables;
+  request.variant = variant;
+  LoadedPipeline loaded = load_pipeline(request);
+  return build_graph(loaded.file.name, loaded.nodes, test_registry());
+}
+
+class KseraLocalization : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    setenv("PERCEPT_PLUGIN_PATH", PERCEPT_PLUGIN_DIR, 1);
+    root_ = fresh_temp_dir("ksera");
+    SyntheticCeiling train;
+    train.seed = 31;
+    train.person_phase = 2.0;
+    train.robot_start = {240, 60, 3.5};
+    train.frames = 150;
+    train.write(root_ / "train");
+    scene_.write(root_ / "test");
+    // shape_nn_trainer on the training recording.
+    std::ofstream(root_ / "train.yaml")
+        << "pipeline: train_shape_nn\nnodes:\n"
+           "  video: {type: video_source, params: {source: \"${input}/ceiling.avi\", timestamps: fps, fps: 15, live: \"no\"}}\n"
+           "  truth: {type: mot_source, params: {path: \"${input}/gt.txt\", fps: 15}}\n"
+           "  trainer: {type: shape_nn_trainer, inputs: {image: video.image, truth: truth.tracks}, params: {path: \"${out}/shape_nn.yml\", "
+           "patch: 32, every: 2}}\n";
+    Graph g = graph_of_file(root_ / "train.yaml", {{"input", (root_ / "train").string()}, {"out", root_.string()}});
+    Executor(g, {}).run();
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(root_); }
+
+  static std::filesystem::path run(const std::string& variant) {
+    const auto out = root_ / ("out_" + (variant.empty() ? std::string("base") : variant));
+    std::filesystem::create_directories(out);
+    Graph g = graph_of_file(std::filesystem::path(PERCEPT_SOURCE_DIR) / "pipelines" / "ksera_localization.yaml",
+                            {{"input", (root_ / "test").string()},
+                             {"out", out.string()},
+                             {"camera", ""},  // the synthetic robot's speed is in pixels per second
+                             {"model", (root_ / "shape_nn.yml").string()},
+                             {"patch", "32"},
+                             {"box", "32"},
+                             {"fx", "100"},
+                             {"fy", "100"},
+                             {"cx", "159.5"},
+                             {"cy", "119.5"},
+                             {"camera_height", "1"}},
+                            variant);
+    Executor(g, {}).run();
+    return out;
+  }
+
+  static inline std::filesystem::path root_;
+  static inline SyntheticCeiling scene_;
+};
+
+// Pixel error of the person's track per frame (frames without a track: +inf).
+std::vector<double> person_errors(const std::filesystem::path& out, const SyntheticCeiling& scene) {
+  std::vector<double> error(static_cast<std::size_t>(scene.frames), std::numeric_limits<double>::infinity());
+  for (const auto& row : tracking::read_mot_file((out / "tracks.txt").string())) {
+    const auto truth = scene.person_at((row.frame - 1) / scene.fps);
+    error[static_cast<std::size_t>(row.frame - 1)] =
+        std::hypot(row.box.x + row.box.width / 2 - truth.u, row.box.y + row.box.height / 2 - truth.v);
+  }
+  return error;
+}
+
+// The person walks 4.2 px per frame; the seed's random walk has no velocity, so the estimate trails
+// the blob by a few pixels while it walks (measured: 6.9 px on average with Sigma-Pi; the blob is
+// 20 x 32 px). The product variant follows closer (the measurement is in README.md).
+TEST_F(KseraLocalization, PersonFilterConvergesWithinThirtyFramesAndStaysWithinTenPixels) {
+  const auto out = run("");
+  const auto error = person_errors(out, scene_);
+  double sum = 0, worst = 0;
+  for (int k = kConvergedBy; k < scene_.frames; ++k) {
+    ASSERT_TRUE(std::isfinite(error[static_cast<std::size_t>(k)])) << "no person track in frame " << k + 1;
+    sum += error[static_cast<std::size_t>(k)];
+    worst = std::max(worst, error[static_cast<std::size_t>(k)]);
+  }
+  const double mean = sum / (scene_.frames - kConvergedBy);
+  EXPECT_LT(mean, 10.0) << "mean error over frames " << kConvergedBy + 1 << "-" << scene_.frames;
+  EXPECT_LT(worst, 25.0);
+  const std::string metrics = read_file(out / "clear_mot.json");
+  EXPECT_NE(metrics.find("\"rule\""), std::string::npos) << metrics;
+}
+
+// The product of the four activations is sharper than eq. 4's sum of terms: the posterior narrows
+// on the blob and the walk's lag shrinks (measured: 3.5 px).
+TEST_F(KseraLocalization, ProductVariantTracksWithinFivePixelsOnAverage) {
+  const auto error = person_errors(run("product"), scene_);
+  double sum = 0;
+  for (int k = kConvergedBy; k < scene_.frames; ++k) {
+    ASSERT_TRUE(std::isfinite(error[static_cast<std::size_t>(k)])) << "no person track in frame " << k + 1;
+    sum += error[static_cast<std::size_t>(k)];
+  }
+  EXPECT_LT(sum / (scene_.frames - kConvergedBy), 5.0);
+}
+
+TEST_F(KseraLocalization, PersonTrackNeverSitsOnTheMovingRobot) {
+  const auto out = run("");
+  const auto robot = scene_.robot_path();
+  int tracked = 0;
+  for (const auto& row : tracking::read_mot_file((out / "tracks.txt").string())) {
+    const auto& r = robot[static_cast<std::size_t>(row.frame - 1)];
+    const double to_robot = std::hypot(row.box.x + row.box.width / 2 - r.u, row.box.y + row.box.height / 2 - r.v);
+    EXPECT_GT(to_robot, 12.0) << "frame " << row.frame << ": the person's track is on the robot";
+    ++tracked;
+  }
+  EXPECT_GT(tracked, scene_.frames / 2);
+}
+
+TEST_F(KseraLocalization, RobotFilterRecoversItsHeadingFromCommandedMotion) {
+  const auto out = run("");
+  const auto robot = scene_.robot_path();
+  // robot_pose.csv (csv_sink of pf_update.pose): t, x, y, heading, frame.
+  const auto lines = read_lines(out / "robot_pose.csv");
+  ASSERT_GT(lines.size(), static_cast<std::size_t>(scene_.frames / 2));
+  int checked = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    std::stringstream row(lines[i]);
+    std::string t, x, y, heading;
+    std::getline(row, t, ',');
+    std::getline(row, x, ',');
+    std::getline(row, y, ',');
+    std::getline(row, heading, ',');
+    const int k = static_cast<int>(std::lround(std::stod(t) * scene_.fps));
+    if (k < 45) continue;
+    const auto& r = robot[static_cast<std::size_t>(k)];
+    EXPECT_LT(std::hypot(std::stod(x) - r.u, std::stod(y) - r.v), 6.0) << "frame " << k + 1;
+    EXPECT_LT(std::fabs(std::remainder(std::stod(heading) - r.heading, 2 * std::numbers::pi)), 15 * std::numbers::pi / 180)
+        << "frame " << k + 1 << ": heading " << heading << " rad, true " << r.heading;
+    ++checked;
+  }
+  EXPECT_GT(checked, 30);
+}
+
+}  // namespace
+}  // namespace percept::testing
