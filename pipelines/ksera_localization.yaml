@@ -16,7 +16,8 @@
 #   percept run pipelines/ksera_localization.yaml --set input=rec/ksera_person_moving --out out/ksera
 #
 # Writes tracks.txt (the person, id 1, MOTChallenge), robot_tracks.txt (id 100), robot_pose.csv (the
-# robot filter's x, y, heading per frame) and clear_mot.json (floor-distance gate 0.3 m, person only).
+# robot filter's x, y, heading per frame) and clear_mot.json (floor-distance gate 0.3 m between the track's floor position, through the
+# recording's camera calibration, and gt.txt's; the person only).
 pipeline: ksera_localization
 doc: person and robot localization from a ceiling camera (particle filters, four cues, Sigma-Pi; seed 001)
 defaults:
@@ -27,12 +28,7 @@ defaults:
   box: 40
   model: config/ksera/shape_nn.yml
   camera: "${input}/ceiling_camera.yaml"
-  # ceiling_camera.yaml's pinhole part, for clear_mot's floor-distance rule
-  fx: 250
-  fy: 250
-  cx: 319.5
-  cy: 239.5
-  camera_height: 2.9
+  match_rule: floor_distance
 nodes:
   video:
     type: video_source
@@ -130,13 +126,8 @@ nodes:
     params:
       ground_truth: "${input}/gt.txt"
       fps: "${fps}"
-      rule: floor_distance
+      rule: "${match_rule}"
       gate_m: 0.3
-      fx: "${fx}"
-      fy: "${fy}"
-      cx: "${cx}"
-      cy: "${cy}"
-      camera_height_m: "${camera_height}"
       target_id: 1
       path: "${out}/clear_mot.json"
 variants:
@@ -168,3 +159,14 @@ variants:
     doc: the offline-trained shape network alone weighs the person's particles
     nodes:
       person_update: {inputs: {weights: person_nn.scores}}
+  overlay:
+    doc: "also write the ceiling view annotated as the seed's Figure 2: both particle clouds (the robot's with headings), both tracks, the ground truth"
+    nodes:
+      truth:
+        type: mot_source
+        params: {path: "${input}/gt.txt", fps: "${fps}"}
+      overlay:
+        type: overlay_writer
+        inputs: {image: video.image, truth: truth.tracks, tracks: person_update.tracks, robot_tracks: robot_update.tracks,
+                 particles: person_update.particles, robot_particles: robot_update.particles}
+        params: {path: "${out}/overlay.mp4", fps: "${fps}", still_every: 2, camera: "${camera}"}

@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "percept/runtime/executor.hpp"
 #include "percept/runtime/pipeline.hpp"
@@ -26,10 +28,22 @@ inline Registry& test_registry() {
   return *r;
 }
 
+// A new folder under the system's temporary directory, removed when the test program ends (set
+// PERCEPT_KEEP_TEST_DIRS=1 to keep them for a look).
 inline std::filesystem::path fresh_temp_dir(const std::string& tag) {
+  struct Made {
+    std::vector<std::filesystem::path> dirs;
+    ~Made() {
+      if (std::getenv("PERCEPT_KEEP_TEST_DIRS") != nullptr) return;
+      std::error_code ignored;
+      for (const auto& d : dirs) std::filesystem::remove_all(d, ignored);
+    }
+  };
+  static Made made;
   static std::mt19937_64 rng{std::random_device{}()};
   auto dir = std::filesystem::temp_directory_path() / ("percept_test_" + tag + "_" + std::to_string(rng()));
   std::filesystem::create_directories(dir);
+  made.dirs.push_back(dir);
   return dir;
 }
 

@@ -14,7 +14,7 @@ target_sources(percept PRIVATE simulate.cpp)
 target_link_libraries(percept PRIVATE percept_scene)
 target_compile_definitions(percept PRIVATE PERCEPT_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 # `percept train`, `eval` and `compare`: the fusion family's evaluation (plugins/fusion) and its reports.
-target_sources(percept PRIVATE train.cpp eval.cpp eval_metrics.cpp eval_faces.cpp csv_cells.cpp eval_report.cpp eval_plots.cpp compare.cpp compare_bootstrap.cpp)
+target_sources(percept PRIVATE train.cpp eval.cpp eval_metrics.cpp eval_faces.cpp csv_cells.cpp eval_report.cpp eval_plots.cpp compare.cpp compare_bootstrap.cpp compare_tracks.cpp)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(percept PRIVATE percept_fusion_math opencv_imgproc opencv_imgcodecs)
 install(TARGETS percept RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -13,16 +13,19 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <atomic>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
 #include "commands.hpp"
 #include "compare_bootstrap.hpp"
+#include "compare_tracks.hpp"
 #include "eval_faces.hpp"
 #include "eval_plots.hpp"
 #include "eval_report.hpp"
@@ -39,6 +42,7 @@ struct Job {
   std::filesystem::path recording, out;
   int code = -1;
   std::vector<ScoredPeriod> periods;
+  std::optional<ClearMotTotals> tracks;  // a tracking pipeline's run (clear_mot.json, no estimates.csv)
   std::string error;
 };
 
@@ -166,7 +170,7 @@ int compare_variants(const CompareArgs& args) {
 
   std::vector<Job> jobs;
   for (const auto& rec : *recordings)
-    for (const auto& v : variants) jobs.push_back(Job{v, rec, out / "runs" / v / rec.filename(), -1, {}, {}});
+    for (const auto& v : variants) jobs.push_back(Job{v, rec, out / "runs" / v / rec.filename(), -1, {}, {}, {}});
   std::atomic<std::size_t> next{0};
   std::mutex print;
   std::size_t done = 0;
@@ -182,7 +186,10 @@ int compare_variants(const CompareArgs& args) {
       job.code = reused ? 0 : spawn_and_wait(argv, job.out / "run.log");
       if (job.code == 0) {
         try {
-          job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period));
+          if (!std::filesystem::exists(job.out / "estimates.csv") && std::filesystem::exists(job.out / "clear_mot.json"))
+            job.tracks = read_clear_mot_json(job.out / "clear_mot.json");
+          else
+            job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period));
         } catch (const std::exception& e) {
           job.error = e.what();
         }
@@ -226,6 +233,39 @@ int compare_variants(const CompareArgs& args) {
       members[l].push_back(r);
     }
   }
+  std::string command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
+                                    args.split == "test" ? "" : " --split " + args.split);
+  if (args.by != "condition") command += " --by " + args.by;
+  for (const auto& s : args.pipeline.sets) command += " --set " + s;
+  // With one key the columns read better as its values alone.
+  auto column = [&](const std::string& c) { return keys.size() == 1 && !keys.count("*") && c != "all" ? c.substr(c.find('=') + 1) : c; };
+  std::string csv = "metric,variant,condition,recordings,periods,value,difference,lo95,hi95\n";
+  std::string md = fmt::format("```sh\n{}\n```\n\n{} recordings of `{}`.\n", command, recordings->size(),
+                               (std::filesystem::path(args.dataset) / args.split).string());
+
+  if (std::all_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.tracks.has_value(); })) {
+    std::vector<std::vector<ClearMotTotals>> totals(variants.size(), std::vector<ClearMotTotals>(recordings->size()));
+    for (std::size_t i = 0; i < jobs.size(); ++i) totals[i % variants.size()][i / variants.size()] = *jobs[i].tracks;
+    std::vector<std::string> columns;
+    std::vector<std::vector<std::size_t>> column_members;
+    for (const auto& c : conditions) columns.push_back(column(c)), column_members.push_back(members[c]);
+    md += tracks_markdown(variants, columns, column_members, totals, args.resamples, args.seed, csv);
+    write_text_file((out / "compare.csv").string(), csv);
+    write_text_file((out / "compare.md").string(), md);
+    fmt::print("{}\nwritten to {} (compare.csv, compare.md)\n", md, out.string());
+    return kExitOk;
+  }
+  if (std::any_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.tracks.has_value(); })) {
+    fmt::print(stderr, "error: some runs wrote estimates.csv and others only clear_mot.json: compare variants of one kind\n");
+    return kExitInvalid;
+  }
+  md.pop_back();  // the estimates' tables say more of the recordings first
+  md.pop_back();
+  md += fmt::format(
+      "; differences are to `{}` with paired bootstrap 95% intervals ({} resamples over the recordings of each condition, "
+      "over its seconds when it has one).\n",
+      variants[0], args.resamples);
+
   // metrics[v][r]: variant v on recording r.
   std::vector<std::vector<Metrics>> per_recording(variants.size(), std::vector<Metrics>(recordings->size()));
   for (std::size_t i = 0; i < jobs.size(); ++i) per_recording[i % variants.size()][i / variants.size()] = summarize(jobs[i].periods);
@@ -252,17 +292,6 @@ int compare_variants(const CompareArgs& args) {
     return paired_bootstrap(units, args.resamples, args.seed);
   };
 
-  std::string command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
-                                    args.split == "test" ? "" : " --split " + args.split);
-  if (args.by != "condition") command += " --by " + args.by;
-  for (const auto& s : args.pipeline.sets) command += " --set " + s;
-  // With one key the columns read better as its values alone.
-  auto column = [&](const std::string& c) { return keys.size() == 1 && !keys.count("*") && c != "all" ? c.substr(c.find('=') + 1) : c; };
-  std::string csv = "metric,variant,condition,recordings,periods,value,difference,lo95,hi95\n";
-  std::string md = fmt::format(
-      "```sh\n{}\n```\n\n{} recordings of `{}`; differences are to `{}` with paired bootstrap 95% intervals ({} resamples over "
-      "the recordings of each condition, over its seconds when it has one).\n",
-      command, recordings->size(), (std::filesystem::path(args.dataset) / args.split).string(), variants[0], args.resamples);
   std::string html_tables;
   for (const MetricDef& def : kMetrics) {
     auto show = [&](double v) { return def.percent ? percent(v) : fixed(v); };

@@ -209,16 +209,26 @@ void write_tracks(const Tracks& m, ByteWriter& w) {
     w.i32(t.id);
     write_box(t.box, w);
     w.f64(t.confidence);
+    w.boolean(t.floor.has_value());
+    if (t.floor) {
+      w.f64(t.floor->x);
+      w.f64(t.floor->y);
+    }
   }
 }
 
-Tracks read_tracks(ByteReader& r, std::uint32_t) {
+// Version 1 had no floor position.
+Tracks read_tracks(ByteReader& r, std::uint32_t version) {
   Tracks m;
-  m.items.resize(r.count(44));
+  m.items.resize(r.count(version == 1 ? 44 : 45));
   for (auto& t : m.items) {
     t.id = r.i32();
     t.box = read_box(r);
     t.confidence = r.f64();
+    if (version >= 2 && r.boolean()) {
+      const double x = r.f64();
+      t.floor = FloorPosition{x, r.f64()};
+    }
   }
   return m;
 }
@@ -287,7 +297,7 @@ std::vector<Serializer> standard_serializers() {
   s.push_back(make_serializer<FusedEstimate>(1, write_fused, read_fused));
   s.push_back(make_serializer<TimeDifferences>(1, write_time_differences, read_time_differences));
   s.push_back(make_serializer<Detections>(1, write_detections, read_detections));
-  s.push_back(make_serializer<Tracks>(1, write_tracks, read_tracks));
+  s.push_back(make_serializer<Tracks>(2, write_tracks, read_tracks));
   s.push_back(make_serializer<Pose2D>(1, write_pose, read_pose));
   s.push_back(make_serializer<ParticleSet>(1, write_particles, read_particles));
   s.push_back(make_serializer<Flag>(1, write_flag, read_flag));

@@ -47,6 +47,18 @@ double ClearMotCounts::idf1() const { return ratio(2.0 * static_cast<double>(id_
 double ClearMotCounts::idp() const { return ratio(static_cast<double>(id_true_positives), predictions); }
 double ClearMotCounts::idr() const { return ratio(static_cast<double>(id_true_positives), objects); }
 
+std::vector<Labeled> labeled(const std::vector<MotRow>& rows) {
+  std::vector<Labeled> out;
+  for (const MotRow& r : rows) out.push_back(Labeled{r.id, r.box, floor_position(r)});
+  return out;
+}
+
+std::vector<Labeled> labeled(const Tracks& tracks) {
+  std::vector<Labeled> out;
+  for (const Track& t : tracks.items) out.push_back(Labeled{t.id, t.box, t.floor});
+  return out;
+}
+
 ClearMotAccumulator::ClearMotAccumulator(MatchRule rule, int target_id) : rule_(std::move(rule)), target_id_(target_id) {}
 
 void ClearMotAccumulator::update(int frame, const std::vector<Labeled>& truth, const std::vector<Labeled>& hypotheses) {
@@ -58,7 +70,7 @@ void ClearMotAccumulator::update(int frame, const std::vector<Labeled>& truth, c
   for (const Labeled& h : hypotheses) hypothesis_ids.push_back(h.id);
   CostMatrix d(static_cast<int>(scored.size()), static_cast<int>(hypotheses.size()));
   for (int i = 0; i < d.rows(); ++i)
-    for (int j = 0; j < d.cols(); ++j) d(i, j) = rule_.gated(scored[i]->box, hypotheses[j].box);
+    for (int j = 0; j < d.cols(); ++j) d(i, j) = rule_.gated(*scored[i], hypotheses[j]);
   update(frame, truth_ids, hypothesis_ids, d);
 }
 
@@ -177,14 +189,12 @@ ClearMotCounts score_sequence(const MotFrames& truth, const MotFrames& hypothese
   std::set<int> frames;
   for (const auto& [f, rows] : truth) frames.insert(f);
   for (const auto& [f, rows] : hypotheses) frames.insert(f);
-  auto labeled = [](const MotFrames& all, int f) {
-    std::vector<Labeled> out;
-    if (auto it = all.find(f); it != all.end())
-      for (const MotRow& r : it->second) out.push_back(Labeled{r.id, r.box});
-    return out;
+  auto rows_of = [](const MotFrames& all, int f) {
+    const auto it = all.find(f);
+    return it != all.end() ? labeled(it->second) : std::vector<Labeled>{};
   };
   ClearMotAccumulator acc(rule, target_id);
-  for (int f : frames) acc.update(f, labeled(truth, f), labeled(hypotheses, f));
+  for (int f : frames) acc.update(f, rows_of(truth, f), rows_of(hypotheses, f));
   return acc.counts();
 }
 

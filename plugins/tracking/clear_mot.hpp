@@ -55,11 +55,9 @@ struct ClearMotCounts {
   std::int64_t id_false_negatives() const { return objects - id_true_positives; }
 };
 
-// An object or hypothesis in one frame.
-struct Labeled {
-  int id = 0;
-  Box box;
-};
+// The rows of one frame as objects or hypotheses.
+std::vector<Labeled> labeled(const std::vector<MotRow>& rows);
+std::vector<Labeled> labeled(const Tracks& tracks);
 
 class ClearMotAccumulator {
  public:

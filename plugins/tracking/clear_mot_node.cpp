@@ -35,18 +35,6 @@ std::string json_string(std::string_view s) {
   return out + "\"";
 }
 
-std::vector<Labeled> labeled(const Tracks& tracks) {
-  std::vector<Labeled> out;
-  for (const Track& t : tracks.items) out.push_back(Labeled{t.id, t.box});
-  return out;
-}
-
-std::vector<Labeled> labeled(const std::vector<MotRow>& rows) {
-  std::vector<Labeled> out;
-  for (const MotRow& r : rows) out.push_back(Labeled{r.id, r.box});
-  return out;
-}
-
 }  // namespace
 
 class ClearMot final : public Node {
@@ -58,19 +46,12 @@ class ClearMot final : public Node {
         .param(ParamSpec::path("ground_truth", "the MOTChallenge gt.txt to score against"))
         .param(
             ParamSpec::real("fps", "frame rate of the ground truth's video: frame f is at t = (f - 1)/fps").greater_than(0).in_unit("Hz"))
-        .param(
-            ParamSpec::choice("rule", {"iou", "floor_distance"}, "when a track may match an object: box overlap, or distance on the floor")
-                .defaults_to("iou"))
+        .param(ParamSpec::choice("rule", {"iou", "floor_distance"},
+                                 "when a track may match an object: box overlap, or distance between floor points (gt.txt's x, y and the "
+                                 "track's floor position)")
+                   .defaults_to("iou"))
         .param(ParamSpec::real("iou_threshold", "rule iou: the least IoU of a match").defaults_to(0.5).range(0, 1).greater_than(0))
         .param(ParamSpec::real("gate_m", "rule floor_distance: the farthest a match may be").defaults_to(0.3).greater_than(0).in_unit("m"))
-        .param(ParamSpec::real("fx", "rule floor_distance: ceiling camera focal length along u").defaults_to(0.0).at_least(0).in_unit("px"))
-        .param(ParamSpec::real("fy", "rule floor_distance: ceiling camera focal length along v").defaults_to(0.0).at_least(0).in_unit("px"))
-        .param(ParamSpec::real("cx", "rule floor_distance: principal point u").defaults_to(0.0).in_unit("px"))
-        .param(ParamSpec::real("cy", "rule floor_distance: principal point v").defaults_to(0.0).in_unit("px"))
-        .param(ParamSpec::real("camera_height_m", "rule floor_distance: height of the camera above the floor")
-                   .defaults_to(0.0)
-                   .at_least(0)
-                   .in_unit("m"))
         .param(ParamSpec::integer("target_id", "score this ground-truth id only (KSERA: the person, 1); 0 scores every object")
                    .defaults_to(0)
                    .at_least(0))
@@ -89,12 +70,8 @@ class ClearMot final : public Node {
       threshold_ = {"iou_threshold", ctx.param<double>("iou_threshold")};
       match = iou_rule(threshold_.second);
     } else {
-      FloorCalibration c{ctx.param<double>("fx"), ctx.param<double>("fy"), ctx.param<double>("cx"), ctx.param<double>("cy"),
-                         ctx.param<double>("camera_height_m")};
-      if (c.fx <= 0 || c.fy <= 0 || c.camera_height_m <= 0)
-        ctx.fail("rule floor_distance needs the ceiling camera's calibration: set fx, fy (pixels), cx, cy and camera_height_m (metres)");
       threshold_ = {"gate_m", ctx.param<double>("gate_m")};
-      match = floor_distance_rule(c, threshold_.second);
+      match = floor_distance_rule(threshold_.second);
     }
     accumulator_.emplace(std::move(match), ctx.param<int>("target_id"));
   }
@@ -135,7 +112,11 @@ class ClearMot final : public Node {
     std::vector<Labeled> truth;
     if (next_truth_ != truth_.end() && next_truth_->first == frame) truth = labeled((next_truth_++)->second);
     const Tracks* tracks = ctx.get(kTracks);
-    accumulator_->update(frame, truth, tracks != nullptr ? labeled(*tracks) : std::vector<Labeled>{});
+    try {
+      accumulator_->update(frame, truth, tracks != nullptr ? labeled(*tracks) : std::vector<Labeled>{});
+    } catch (const std::invalid_argument& e) {
+      ctx.fail(fmt::format("frame {}: {}", frame, e.what()));
+    }
     last_frame_ = frame;
     last_time_ = t;
   }

@@ -10,7 +10,7 @@
 
 namespace percept::tracking {
 
-double MatchRule::gated(const Box& truth, const Box& hypothesis) const {
+double MatchRule::gated(const Labeled& truth, const Labeled& hypothesis) const {
   const double d = distance(truth, hypothesis);
   return d <= max_distance ? d : kForbidden;  // NaN compares false: never a match
 }
@@ -28,20 +28,23 @@ MatchRule iou_rule(double iou_threshold) {
     throw std::invalid_argument(fmt::format("iou_threshold must be in (0, 1], got {}", iou_threshold));
   // Computed as py-motmetrics does (distance 1 - IoU against 1 - threshold), so pairs exactly at
   // the threshold fall on the same side.
-  return MatchRule{"iou", "1-IoU", 1.0 - iou_threshold, [](const Box& t, const Box& h) { return 1.0 - iou(t, h); }};
+  return MatchRule{"iou", "1-IoU", 1.0 - iou_threshold, [](const Labeled& t, const Labeled& h) { return 1.0 - iou(t.box, h.box); }};
 }
 
-MatchRule floor_distance_rule(const FloorCalibration& c, double gate_m) {
-  if (!(c.fx > 0 && c.fy > 0 && c.camera_height_m > 0))
-    throw std::invalid_argument(
-        fmt::format("a floor-distance rule needs fx, fy and camera_height_m above 0, got fx={} fy={} camera_height_m={}", c.fx, c.fy,
-                    c.camera_height_m));
+MatchRule floor_distance_rule(double gate_m) {
   if (!(gate_m > 0)) throw std::invalid_argument(fmt::format("gate_m must be above 0, got {}", gate_m));
-  return MatchRule{"floor_distance", "m", gate_m, [c](const Box& t, const Box& h) {
-                     const auto a = c.to_floor(t.x + t.width / 2, t.y + t.height / 2);
-                     const auto b = c.to_floor(h.x + h.width / 2, h.y + h.height / 2);
-                     return std::hypot(a.x - b.x, a.y - b.y);
-                   }};
+  return MatchRule{
+      "floor_distance", "m", gate_m, [](const Labeled& t, const Labeled& h) {
+        if (!t.floor)
+          throw std::invalid_argument(fmt::format(
+              "ground-truth object {} has no floor point (columns x, y of gt.txt are -1): the floor_distance rule needs them", t.id));
+        if (!h.floor)
+          throw std::invalid_argument(
+              fmt::format("track {} has no floor point: the floor_distance rule needs a tracker that estimates one (pf_update "
+                          "with `camera` set), or rule iou",
+                          h.id));
+        return std::hypot(t.floor->x - h.floor->x, t.floor->y - h.floor->y);
+      }};
 }
 
 }  // namespace percept::tracking

@@ -118,6 +118,19 @@ std::string format_mot_row(const MotRow& r) {
                      r.z);
 }
 
+std::optional<FloorPosition> floor_position(const MotRow& r) {
+  if (r.x == -1 && r.y == -1 && r.z == -1) return std::nullopt;
+  return FloorPosition{r.x, r.y};
+}
+
+MotRow mot_row_of(int frame, const Track& t) {
+  MotRow r{frame, t.id, t.box, t.confidence};
+  if (t.floor) r.x = t.floor->x, r.y = t.floor->y, r.z = 0;
+  return r;
+}
+
+Track track_of(const MotRow& r) { return Track{r.id, r.box, r.confidence, floor_position(r)}; }
+
 MotFrames group_by_frame(const std::vector<MotRow>& rows) {
   MotFrames frames;
   for (const MotRow& r : rows) frames[r.frame].push_back(r);

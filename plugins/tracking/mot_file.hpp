@@ -5,12 +5,14 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "percept/messages/detections.hpp"
+#include "percept/messages/tracks.hpp"
 #include "percept/time.hpp"
 
 namespace percept::tracking {
@@ -36,6 +38,12 @@ std::vector<MotRow> read_mot_file(const std::string& path);
 
 // One line without its newline; numbers in their shortest exact form.
 std::string format_mot_row(const MotRow& row);
+
+// The row's floor point (x, y), unless x, y and z all hold MOT15's "unused" -1.
+std::optional<FloorPosition> floor_position(const MotRow& row);
+// A track as a row of `frame` (its floor point in x, y with z 0, or -1, -1, -1), and back.
+MotRow mot_row_of(int frame, const Track& track);
+Track track_of(const MotRow& row);
 
 // Rows grouped by frame, frames in increasing order, rows of a frame in file order.
 using MotFrames = std::map<int, std::vector<MotRow>>;

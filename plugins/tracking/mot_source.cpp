@@ -27,7 +27,7 @@ class MotSource final : public Node {
       return;
     }
     Tracks tracks;
-    for (const MotRow& r : next_->second) tracks.items.push_back(Track{r.id, r.box, r.confidence});
+    for (const MotRow& r : next_->second) tracks.items.push_back(track_of(r));
     ctx.emit(kTracks, mot_frame_time(next_->first, fps_), std::move(tracks));
     ++next_;
     ++emitted_;

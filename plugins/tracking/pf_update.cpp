@@ -8,9 +8,9 @@
 //
 // The track's box follows the ground truth's convention (the silhouette's bounding box): with a
 // `camera`, the estimate is taken to be at `tracked_height` (the cues see the shoulders and head, or
-// the robot's top), and the box is centred half-way between that point's feet on the floor and its
-// top at `target_height` in the image; a ceiling camera sees a standing person's head well outside
-// their feet, so the raw estimate would sit off the silhouette's centre.
+// the robot's top), that point's feet are the track's floor position (metres, room frame), and the box is centred half-way between that
+// point's feet on the floor and its top at `target_height` in the image; a ceiling camera sees a standing person's head well outside their
+// feet, so the raw estimate would sit off the silhouette's centre.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -79,8 +79,7 @@ class PfUpdate final : public Node {
     const std::vector<double> w = normalized_weights(raw);
     const Estimate e = weighted_mean(predicted, w, box_[0], box_[1]);
     Tracks tracks;
-    if (e.mass_in_box >= ctx.param<double>("min_confidence"))
-      tracks.items.push_back(Track{static_cast<int>(ctx.param<std::int64_t>("id")), box_at(ctx, e.x, e.y), e.mass_in_box});
+    if (e.mass_in_box >= ctx.param<double>("min_confidence")) tracks.items.push_back(track_at(ctx, e.x, e.y, e.mass_in_box));
     ParticleSet weighted = predicted;
     for (std::size_t i = 0; i < w.size(); ++i) weighted.particles[i].weight = w[i];
     ctx.emit(kTracks, ctx.timestamp(), std::move(tracks));
@@ -90,14 +89,17 @@ class PfUpdate final : public Node {
   }
 
  private:
-  Box box_at(const Context& ctx, double x, double y) const {
+  Track track_at(const Context& ctx, double x, double y, double confidence) const {
+    Track t{static_cast<int>(ctx.param<std::int64_t>("id")), {}, confidence, std::nullopt};
     if (camera_) {
       const FloorPoint feet = camera_->floor_of({x, y}, ctx.param<double>("tracked_height"));
       const PixelPoint bottom = camera_->pixel_of_floor(feet, 0.0), top = camera_->pixel_of_floor(feet, ctx.param<double>("target_height"));
       x = (bottom.u + top.u) / 2;
       y = (bottom.v + top.v) / 2;
+      t.floor = FloorPosition{feet.x, feet.y};
     }
-    return Box{x - box_[0] / 2, y - box_[1] / 2, box_[0], box_[1]};
+    t.box = Box{x - box_[0] / 2, y - box_[1] / 2, box_[0], box_[1]};
+    return t;
   }
 
   static void suppress_excluded(const ParticleSet& set, const Tracks& exclude, double margin, std::vector<double>& raw) {

@@ -3,12 +3,34 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 namespace percept::vision {
 namespace {
 
-const cv::Scalar kRed(0, 0, 255), kBlue(255, 0, 0), kGreen(0, 200, 0), kYellow(0, 220, 255), kWhite(255, 255, 255), kGrey(110, 110, 110);
+const cv::Scalar kRed(0, 0, 255), kBlue(255, 0, 0), kGreen(0, 200, 0), kYellow(0, 220, 255), kWhite(255, 255, 255), kGrey(110, 110, 110),
+    kCyan(255, 220, 0), kMagenta(255, 0, 255);
+
+cv::Point at(double x, double y) { return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))}; }
+
+void draw_particles(cv::Mat& img, const ParticleSet& set, const cv::Scalar& colour, bool headings) {
+  constexpr double kHeadingPx = 6;
+  for (const Particle& p : set.particles) {
+    const cv::Point c = at(p.x, p.y);
+    if (headings) cv::line(img, c, at(p.x + kHeadingPx * std::cos(p.heading), p.y - kHeadingPx * std::sin(p.heading)), colour, 1);
+    cv::circle(img, c, 1, colour, cv::FILLED);
+  }
+}
+
+void draw_tracks(cv::Mat& img, const Tracks& tracks, const cv::Scalar& colour, int thickness, bool labelled) {
+  for (const Track& t : tracks.items) {
+    cv::rectangle(img, at(t.box.x, t.box.y), at(t.box.x + t.box.width, t.box.y + t.box.height), colour, thickness, cv::LINE_AA);
+    if (labelled)
+      cv::putText(img, fmt::format("{} ({:.2f})", t.id, t.confidence), at(t.box.x, t.box.y - 3), cv::FONT_HERSHEY_PLAIN, 0.9, colour, 1,
+                  cv::LINE_AA);
+  }
+}
 
 void draw_strip(cv::Mat& img, const AngleHistogram& h, cv::Rect area, const cv::Scalar& colour, const char* label) {
   cv::Mat roi = img(area);
@@ -39,6 +61,11 @@ void draw_strip(cv::Mat& img, const AngleHistogram& h, cv::Rect area, const cv::
 void draw_overlay(cv::Mat& img, const CameraModel& camera, const OverlayContent& c) {
   const double sx = static_cast<double>(img.cols) / camera.width(), sy = static_cast<double>(img.rows) / camera.height();
   const int radius = std::max(4, img.rows / 16);
+  if (c.particles) draw_particles(img, *c.particles, kYellow, false);
+  if (c.robot_particles) draw_particles(img, *c.robot_particles, kCyan, true);
+  if (c.truth) draw_tracks(img, *c.truth, kGreen, 1, false);
+  if (c.tracks) draw_tracks(img, *c.tracks, kRed, 2, true);
+  if (c.robot_tracks) draw_tracks(img, *c.robot_tracks, kMagenta, 2, true);
   if (c.faces)
     for (const Detection& d : c.faces->items)
       cv::circle(img, {static_cast<int>(d.box.x + d.box.width / 2), static_cast<int>(d.box.y + d.box.height / 2)},

@@ -1,7 +1,7 @@
 // An annotated video like the seed's figures (overlay_drawing.hpp): each frame with the latest fused
-// estimate, faces and histograms drawn on a copy (never on the shared frame), written to MP4 (mp4v) or
-// AVI (MJPG), plus a PNG still every `still_every` seconds for reports. The optional inputs are held:
-// each frame shows the latest value that arrived at or before it.
+// estimate, faces, histograms, tracks, ground truth and particle clouds drawn on a copy (never on the shared frame), written to MP4 (mp4v)
+// or AVI (MJPG), plus a PNG still every `still_every` seconds for reports. The optional inputs are held: each frame shows the latest value
+// that arrived at or before it.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -24,6 +24,11 @@ class OverlayWriter final : public Node {
   static constexpr Input<AngleHistogram> kVisual{"visual", "p(V), middle strip"};
   static constexpr Input<AngleHistogram> kFused{"fused", "the fused histogram, top strip"};
   static constexpr Input<DirectionEstimate> kEstimate{"estimate", "the fused speaker estimate (red circle)"};
+  static constexpr Input<Tracks> kTruth{"truth", "ground-truth boxes (thin green), e.g. from mot_source"};
+  static constexpr Input<Tracks> kTracks{"tracks", "a tracker's boxes (red, labelled id and confidence)"};
+  static constexpr Input<Tracks> kRobotTracks{"robot_tracks", "a second tracker's boxes (magenta), e.g. the robot's"};
+  static constexpr Input<ParticleSet> kParticles{"particles", "a particle filter's particles (yellow dots)"};
+  static constexpr Input<ParticleSet> kRobotParticles{"robot_particles", "a second filter's particles with their headings (cyan)"};
   static NodeContract contract() {
     return NodeContract("overlay_writer", "writes an annotated video (estimate, faces, histogram strips, time) and PNG stills")
         .input(kImage)
@@ -32,6 +37,11 @@ class OverlayWriter final : public Node {
         .optional_input(kVisual)
         .optional_input(kFused)
         .optional_input(kEstimate)
+        .optional_input(kTruth)
+        .optional_input(kTracks)
+        .optional_input(kRobotTracks)
+        .optional_input(kParticles)
+        .optional_input(kRobotParticles)
         .param(ParamSpec::path("path", "the video to write: .mp4 (mp4v) or .avi (MJPG); its folder is created"))
         .param(ParamSpec::real("fps", "frame rate written into the video").defaults_to(30.0).greater_than(0).in_unit("Hz"))
         .param(ParamSpec::real("still_every", "a PNG still every this many seconds (next to the video); 0: none")
@@ -58,13 +68,16 @@ class OverlayWriter final : public Node {
 
   void process(Context& ctx) override {
     hold(ctx, kFaces, faces_), hold(ctx, kAudio, audio_), hold(ctx, kVisual, visual_), hold(ctx, kFused, fused_),
-        hold(ctx, kEstimate, estimate_);
+        hold(ctx, kEstimate, estimate_), hold(ctx, kTruth, truth_), hold(ctx, kTracks, tracks_), hold(ctx, kRobotTracks, robot_tracks_),
+        hold(ctx, kParticles, particles_), hold(ctx, kRobotParticles, robot_particles_);
     const Image* image = ctx.get(kImage);
     if (image == nullptr) return;
     check_image(ctx, *image, kImage.name, false);
     cv::Mat frame = image->pixels.clone();
     if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
-    draw_overlay(frame, camera_, {ctx.timestamp(), ptr(faces_), ptr(audio_), ptr(visual_), ptr(fused_), ptr(estimate_)});
+    draw_overlay(frame, camera_,
+                 {ctx.timestamp(), ptr(faces_), ptr(audio_), ptr(visual_), ptr(fused_), ptr(estimate_), ptr(truth_), ptr(tracks_),
+                  ptr(robot_tracks_), ptr(particles_), ptr(robot_particles_)});
     if (!writer_.isOpened()) {
       if (!writer_.open(path_.string(), fourcc_, fps_, frame.size()))
         ctx.fail(
@@ -104,6 +117,8 @@ class OverlayWriter final : public Node {
   std::optional<Detections> faces_;
   std::optional<AngleHistogram> audio_, visual_, fused_;
   std::optional<DirectionEstimate> estimate_;
+  std::optional<Tracks> truth_, tracks_, robot_tracks_;
+  std::optional<ParticleSet> particles_, robot_particles_;
 };
 
 PERCEPT_REGISTER_NODE(OverlayWriter);

@@ -1,4 +1,4 @@
-// The exact bytes of format version 1 of every standard message type, so the format cannot drift
+// The exact bytes of every format version of every standard message type, so the format cannot drift
 // silently: a change that alters them must add a version instead (percept/serialization.hpp). The
 // expected bytes were derived from docs/recording-format.md with Python's struct module ('<' codes),
 // independently of the C++ writer, and are split by field below.
@@ -32,6 +32,7 @@ std::string unhex(std::string_view text) {
 struct Golden {
   Packet packet;
   std::string bytes;  // hex
+  std::uint32_t version = 1;
 };
 
 std::vector<Golden> goldens() {
@@ -126,6 +127,13 @@ std::vector<Golden> goldens() {
                "07000000"                                                          // i32 id 7
                "000000000000f03f000000000000004000000000000008400000000000001040"  // x y width height
                "000000000000e03f"});                                               // confidence 0.5
+  g.push_back({Packet::make(0, Tracks{{Track{7, Box{1, 2, 3, 4}, 0.5, FloorPosition{1.5, -2}}}}),
+               "01000000"                                                          // u32 1 track
+               "07000000"                                                          // i32 id 7
+               "000000000000f03f000000000000004000000000000008400000000000001040"  // x y width height
+               "000000000000e03f"                                                  // confidence 0.5
+               "01000000000000f83f00000000000000c0",                               // floor: yes, x 1.5, y -2
+               2});
 
   g.push_back({Packet::make(0, Pose2D{1.5, -2, 0.25, "floor"}),
                "000000000000f83f00000000000000c0000000000000d03f"  // x 1.5, y -2, heading 0.25
@@ -159,22 +167,35 @@ TEST(GoldenBytes, EveryStandardTypeIsCovered) {
   for (const auto& type : standard) EXPECT_NE(find_serializer(type), nullptr) << type;
 }
 
-TEST(GoldenBytes, WriterProducesTheVersion1Bytes) {
+TEST(GoldenBytes, TheWriterProducesTheCurrentVersionsBytes) {
+  std::set<std::string> current;
   for (const auto& g : goldens()) {
     SCOPED_TRACE(g.packet.type().name);
-    EXPECT_EQ(find_serializer(g.packet.type().name)->version, 1u) << "a new version needs its own golden bytes, next to these";
+    if (find_serializer(g.packet.type().name)->version != g.version) continue;
+    current.insert(g.packet.type().name);
     EXPECT_EQ(hex(serialize(g.packet)), g.bytes);
   }
+  EXPECT_EQ(current.size(), 14u) << "every type's current version needs its golden bytes, next to the older ones";
 }
 
-TEST(GoldenBytes, ReaderReadsTheVersion1BytesBack) {
+TEST(GoldenBytes, TheReaderReadsEveryVersionsBytesBack) {
   for (const auto& g : goldens()) {
-    SCOPED_TRACE(g.packet.type().name);
-    const Packet back = deserialize(g.packet.type().name, 1, 42, unhex(g.bytes));
+    SCOPED_TRACE(g.packet.type().name + " version " + std::to_string(g.version));
+    const Packet back = deserialize(g.packet.type().name, g.version, 42, unhex(g.bytes));
     EXPECT_EQ(back.timestamp(), 42);
     EXPECT_EQ(back.type().name, g.packet.type().name);
-    EXPECT_EQ(hex(serialize(back)), g.bytes);
+    if (find_serializer(g.packet.type().name)->version == g.version) {
+      EXPECT_EQ(hex(serialize(back)), g.bytes);
+    }
   }
+  const auto v1 = deserialize("Tracks", 1, 0, unhex(goldens()[7].bytes)).get<Tracks>();
+  ASSERT_EQ(v1.items.size(), 1u);
+  EXPECT_EQ(v1.items[0].id, 7);
+  EXPECT_FALSE(v1.items[0].floor.has_value());
+  const auto v2 = deserialize("Tracks", 2, 0, unhex(goldens()[8].bytes)).get<Tracks>();
+  ASSERT_TRUE(v2.items[0].floor.has_value());
+  EXPECT_EQ(v2.items[0].floor->x, 1.5);
+  EXPECT_EQ(v2.items[0].floor->y, -2.0);
   const auto d = deserialize("DirectionEstimate", 1, 0, unhex(goldens()[3].bytes)).get<DirectionEstimate>();
   EXPECT_EQ(d.azimuth_head_deg, 45.5);
   EXPECT_FALSE(d.elevation_head_deg.has_value());

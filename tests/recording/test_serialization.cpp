@@ -170,9 +170,11 @@ TEST(Serialization, EveryCutShortPayloadIsRefusedCleanly) {
   for (const auto& p : packets) {
     SCOPED_TRACE(p.type().name);
     const std::string bytes = serialize(p);
-    for (std::size_t n = 0; n < bytes.size(); ++n) EXPECT_THROW(deserialize(p.type().name, 1, 0, bytes.substr(0, n)), SerializationError);
-    EXPECT_THROW(deserialize(p.type().name, 1, 0, bytes + "x"), SerializationError) << "bytes left over";
-    EXPECT_NO_THROW(deserialize(p.type().name, 1, 0, bytes));
+    const std::uint32_t version = find_serializer(p.type().name)->version;  // what serialize() wrote
+    for (std::size_t n = 0; n < bytes.size(); ++n)
+      EXPECT_THROW(deserialize(p.type().name, version, 0, bytes.substr(0, n)), SerializationError);
+    EXPECT_THROW(deserialize(p.type().name, version, 0, bytes + "x"), SerializationError) << "bytes left over";
+    EXPECT_NO_THROW(deserialize(p.type().name, version, 0, bytes));
   }
 }
 

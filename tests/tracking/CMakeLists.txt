@@ -22,3 +22,10 @@ percept_test(test_ksera_localization integration
 target_link_libraries(test_ksera_localization PRIVATE percept_tracking_algorithms opencv_videoio)
 target_include_directories(test_ksera_localization PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 add_dependencies(test_ksera_localization percept_tracking percept_vision)
+
+# `percept compare` on tracking runs: the Table 1 pooling (apps/percept/compare_tracks.hpp).
+percept_test(test_compare_tracks unit
+  test_compare_tracks.cpp
+  ${PROJECT_SOURCE_DIR}/apps/percept/compare_tracks.cpp
+  ${PROJECT_SOURCE_DIR}/apps/percept/compare_bootstrap.cpp)
+target_include_directories(test_compare_tracks PRIVATE ${PROJECT_SOURCE_DIR}/apps/percept)

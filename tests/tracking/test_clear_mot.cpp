@@ -175,21 +175,31 @@ TEST(ClearMot, TargetIdScoresOneObjectAndCountsTracksOnOthersAsFalsePositives) {
   EXPECT_EQ(all.counts().detections, 1);
 }
 
-// fx = fy = 500 px at 2.5 m: 1 px on the floor is 5 mm. 50 px apart is 0.25 m (inside the 0.3 m
-// gate), 70 px apart 0.35 m (outside).
-TEST(ClearMot, FloorDistanceRuleGatesTheMetricDistanceBetweenBoxCentres) {
-  const FloorCalibration cam{500, 500, 320, 240, 2.5};
-  const Box person{300, 240, 40, 80};  // centre (320, 280)
-  ClearMotAccumulator acc(floor_distance_rule(cam, 0.3));
-  acc.update(1, {{1, person}}, {{5, Box{330, 240, 20, 40}}});    // centre (340, 260): 28.28 px
-  acc.update(2, {{1, person}}, {{5, Box{340, 160, 60, 80}}});    // centre (370, 200): 94.34 px
-  acc.update(3, {{1, person}}, {{5, Box{320, 230, 100, 100}}});  // centre (370, 280): 50 px
+// The floor points decide, not the boxes: the same box matches or not by where the two stand.
+TEST(ClearMot, FloorDistanceRuleGatesTheDistanceBetweenFloorPoints) {
+  const Box box{300, 240, 40, 80};
+  const Labeled person{1, box, FloorPosition{2.0, 1.0}};
+  ClearMotAccumulator acc(floor_distance_rule(0.3));
+  acc.update(1, {person}, {{5, Box{0, 0, 5, 5}, FloorPosition{2.2, 1.2}}});  // 0.283 m
+  acc.update(2, {person}, {{5, box, FloorPosition{2.0, 1.35}}});             // 0.35 m
+  acc.update(3, {person}, {{5, box, FloorPosition{1.75, 1.0}}});             // 0.25 m
   const ClearMotCounts c = acc.counts();
   EXPECT_EQ(c.detections, 2);
   EXPECT_EQ(c.misses, 1);
   EXPECT_EQ(c.false_positives, 1);
-  EXPECT_NEAR(c.motp(), (std::hypot(20.0, 20.0) * 0.005 + 0.25) / 2, 1e-12);
+  EXPECT_NEAR(c.motp(), (std::hypot(0.2, 0.2) + 0.25) / 2, 1e-12);
   EXPECT_EQ(acc.rule().unit, "m");
+}
+
+TEST(ClearMot, FloorDistanceRuleNamesTheSideWithoutAFloorPoint) {
+  ClearMotAccumulator acc(floor_distance_rule(0.3));
+  try {
+    acc.update(1, {{1, Box{}, FloorPosition{1, 1}}}, {{5, Box{}}});
+    FAIL() << "a track without a floor point was scored";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("track 5 has no floor point"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(acc.update(2, {{1, Box{}}}, {{5, Box{}, FloorPosition{1, 1}}}), std::invalid_argument);
 }
 
 TEST(ClearMot, IouRuleMatchesAtTheThresholdAndNotBelowIt) {
@@ -197,8 +207,8 @@ TEST(ClearMot, IouRuleMatchesAtTheThresholdAndNotBelowIt) {
   EXPECT_DOUBLE_EQ(iou(a, Box{5, 0, 10, 10}), 50.0 / 150.0);
   EXPECT_DOUBLE_EQ(iou(a, Box{20, 20, 5, 5}), 0.0);
   const MatchRule rule = iou_rule(0.5);
-  EXPECT_DOUBLE_EQ(rule.gated(a, Box{0, 0, 10, 20}), 0.5) << "IoU exactly 0.5 matches";
-  EXPECT_EQ(rule.gated(a, Box{0, 0, 10, 21}), kForbidden);
+  EXPECT_DOUBLE_EQ(rule.gated({1, a}, {2, Box{0, 0, 10, 20}}), 0.5) << "IoU exactly 0.5 matches";
+  EXPECT_EQ(rule.gated({1, a}, {2, Box{0, 0, 10, 21}}), kForbidden);
 }
 
 TEST(ClearMot, RejectsFramesOutOfOrderAndRepeatedIds) {

@@ -62,11 +62,7 @@ class KseraLocalization : public ::testing::Test {
                              {"model", (root_ / "shape_nn.yml").string()},
                              {"patch", "32"},
                              {"box", "32"},
-                             {"fx", "100"},
-                             {"fy", "100"},
-                             {"cx", "159.5"},
-                             {"cy", "119.5"},
-                             {"camera_height", "1"}},
+                             {"match_rule", "iou"}},  // no camera: the tracks have no floor points
                             variant);
     Executor(g, {}).run();
     return out;

@@ -117,18 +117,41 @@ TEST_F(TrackingNodes, MalformedGroundTruthFailsTheRunNamingFileAndLine) {
   }
 }
 
-TEST_F(TrackingNodes, FloorDistanceRuleWithoutCalibrationSaysWhatToSet) {
+TEST_F(TrackingNodes, FloorDistanceRuleWithTracksWithoutFloorPointsSaysWhatToConnect) {
   const auto dir = fresh_temp_dir("clear_mot");
-  std::ofstream(dir / "gt.txt") << "1,1,10,10,20,40\n";
+  std::ofstream(dir / "gt.txt") << "1,1,10,10,20,40,1,1.5,2.5,0\n";
   NodeHarness h(
       "clear_mot",
       {{"ground_truth", (dir / "gt.txt").string()}, {"fps", "25"}, {"rule", "floor_distance"}, {"path", (dir / "m.json").string()}});
+  h.feed("tracks", 0, Tracks{{Track{3, Box{10, 10, 20, 40}, 1.0}}});
   try {
     h.run();
     FAIL() << "the run succeeded";
   } catch (const std::exception& e) {
-    EXPECT_THAT(e.what(), HasSubstr("set fx, fy (pixels), cx, cy and camera_height_m"));
+    EXPECT_THAT(e.what(), HasSubstr("frame 1: track 3 has no floor point"));
+    EXPECT_THAT(e.what(), HasSubstr("pf_update with `camera` set"));
   }
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.json"));
+}
+
+TEST_F(TrackingNodes, MotSinkWritesTheFloorPointAndMotSourceReadsItBack) {
+  const auto dir = fresh_temp_dir("mot_floor");
+  {
+    NodeHarness sink("mot_sink", {{"path", (dir / "tracks.txt").string()}, {"fps", "15"}});
+    sink.feed("tracks", 0, Tracks{{Track{1, Box{10, 20, 30, 40}, 0.5, FloorPosition{1.25, 3.5}}, Track{2, Box{1, 2, 3, 4}, 1.0}}});
+    sink.run();
+  }
+  EXPECT_EQ(read_file(dir / "tracks.txt"), "1,1,10,20,30,40,0.5,1.25,3.5,0\n1,2,1,2,3,4,1,-1,-1,-1\n");
+  NodeHarness source("mot_source", {{"path", (dir / "tracks.txt").string()}, {"fps", "15"}});
+  source.run();
+  const auto& out = source.outputs("tracks");
+  ASSERT_EQ(out.size(), 1u);
+  const auto& items = out[0].get<Tracks>().items;
+  ASSERT_EQ(items.size(), 2u);
+  ASSERT_TRUE(items[0].floor.has_value());
+  EXPECT_EQ(items[0].floor->x, 1.25);
+  EXPECT_EQ(items[0].floor->y, 3.5);
+  EXPECT_FALSE(items[1].floor.has_value());
 }
 
 TEST_F(TrackingNodes, TwoTracksPacketsInOneFrameFailTheRunWithoutWritingMetrics) {

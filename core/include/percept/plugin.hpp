@@ -20,7 +20,7 @@
 #include "percept/node.hpp"
 
 // Bump when the layout of PluginManifest, NodeContract, Context, Packet or a standard message changes.
-#define PERCEPT_ABI_VERSION 3
+#define PERCEPT_ABI_VERSION 4
 
 namespace percept {
 
