@@ -39,8 +39,11 @@ class EnergyGate final : public Node {
 
   void process(Context& ctx) override {
     const AudioFrame& f = *ctx.get(kFrames);
-    check_finite(ctx, f);  // one NaN would make the floor NaN and close the gate for good
     const double db = energy_db(f);
+    // One NaN would make the floor NaN and close the gate for good. The squares of finite floats sum
+    // to a finite double (at most 2^256 each), so a non-finite energy is exactly a non-finite sample:
+    // the separate pass over the samples runs only then, to name it.
+    if (!std::isfinite(db)) check_finite(ctx, f);
     bool open = false;
     if (absolute_) {
       open = db > level_db_;

@@ -30,10 +30,57 @@ double bin_count(std::size_t k, std::size_t n) { return (k == 0 || 2 * k == n) ?
 
 constexpr float kTiny = 1e-20f;  // keeps silent bins finite under PHAT-like weightings
 
+// The per-sample and per-bin loops below run for every window, and are compiled twice: for AVX2 and
+// for baseline x86-64 (SSE2); the loader picks one per machine (function multiversioning, an ifunc),
+// so the build needs no -march. Both give the same bits: every sum keeps its written order (the
+// compiler may not reorder float arithmetic), AVX2 brings no FMA (so nothing is contracted), and
+// square root and division are correctly rounded in both.
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__) && !defined(PERCEPT_NO_SIMD_CLONES)
+#define PERCEPT_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PERCEPT_SIMD_CLONES
+#endif
+
+PERCEPT_SIMD_CLONES void apply_taper(const float* x, const float* taper, float* out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = x[i] * taper[i];
+}
+
+// PHAT: out[k] = c_k / (|c_k| + tiny), c_k = a_k·conj(b_k), for k = first … last.
+PERCEPT_SIMD_CLONES void phat_cross(const std::complex<float>* a, const std::complex<float>* b, std::complex<float>* out, std::size_t first,
+                                    std::size_t last) {
+  for (std::size_t k = first; k <= last; ++k) {
+    const float re = a[k].real() * b[k].real() + a[k].imag() * b[k].imag();
+    const float im = a[k].imag() * b[k].real() - a[k].real() * b[k].imag();
+    const float w = 1.0f / (std::sqrt(re * re + im * im) + kTiny);
+    out[k] = {re * w, im * w};
+  }
+}
+
+// Σ_k c_k·|G_k| of a one-sided spectrum of an N-point signal: every bin twice, then DC and Nyquist
+// once; summed in eight lanes (see dot()).
+PERCEPT_SIMD_CLONES double weighted_power(const std::complex<float>* cross, std::size_t bins, std::size_t n) {
+  const float* g = reinterpret_cast<const float*>(cross);  // re, im pairs (std::complex layout)
+  constexpr std::size_t kLanes = 8;
+  float lane[kLanes] = {};
+  std::size_t k = 0;
+  for (; k + kLanes <= bins; k += kLanes)
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      const float re = g[2 * (k + j)], im = g[2 * (k + j) + 1];
+      lane[j] += std::sqrt(re * re + im * im);
+    }
+  double total = 0.0;
+  for (; k < bins; ++k) total += std::abs(cross[k]);
+  for (float v : lane) total += v;
+  total *= 2.0;
+  total -= std::abs(cross[0]);
+  if (n % 2 == 0 && bins == n / 2 + 1) total -= std::abs(cross[n / 2]);
+  return std::max(total, 1e-30);
+}
+
 // Σ_k Re((ar + i·ai)·(br + i·bi)) in eight fixed lanes: the compiler may not reorder a float sum, so
 // one accumulator would leave the loop scalar and latency-bound; eight give the same result on
 // every run and vectorize.
-float dot(const float* ar, const float* ai, const float* br, const float* bi, std::size_t n) {
+PERCEPT_SIMD_CLONES float dot(const float* ar, const float* ai, const float* br, const float* bi, std::size_t n) {
   constexpr std::size_t kLanes = 8;
   float lane[kLanes] = {};
   std::size_t k = 0;
@@ -54,6 +101,8 @@ Gcc::Gcc(int window_samples, int sample_rate, GccOptions options)
       fft_(static_cast<std::size_t>(window_samples)),
       taper_(make_taper(options_.window, window_samples)),
       scratch_(static_cast<std::size_t>(window_samples)),
+      cross_(fft_.bins()),
+      work_(fft_.bins()),
       coarse_(static_cast<std::size_t>(window_samples)) {
   const double bin_hz = static_cast<double>(rate_) / window_;
   first_bin_ = static_cast<std::size_t>(std::ceil(options_.min_freq_hz / bin_hz));
@@ -95,7 +144,7 @@ void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
   const auto alpha = static_cast<float>(options_.psd_smoothing);
   for (std::size_t c = 0; c < channels.size(); ++c) {
     const float* x = channels[c].data();
-    for (std::size_t i = 0; i < scratch_.size(); ++i) scratch_[i] = x[i] * taper_[i];
+    apply_taper(x, taper_.data(), scratch_.data(), scratch_.size());
     spectra_[c].resize(fft_.bins());
     fft_.forward(scratch_, spectra_[c]);
     if (!smoothed) continue;
@@ -110,9 +159,15 @@ void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
 }
 
 void Gcc::cross_spectrum(int i, int j, std::vector<std::complex<float>>& out) const {
+  out.resize(fft_.bins());
+  fill_cross_spectrum(i, j, out.data());
+}
+
+void Gcc::fill_cross_spectrum(int i, int j, std::complex<float>* out) const {
   const auto& a = spectra_[static_cast<std::size_t>(i)];
   const auto& b = spectra_[static_cast<std::size_t>(j)];
-  out.assign(fft_.bins(), {0.0f, 0.0f});
+  std::fill(out, out + first_bin_, std::complex<float>(0.0f, 0.0f));
+  std::fill(out + last_bin_ + 1, out + fft_.bins(), std::complex<float>(0.0f, 0.0f));
   // One loop per weighting, so that each is a straight loop the compiler can vectorize.
   auto fill = [&](auto weight) {
     for (std::size_t k = first_bin_; k <= last_bin_; ++k) {
@@ -123,8 +178,8 @@ void Gcc::cross_spectrum(int i, int j, std::vector<std::complex<float>>& out) co
     }
   };
   switch (options_.weighting) {
-    case Weighting::kPhat:
-      fill([](std::size_t, float re, float im) { return 1.0f / (std::sqrt(re * re + im * im) + kTiny); });
+    case Weighting::kPhat:  // the default: its own loop, in both instruction sets
+      phat_cross(a.data(), b.data(), out, first_bin_, last_bin_);
       break;
     case Weighting::kNone:
       fill([](std::size_t, float, float) { return 1.0f; });
@@ -148,26 +203,7 @@ void Gcc::cross_spectrum(int i, int j, std::vector<std::complex<float>>& out) co
   }
 }
 
-double Gcc::total_power(const std::vector<std::complex<float>>& cross) const {
-  // Every bin twice, then DC and Nyquist once: c_k·|G_k| summed in eight lanes (see dot()).
-  const std::size_t n = fft_.size(), bins = cross.size();
-  const float* g = reinterpret_cast<const float*>(cross.data());  // re, im pairs (std::complex layout)
-  constexpr std::size_t kLanes = 8;
-  float lane[kLanes] = {};
-  std::size_t k = 0;
-  for (; k + kLanes <= bins; k += kLanes)
-    for (std::size_t j = 0; j < kLanes; ++j) {
-      const float re = g[2 * (k + j)], im = g[2 * (k + j) + 1];
-      lane[j] += std::sqrt(re * re + im * im);
-    }
-  double total = 0.0;
-  for (; k < bins; ++k) total += std::abs(cross[k]);
-  for (float v : lane) total += v;
-  total *= 2.0;
-  total -= std::abs(cross[0]);
-  if (n % 2 == 0 && bins == n / 2 + 1) total -= std::abs(cross[n / 2]);
-  return std::max(total, 1e-30);
-}
+double Gcc::total_power(const std::complex<float>* cross, std::size_t bins) const { return weighted_power(cross, bins, fft_.size()); }
 
 void Gcc::correlate(const std::vector<std::complex<float>>& cross) {
   // Zero-pad the spectrum: the inverse of length N·L samples the correlation every 1/L sample.
@@ -180,7 +216,7 @@ void Gcc::correlate(const std::vector<std::complex<float>>& cross) {
   std::copy(cross.begin(), cross.end(), padded_.begin());
   if (n % 2 == 0 && padded_fft_->size() > n) padded_[n / 2] *= 0.5f;  // the Nyquist bin is shared by ±N/2 once padded
   padded_fft_->inverse(padded_, correlation_);
-  scale_ = static_cast<double>(padded_fft_->size()) / total_power(cross);  // inverse() divides by N·L
+  scale_ = static_cast<double>(padded_fft_->size()) / total_power(cross.data(), cross.size());  // inverse() divides by N·L
 }
 
 double Gcc::correlation_at(double lag_samples) const {
@@ -210,11 +246,28 @@ double Gcc::exact_correlation(const std::vector<std::complex<float>>& cross, dou
 }
 
 LagEstimate Gcc::lag_of(const std::vector<std::complex<float>>& cross) {
+  work_.assign(cross.begin(), cross.end());  // the inverse FFT overwrites its input
+  return peak_of(cross.data(), work_.data(), total_power(cross.data(), cross.size()), cross.size());
+}
+
+LagEstimate Gcc::lag(int i, int j) {
+  const std::size_t bins = fft_.bins();
+  fill_cross_spectrum(i, j, cross_.data());
+  const double total = total_power(cross_.data(), bins);
+  if (interpolation() == 1) return peak_of(cross_.data(), cross_.data(), total, bins);  // nothing reads cross_ after the inverse
+  work_.assign(cross_.begin(), cross_.end());
+  return peak_of(cross_.data(), work_.data(), total, bins);
+}
+
+LagEstimate Gcc::peak_of(const std::complex<float>* cross, std::complex<float>* work, double total, std::size_t size) {
   const std::size_t n = fft_.size(), bins = fft_.bins();
   const auto m = static_cast<long>(n);
   const int factor = interpolation();
-  fft_.inverse(cross, coarse_);  // coarse_[lag] = (1/N)·Σ c_k·Re(G_k·e^{2πik·lag/N})
-  const double norm = static_cast<double>(n) / total_power(cross);
+  // coarse_[lag] = Σ c_k·Re(G_k·e^{2πik·lag/N}): N times the correlation, the 1/N folded into norm
+  // (for a power-of-two N exactly the values a scaled inverse would give, once normalized). At
+  // factor 1, `work` may be `cross` itself: nothing below reads the spectrum then.
+  fft_.inverse_unscaled_destroying_input(std::span<std::complex<float>>(work, size), coarse_);
+  const double norm = 1.0 / total;
   // |lag| < N/2 here, so negative lags wrap once.
   auto at = [&](long lag) { return static_cast<double>(coarse_[static_cast<std::size_t>(lag < 0 ? lag + m : lag)]); };
   // Fine lags are in units of 1/factor sample; the search covers |lag| ≤ max_lag.
@@ -258,7 +311,7 @@ LagEstimate Gcc::lag_of(const std::vector<std::complex<float>>& cross) {
         fine_[r] = -std::numeric_limits<float>::infinity();
         continue;
       }
-      fine_[r] = dot(h_re_.data(), h_im_.data(), zoom_re_.data() + r * bins, zoom_im_.data() + r * bins, bins) / static_cast<float>(n);
+      fine_[r] = dot(h_re_.data(), h_im_.data(), zoom_re_.data() + r * bins, zoom_im_.data() + r * bins, bins);  // unscaled, as coarse_
       if (best_row < 0 || fine_[r] > fine_[static_cast<std::size_t>(best_row)]) best_row = static_cast<long>(r);
     }
     const auto br = static_cast<std::size_t>(best_row);
@@ -275,11 +328,6 @@ LagEstimate Gcc::lag_of(const std::vector<std::complex<float>>& cross) {
   e.peak = peak * norm;
   e.sharpness = peak > 0 ? std::clamp(1.0 - std::max(second, 0.0) / peak, 0.0, 1.0) : 0.0;
   return e;
-}
-
-LagEstimate Gcc::lag(int i, int j) {
-  cross_spectrum(i, j, cross_);
-  return lag_of(cross_);
 }
 
 }  // namespace percept::audio

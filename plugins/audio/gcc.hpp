@@ -79,17 +79,27 @@ class Gcc {
   std::size_t bins() const { return fft_.bins(); }
 
  private:
-  double total_power(const std::vector<std::complex<float>>& cross) const;
+  // The weighted cross-power spectrum into out[0 … bins()), zero outside the band.
+  void fill_cross_spectrum(int i, int j, std::complex<float>* out) const;
+  double total_power(const std::complex<float>* cross, std::size_t bins) const;
+  // lag_of() proper: `cross` is the spectrum (`size` bins), `work` a copy of it that the inverse FFT
+  // overwrites (the same array at factor 1, where nothing reads the spectrum afterwards), `total` its
+  // total power.
+  LagEstimate peak_of(const std::complex<float>* cross, std::complex<float>* work, double total, std::size_t size);
 
   int window_, rate_;
   GccOptions options_;
   dsp::RealFft fft_;
   std::unique_ptr<dsp::RealFft> padded_fft_;  // window × interpolation, made by the first correlate()
-  std::vector<float> taper_, scratch_;
-  std::vector<std::vector<std::complex<float>>> spectra_;
+  // FFT inputs and outputs are dsp::FftVectors, aligned as FFTW's plans want: nothing is copied.
+  std::vector<float> taper_;
+  dsp::FftVector<float> scratch_;
+  std::vector<dsp::FftVector<std::complex<float>>> spectra_;
   std::vector<std::vector<float>> psd_;  // smoothed |X|² per channel (SCOT, ROTH)
-  std::vector<std::complex<float>> cross_, padded_;
-  std::vector<float> coarse_, correlation_;
+  dsp::FftVector<std::complex<float>> cross_, work_;
+  std::vector<std::complex<float>> padded_;
+  dsp::FftVector<float> coarse_;  // the unscaled inverse: N × the correlation at the integer lags
+  std::vector<float> correlation_;
   std::vector<float> turn_re_, turn_im_;  // e^{2πi·n/N}, n = 0 … N − 1
   std::vector<float> zoom_re_, zoom_im_;  // row r: e^{2πi·k·(r − L − 1)/(L·N)} × c_k, k over the bins
   std::vector<float> h_re_, h_im_, fine_;

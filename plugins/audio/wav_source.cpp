@@ -51,25 +51,29 @@ class WavSource final : public Node {
     }
     if (selection_.empty())
       for (int c = 0; c < file_channels_; ++c) selection_.push_back(c);
+    planar_.assign(selection_.size(), {});
+    // 16-bit PCM in WAV: read the integers and convert them here, once per sample, as libsndfile's
+    // own float read would (s·(1/32768), exact), but straight into the planar buffers; and no
+    // finiteness check is needed.
+    const int type = info.format & SF_FORMAT_TYPEMASK;
+    pcm16_ = (info.format & SF_FORMAT_SUBMASK) == SF_FORMAT_PCM_16 &&
+             (type == SF_FORMAT_WAV || type == SF_FORMAT_WAVEX || type == SF_FORMAT_RF64);
     if (total_ < window_) ctx.fail(fmt::format("'{}' has {} samples per channel, fewer than one window of {}", path_, total_, window_));
   }
 
   void process(Context& ctx) override {
-    // Keep `window` samples of every file channel; read `hop` new ones per frame after the first.
-    const auto fc = static_cast<std::size_t>(file_channels_);
+    // Keep `window` samples of every selected channel, planar; read `hop` new ones per frame after the
+    // first. Each sample is converted and de-interleaved once, when read; a frame is then one copy
+    // per channel.
     while (buffered() < static_cast<std::size_t>(window_)) {
-      if (start_ > 0) {  // move the unread tail to the front before the buffer grows
-        buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(start_ * fc));
+      if (start_ > 0) {  // move the unread tail to the front before the buffers grow
+        for (auto& p : planar_) p.erase(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(start_));
         start_ = 0;
       }
-      // Whole hops, and at least kChunk frames per read: one system call per 4096 frames, not per hop.
+      // Whole hops, and at least kChunk frames per read: one system call per 16384 frames, not per hop.
       const sf_count_t want = hop_ * std::max<sf_count_t>(1, kChunk / hop_);
-      const std::size_t old_size = buffer_.size();
-      buffer_.resize(old_size + static_cast<std::size_t>(want) * fc);
-      const sf_count_t got = sf_readf_float(file_, buffer_.data() + old_size, want);
-      buffer_.resize(old_size + static_cast<std::size_t>(std::max<sf_count_t>(got, 0)) * fc);
+      const sf_count_t got = read_chunk(ctx, want);
       if (got <= 0) return ctx.stop();
-      check_chunk(ctx, buffer_.data() + old_size, static_cast<std::size_t>(got) * fc);
       read_ += got;
       const auto skipped = std::min<std::size_t>(skip_, static_cast<std::size_t>(got));  // a hop longer than the window
       start_ += skipped;
@@ -80,12 +84,10 @@ class WavSource final : public Node {
     f.channels = static_cast<int>(selection_.size());
     f.first_sample = next_first_;
     for (int c : selection_) f.channel_names.push_back(names(c));
-    f.samples.resize(static_cast<std::size_t>(window_) * selection_.size());
-    const float* in = buffer_.data() + start_ * fc;
-    for (std::size_t out = 0; out < selection_.size(); ++out) {
-      float* dst = f.samples.data() + out * static_cast<std::size_t>(window_);
-      const auto channel = static_cast<std::size_t>(selection_[out]);
-      for (std::size_t i = 0; i < static_cast<std::size_t>(window_); ++i) dst[i] = in[i * fc + channel];
+    f.samples.reserve(static_cast<std::size_t>(window_) * selection_.size());
+    for (const auto& p : planar_) {
+      const auto first = p.begin() + static_cast<std::ptrdiff_t>(start_);
+      f.samples.insert(f.samples.end(), first, first + window_);
     }
     const Timestamp t = static_cast<Timestamp>((static_cast<__int128>(next_first_) * kNanosPerSecond) / rate_);
     ctx.emit(kFrames, t, std::move(f));
@@ -109,7 +111,43 @@ class WavSource final : public Node {
     if (file_channels_ == 2) return c == 0 ? "left" : "right";
     return "ch" + std::to_string(c);
   }
-  std::size_t buffered() const { return buffer_.size() / static_cast<std::size_t>(file_channels_) - start_; }
+  std::size_t buffered() const { return planar_.front().size() - start_; }
+
+  // Up to `want` frames appended to every planar buffer; the count read (0 at the end, < 0 on error).
+  sf_count_t read_chunk(Context& ctx, sf_count_t want) {
+    const auto fc = static_cast<std::size_t>(file_channels_);
+    const std::size_t old = planar_.front().size();
+    sf_count_t got = 0;
+    if (pcm16_) {
+      pcm_.resize(static_cast<std::size_t>(want) * fc);
+      got = sf_readf_short(file_, pcm_.data(), want);
+    } else {
+      interleaved_.resize(static_cast<std::size_t>(want) * fc);
+      got = sf_readf_float(file_, interleaved_.data(), want);
+      if (got > 0) check_chunk(ctx, interleaved_.data(), static_cast<std::size_t>(got) * fc);
+    }
+    if (got <= 0) return got;
+    const auto n = static_cast<std::size_t>(got);
+    for (std::size_t out = 0; out < planar_.size(); ++out) {
+      auto& p = planar_[out];
+      p.resize(old + n);
+      float* dst = p.data() + old;
+      const auto channel = static_cast<std::size_t>(selection_[out]);
+      if (pcm16_) {
+        constexpr float kScale = 1.0f / 32768.0f;  // libsndfile's normalization of 16-bit samples
+        const short* src = pcm_.data() + channel;
+        if (fc == 2) {  // the common case, with a constant stride the compiler vectorizes
+          for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<float>(src[2 * i]) * kScale;
+        } else {
+          for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<float>(src[i * fc]) * kScale;
+        }
+      } else {
+        const float* src = interleaved_.data() + channel;
+        for (std::size_t i = 0; i < n; ++i) dst[i] = src[i * fc];
+      }
+    }
+    return got;
+  }
 
   // Fails on a NaN or infinite sample, naming it; x − x is 0 exactly for finite x (see frame_checks.hpp).
   void check_chunk(Context& ctx, const float* x, std::size_t n) const {
@@ -133,10 +171,13 @@ class WavSource final : public Node {
   int window_ = 1024, hop_ = 512, rate_ = 0, file_channels_ = 0;
   std::int64_t total_ = 0, read_ = 0, next_first_ = 0;
   std::vector<int> selection_;
-  std::vector<float> buffer_;  // interleaved, as the file stores it; frames before start_ are used up
+  bool pcm16_ = false;                      // read as 16-bit integers (read_chunk)
+  std::vector<short> pcm_;                  // one chunk as the file stores it, interleaved
+  std::vector<float> interleaved_;          // the same for other formats, as floats
+  std::vector<std::vector<float>> planar_;  // per selected channel; frames before start_ are used up
   std::size_t start_ = 0;
   std::size_t skip_ = 0;  // frames still to pass over before the next window (hop > window)
-  static constexpr sf_count_t kChunk = 4096;
+  static constexpr sf_count_t kChunk = 16384;
 };
 
 PERCEPT_REGISTER_NODE(WavSource);

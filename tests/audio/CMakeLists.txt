@@ -19,3 +19,34 @@ add_dependencies(test_audio percept_audio)
 add_test(NAME DoaAccuracy.QuickDatasetsMeetTheFloor
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/doa_accuracy_floor.sh $<TARGET_FILE:percept> ${CMAKE_CURRENT_BINARY_DIR}/doa_accuracy)
 set_tests_properties(DoaAccuracy.QuickDatasetsMeetTheFloor PROPERTIES LABELS accuracy TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# RealFft's plans: built-in FFTW wisdom, FFTW_ESTIMATE fallback, bit-identical instances (fft.hpp).
+percept_test(test_fft_wisdom unit test_fft_wisdom.cpp)
+target_link_libraries(test_fft_wisdom PRIVATE percept::dsp)
+add_test(NAME FftWisdomEnv.NoneMeansEstimatePlans COMMAND test_fft_wisdom --gtest_also_run_disabled_tests --gtest_filter=DISABLED_FftWisdomEnv.*)
+set_tests_properties(FftWisdomEnv.NoneMeansEstimatePlans PROPERTIES LABELS unit ENVIRONMENT PERCEPT_FFT_WISDOM=none)
+add_test(NAME FftWisdomEnv.AMissingFileMeansEstimatePlans COMMAND test_fft_wisdom --gtest_also_run_disabled_tests --gtest_filter=DISABLED_FftWisdomEnv.*)
+set_tests_properties(FftWisdomEnv.AMissingFileMeansEstimatePlans PROPERTIES LABELS unit
+  ENVIRONMENT PERCEPT_FFT_WISDOM=${CMAKE_CURRENT_BINARY_DIR}/no/such/wisdom_none)
+if(TARGET percept_fft_wisdom)
+  set(wisdom_64 ${CMAKE_CURRENT_BINARY_DIR}/fft_wisdom_64.txt)
+  add_test(NAME FftWisdomEnv.TheToolWritesAWisdomFile COMMAND percept_fft_wisdom --sizes 64 -o ${wisdom_64})
+  set_tests_properties(FftWisdomEnv.TheToolWritesAWisdomFile PROPERTIES LABELS unit FIXTURES_SETUP fft_wisdom_64)
+  add_test(NAME FftWisdomEnv.AWisdomFileIsReplayed COMMAND test_fft_wisdom --gtest_also_run_disabled_tests --gtest_filter=DISABLED_FftWisdomEnv.*)
+  set_tests_properties(FftWisdomEnv.AWisdomFileIsReplayed PROPERTIES LABELS unit FIXTURES_REQUIRED fft_wisdom_64
+    ENVIRONMENT PERCEPT_FFT_WISDOM=${wisdom_64})
+endif()
+
+# gcc.cpp's multiversioned loops (AVX2 where the CPU has it, else baseline x86-64) give the same bits
+# as the baseline alone, and two runs give the same bits (the FFT plans are replayed, never timed).
+foreach(variant multiversioned baseline)
+  add_executable(gcc_digest_${variant} gcc_digest.cpp ${PROJECT_SOURCE_DIR}/plugins/audio/gcc.cpp)
+  target_include_directories(gcc_digest_${variant} PRIVATE ${PROJECT_SOURCE_DIR}/plugins/audio)
+  target_link_libraries(gcc_digest_${variant} PRIVATE percept::dsp)
+  target_compile_options(gcc_digest_${variant} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3 -fno-math-errno>)
+endforeach()
+target_compile_definitions(gcc_digest_baseline PRIVATE PERCEPT_NO_SIMD_CLONES=1)
+add_test(NAME GccDigest.SameBitsWithEitherInstructionSetAndInEveryRun
+  COMMAND sh -c "a=$(\"$0\") && b=$(\"$1\") && c=$(\"$0\") && echo \"$a / $b / $c\" && test \"$a\" = \"$b\" && test \"$a\" = \"$c\""
+          $<TARGET_FILE:gcc_digest_multiversioned> $<TARGET_FILE:gcc_digest_baseline>)
+set_tests_properties(GccDigest.SameBitsWithEitherInstructionSetAndInEveryRun PROPERTIES LABELS unit)

@@ -4,7 +4,9 @@
 #include <sndfile.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <tuple>
 
 #include "percept/harness.hpp"
 #include "pipeline_runner.hpp"
@@ -68,6 +70,53 @@ TEST_F(AudioNodes, WavSourceWithAHopLongerThanTheWindowSkipsTheSamplesBetween) {
     EXPECT_EQ(frames[k].first_sample, static_cast<std::int64_t>(k * 1000));
     EXPECT_EQ(frames[k].channel(0)[0], static_cast<float>(k * 1000) / 32768.0f) << "frame " << k;
     EXPECT_EQ(frames[k].channel(0)[299], static_cast<float>(k * 1000 + 299) / 32768.0f) << "frame " << k;
+  }
+}
+
+// 16-bit WAV is read as integers and converted by wav_source itself: the samples must be exactly
+// libsndfile's own float conversion, for every window, hop (shorter and longer than the window) and
+// channel selection, extreme values included.
+TEST_F(AudioNodes, WavSourceReadsSixteenBitPcmExactlyAsLibsndfileConvertsIt) {
+  const int channels = 3, n = 40000;
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> sample(-32768, 32767);
+  std::vector<short> pcm(static_cast<std::size_t>(n * channels));
+  for (auto& v : pcm) v = static_cast<short>(sample(rng));
+  pcm[0] = -32768;
+  pcm[1] = 32767;
+  auto path = testing::fresh_temp_dir("pcm16") / "pcm16.wav";
+  SF_INFO info{};
+  info.samplerate = 16000;
+  info.channels = channels;
+  info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+  SNDFILE* out = sf_open(path.c_str(), SFM_WRITE, &info);
+  ASSERT_NE(out, nullptr);
+  sf_writef_short(out, pcm.data(), n);
+  sf_close(out);
+  SF_INFO read_info{};
+  SNDFILE* in = sf_open(path.c_str(), SFM_READ, &read_info);
+  ASSERT_NE(in, nullptr);
+  std::vector<float> expected(pcm.size());
+  ASSERT_EQ(sf_readf_float(in, expected.data(), n), n);
+  sf_close(in);
+  for (const auto& [window, hop, selection] : std::vector<std::tuple<int, int, std::vector<int>>>{
+           {1024, 512, {0, 1, 2}}, {1000, 300, {2, 0}}, {300, 1500, {1}}, {4096, 4096, {0, 0}}}) {
+    std::string list = "[";
+    for (int c : selection) list += (list.size() > 1 ? ", " : "") + std::to_string(c);
+    list += "]";
+    NodeHarness h("wav_source",
+                  {{"path", path.string()}, {"window", std::to_string(window)}, {"hop", std::to_string(hop)}, {"channels", list}});
+    h.run();
+    const auto frames = h.values<AudioFrame>("frames");
+    ASSERT_EQ(frames.size(), static_cast<std::size_t>((n - window) / hop + 1)) << window << "/" << hop;
+    for (const auto& f : frames)
+      for (std::size_t c = 0; c < selection.size(); ++c) {
+        const auto got = f.channel(static_cast<int>(c));
+        for (std::size_t i = 0; i < got.size(); ++i) {
+          const float want = expected[static_cast<std::size_t>((f.first_sample + static_cast<std::int64_t>(i)) * channels + selection[c])];
+          ASSERT_EQ(std::memcmp(&got[i], &want, sizeof(float)), 0) << "frame at " << f.first_sample << " channel " << c << " sample " << i;
+        }
+      }
   }
 }
 

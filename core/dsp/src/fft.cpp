@@ -1,7 +1,11 @@
 // The two FFT backends behind RealFft: FFTW3f (when built with it) and OpenCV's hal::DFT1D, which
-// like an FFTW plan factorizes the size and tabulates the twiddles once, at construction.
+// like an FFTW plan factorizes the size and tabulates the twiddles once, at construction. How FFTW's
+// plans are chosen (wisdom measured at build time, replayed with FFTW_WISDOM_ONLY) is in fft.hpp.
 #include "percept/dsp/fft.hpp"
 
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -17,10 +21,19 @@
 
 namespace percept::dsp {
 
+#ifdef PERCEPT_HAVE_BUILTIN_FFT_WISDOM
+namespace detail {
+// fft_wisdom.cpp in the build tree, written by percept_fft_wisdom (core/dsp/tools/fft_wisdom.cpp).
+extern const char kBuiltinFftWisdom[];
+}  // namespace detail
+#endif
+
 struct RealFft::Impl {
   virtual ~Impl() = default;
   virtual void forward(const float* in, std::complex<float>* out) = 0;
   virtual void inverse(const std::complex<float>* in, float* out) = 0;
+  virtual void inverse_unscaled(std::complex<float>* in, float* out) = 0;
+  virtual bool from_wisdom() const { return false; }
 };
 
 namespace {
@@ -32,9 +45,8 @@ namespace {
 class OpenCvFft final : public RealFft::Impl {
  public:
   explicit OpenCvFft(std::size_t n) : n_(n), offset_(n % 2 == 1 && n > 1 ? 1 : 0), packed_(2 * n + 2), real_(2 * n + 2) {
-    const int len = static_cast<int>(n);
-    forward_ = cv::hal::DFT1D::create(len, 1, CV_32F, CV_HAL_DFT_REAL_OUTPUT);
-    inverse_ = cv::hal::DFT1D::create(len, 1, CV_32F, CV_HAL_DFT_INVERSE | CV_HAL_DFT_REAL_OUTPUT | CV_HAL_DFT_SCALE);
+    forward_ = cv::hal::DFT1D::create(len(), 1, CV_32F, CV_HAL_DFT_REAL_OUTPUT);
+    inverse_ = cv::hal::DFT1D::create(len(), 1, CV_32F, CV_HAL_DFT_INVERSE | CV_HAL_DFT_REAL_OUTPUT | CV_HAL_DFT_SCALE);
   }
 
   void forward(const float* in, std::complex<float>* out) override {
@@ -46,21 +58,30 @@ class OpenCvFft final : public RealFft::Impl {
     if (n_ % 2 == 0 && n_ > 1) out[n_ / 2] = {ccs[n_ - 1], 0.0f};
   }
 
-  void inverse(const std::complex<float>* in, float* out) override {
+  void inverse(const std::complex<float>* in, float* out) override { run_inverse(*inverse_, in, out); }
+
+  void inverse_unscaled(std::complex<float>* in, float* out) override {
+    if (!inverse_unscaled_) inverse_unscaled_ = cv::hal::DFT1D::create(len(), 1, CV_32F, CV_HAL_DFT_INVERSE | CV_HAL_DFT_REAL_OUTPUT);
+    run_inverse(*inverse_unscaled_, in, out);
+  }
+
+ private:
+  int len() const { return static_cast<int>(n_); }
+
+  void run_inverse(cv::hal::DFT1D& dft, const std::complex<float>* in, float* out) {
     packed_[0] = in[0].real();
     for (std::size_t k = 1; 2 * k < n_; ++k) {
       packed_[2 * k - 1] = in[k].real();
       packed_[2 * k] = in[k].imag();
     }
     if (n_ % 2 == 0 && n_ > 1) packed_[n_ - 1] = in[n_ / 2].real();
-    inverse_->apply(reinterpret_cast<const uchar*>(packed_.data()), reinterpret_cast<uchar*>(real_.data()));
+    dft.apply(reinterpret_cast<const uchar*>(packed_.data()), reinterpret_cast<uchar*>(real_.data()));
     std::memcpy(out, real_.data(), n_ * sizeof(float));
   }
 
- private:
   std::size_t n_, offset_;
   std::vector<float> packed_, real_;  // 2N + 2: room for the odd sizes' scratch
-  cv::Ptr<cv::hal::DFT1D> forward_, inverse_;
+  cv::Ptr<cv::hal::DFT1D> forward_, inverse_, inverse_unscaled_;
 };
 
 #ifdef PERCEPT_HAVE_FFTW
@@ -71,16 +92,70 @@ std::mutex& fftw_planner_mutex() {
   return m;
 }
 
-class FftwFft final : public RealFft::Impl {
- public:
-  explicit FftwFft(std::size_t n) : n_(n) {
+struct FftwSetup {
+  bool wisdom = false;  // wisdom was imported: plan with FFTW_WISDOM_ONLY first
+  std::string source;   // for fft_wisdom_source()
+};
+
+// Once per library copy: FFTW's planner lock, then this process's wisdom (fft.hpp: the environment's
+// PERCEPT_FFT_WISDOM, else the wisdom built in).
+const FftwSetup& fftw_setup() {
+  static const FftwSetup setup = [] {
 #ifdef PERCEPT_HAVE_FFTW_THREADS
-    static std::once_flag once;
-    std::call_once(once, [] { fftwf_make_planner_thread_safe(); });
+    fftwf_make_planner_thread_safe();
 #endif
     std::lock_guard lock(fftw_planner_mutex());
-    // Aligned buffers owned here: a plan made for them may use SIMD codelets, and copying in and out
-    // costs O(N) while letting callers pass any span.
+    FftwSetup s;
+    const char* env = std::getenv("PERCEPT_FFT_WISDOM");
+    if (env != nullptr && *env != '\0') {
+      const std::string value(env);
+      if (value == "none") {
+        s.source = "none (PERCEPT_FFT_WISDOM=none: FFTW_ESTIMATE plans)";
+      } else if (fftwf_import_wisdom_from_filename(env) != 0) {
+        s.wisdom = true;
+        s.source = "wisdom file " + value + " (PERCEPT_FFT_WISDOM)";
+      } else {
+        s.source = "none (PERCEPT_FFT_WISDOM=" + value + " is not a readable FFTW " + fftwf_version + " wisdom file: FFTW_ESTIMATE plans)";
+        std::fprintf(stderr, "percept_dsp: %s\n", s.source.c_str());
+      }
+      return s;
+    }
+#ifdef PERCEPT_HAVE_BUILTIN_FFT_WISDOM
+    if (detail::kBuiltinFftWisdom[0] != '\0' && fftwf_import_wisdom_from_string(detail::kBuiltinFftWisdom) != 0) {
+      s.wisdom = true;
+      s.source = "built-in wisdom (measured at build time)";
+      return s;
+    }
+#endif
+    s.source = "none (this build has no FFTW wisdom: FFTW_ESTIMATE plans)";
+    return s;
+  }();
+  return setup;
+}
+
+// Imported while this library copy is loaded, before any of its threads can plan: the dynamic loader
+// runs static initializers one library at a time, so no other copy plans meanwhile either (FFTW's
+// planner lock does not cover wisdom import).
+[[maybe_unused]] const bool kFftwReadyAtLoad = (fftw_setup(), true);
+
+// FFTW may run a plan on other arrays than those it was made for if their SIMD alignment is the same.
+bool aligned_as(const void* p, const void* planned) {
+  return fftwf_alignment_of(static_cast<float*>(const_cast<void*>(p))) ==
+         fftwf_alignment_of(static_cast<float*>(const_cast<void*>(planned)));
+}
+bool disjoint(const void* a, std::size_t a_bytes, const void* b, std::size_t b_bytes) {
+  const auto x = reinterpret_cast<std::uintptr_t>(a), y = reinterpret_cast<std::uintptr_t>(b);
+  return x + a_bytes <= y || y + b_bytes <= x;
+}
+
+class FftwFft final : public RealFft::Impl {
+ public:
+  // measure: plan with FFTW_PATIENT (timing them), for measure_fft_wisdom(); otherwise from wisdom only.
+  FftwFft(std::size_t n, bool measure) : n_(n) {
+    const FftwSetup& setup = fftw_setup();
+    std::lock_guard lock(fftw_planner_mutex());
+    // Aligned buffers owned here: the plans are made for them (so they may use SIMD codelets), and
+    // caller arrays of another alignment are copied through them.
     real_ = fftwf_alloc_real(n);
     spectrum_ = fftwf_alloc_complex(n / 2 + 1);
     if (real_ == nullptr || spectrum_ == nullptr) {
@@ -88,8 +163,21 @@ class FftwFft final : public RealFft::Impl {
       throw std::bad_alloc();
     }
     const int len = static_cast<int>(n);
-    forward_ = fftwf_plan_dft_r2c_1d(len, real_, spectrum_, FFTW_ESTIMATE);
-    inverse_ = fftwf_plan_dft_c2r_1d(len, spectrum_, real_, FFTW_ESTIMATE);
+    // The same flags when measuring and when replaying, but the patience: wisdom is keyed by them.
+    // r2c preserves its input by default, c2r destroys it.
+    if (measure) {
+      forward_ = fftwf_plan_dft_r2c_1d(len, real_, spectrum_, FFTW_PATIENT);
+      inverse_ = fftwf_plan_dft_c2r_1d(len, spectrum_, real_, FFTW_PATIENT);
+    } else if (setup.wisdom) {
+      // Patient-level wisdom only, never timing: in-process FFTW_ESTIMATE (or MEASURE) wisdom cannot
+      // satisfy it.
+      forward_ = fftwf_plan_dft_r2c_1d(len, real_, spectrum_, FFTW_WISDOM_ONLY | FFTW_PATIENT);
+      inverse_ = fftwf_plan_dft_c2r_1d(len, spectrum_, real_, FFTW_WISDOM_ONLY | FFTW_PATIENT);
+      from_wisdom_ = forward_ != nullptr && inverse_ != nullptr;
+    }
+    // No wisdom for this size (or it needs codelets this CPU lacks): FFTW_ESTIMATE, also timing-free.
+    if (forward_ == nullptr) forward_ = fftwf_plan_dft_r2c_1d(len, real_, spectrum_, FFTW_ESTIMATE);
+    if (inverse_ == nullptr) inverse_ = fftwf_plan_dft_c2r_1d(len, spectrum_, real_, FFTW_ESTIMATE);
     if (forward_ == nullptr || inverse_ == nullptr) {
       release();
       throw std::runtime_error("FFTW could not plan a real FFT of size " + std::to_string(n));
@@ -100,21 +188,42 @@ class FftwFft final : public RealFft::Impl {
     release();
   }
 
+  bool from_wisdom() const override { return from_wisdom_; }
+
   void forward(const float* in, std::complex<float>* out) override {
+    auto* dst = reinterpret_cast<fftwf_complex*>(out);
+    const bool out_ok = aligned_as(out, spectrum_);
+    if (aligned_as(in, real_) && out_ok && disjoint(in, n_ * sizeof(float), out, bins() * sizeof(fftwf_complex))) {
+      fftwf_execute_dft_r2c(forward_, const_cast<float*>(in), dst);  // r2c leaves its input as it was
+      return;
+    }
     std::memcpy(real_, in, n_ * sizeof(float));
-    fftwf_execute(forward_);
-    std::memcpy(static_cast<void*>(out), spectrum_, (n_ / 2 + 1) * sizeof(fftwf_complex));
+    fftwf_execute_dft_r2c(forward_, real_, out_ok ? dst : spectrum_);
+    if (!out_ok) std::memcpy(static_cast<void*>(out), spectrum_, bins() * sizeof(fftwf_complex));
   }
 
   void inverse(const std::complex<float>* in, float* out) override {
-    // c2r overwrites its input, hence the copy even if the caller's array were aligned.
-    std::memcpy(spectrum_, static_cast<const void*>(in), (n_ / 2 + 1) * sizeof(fftwf_complex));
-    fftwf_execute(inverse_);
+    // c2r overwrites its input, and this one is const: always through spectrum_.
+    std::memcpy(spectrum_, static_cast<const void*>(in), bins() * sizeof(fftwf_complex));
+    float* dst = aligned_as(out, real_) ? out : real_;
+    fftwf_execute_dft_c2r(inverse_, spectrum_, dst);
     const float scale = 1.0f / static_cast<float>(n_);
-    for (std::size_t i = 0; i < n_; ++i) out[i] = real_[i] * scale;
+    for (std::size_t i = 0; i < n_; ++i) out[i] = dst[i] * scale;
+  }
+
+  void inverse_unscaled(std::complex<float>* in, float* out) override {
+    auto* src = reinterpret_cast<fftwf_complex*>(in);
+    if (!aligned_as(in, spectrum_) || !disjoint(in, bins() * sizeof(fftwf_complex), out, n_ * sizeof(float))) {
+      std::memcpy(spectrum_, static_cast<const void*>(in), bins() * sizeof(fftwf_complex));
+      src = spectrum_;
+    }
+    const bool out_ok = aligned_as(out, real_);
+    fftwf_execute_dft_c2r(inverse_, src, out_ok ? out : real_);
+    if (!out_ok) std::memcpy(out, real_, n_ * sizeof(float));
   }
 
  private:
+  std::size_t bins() const { return n_ / 2 + 1; }
   void release() {
     if (forward_ != nullptr) fftwf_destroy_plan(forward_);
     if (inverse_ != nullptr) fftwf_destroy_plan(inverse_);
@@ -130,6 +239,7 @@ class FftwFft final : public RealFft::Impl {
   fftwf_complex* spectrum_ = nullptr;
   fftwf_plan forward_ = nullptr;
   fftwf_plan inverse_ = nullptr;
+  bool from_wisdom_ = false;
 };
 #endif
 
@@ -140,6 +250,11 @@ FftBackend resolve(FftBackend backend) {
 #else
   return FftBackend::kOpenCv;
 #endif
+}
+
+void check_size(std::size_t n) {
+  if (n == 0) throw std::invalid_argument("RealFft: the size must be positive");
+  if (n > static_cast<std::size_t>(1) << 30) throw std::invalid_argument("RealFft: size " + std::to_string(n) + " is too large");
 }
 
 }  // namespace
@@ -170,14 +285,41 @@ std::size_t good_fft_size(std::size_t n) {
   return best;
 }
 
+std::string fft_wisdom_source() {
+#ifdef PERCEPT_HAVE_FFTW
+  return fftw_setup().source;
+#else
+  return "none (built without FFTW: OpenCV's DFT)";
+#endif
+}
+
+std::string measure_fft_wisdom(std::span<const std::size_t> sizes) {
+#ifdef PERCEPT_HAVE_FFTW
+  for (std::size_t n : sizes) check_size(n);
+  fftw_setup();
+  {
+    std::lock_guard lock(fftw_planner_mutex());
+    fftwf_forget_wisdom();
+  }
+  for (std::size_t n : sizes) FftwFft plans(n, /*measure=*/true);
+  std::lock_guard lock(fftw_planner_mutex());
+  char* text = fftwf_export_wisdom_to_string();
+  std::string wisdom = text != nullptr ? text : "";
+  std::free(text);  // FFTW allocates it with malloc
+  return wisdom;
+#else
+  (void)sizes;
+  return {};
+#endif
+}
+
 RealFft::RealFft(std::size_t n, FftBackend backend) : n_(n), backend_(resolve(backend)) {
-  if (n == 0) throw std::invalid_argument("RealFft: the size must be positive");
-  if (n > static_cast<std::size_t>(1) << 30) throw std::invalid_argument("RealFft: size " + std::to_string(n) + " is too large");
+  check_size(n);
   if (!fft_backend_available(backend_))
     throw std::invalid_argument("RealFft: this build has no FFTW backend (configure with PERCEPT_USE_FFTW=ON and fftw3f installed)");
 #ifdef PERCEPT_HAVE_FFTW
   if (backend_ == FftBackend::kFftw) {
-    impl_ = std::make_unique<FftwFft>(n);
+    impl_ = std::make_unique<FftwFft>(n, /*measure=*/false);
     return;
   }
 #endif
@@ -187,6 +329,8 @@ RealFft::RealFft(std::size_t n, FftBackend backend) : n_(n), backend_(resolve(ba
 RealFft::~RealFft() = default;
 RealFft::RealFft(RealFft&&) noexcept = default;
 RealFft& RealFft::operator=(RealFft&&) noexcept = default;
+
+bool RealFft::planned_from_wisdom() const { return impl_ != nullptr && impl_->from_wisdom(); }
 
 void RealFft::forward(std::span<const float> in, std::span<std::complex<float>> out) {
   if (in.size() != n_ || out.size() != bins())
@@ -200,6 +344,13 @@ void RealFft::inverse(std::span<const std::complex<float>> in, std::span<float> 
     throw std::invalid_argument("RealFft::inverse: expected " + std::to_string(bins()) + " bins and " + std::to_string(n_) +
                                 " samples, got " + std::to_string(in.size()) + " and " + std::to_string(out.size()));
   impl_->inverse(in.data(), out.data());
+}
+
+void RealFft::inverse_unscaled_destroying_input(std::span<std::complex<float>> in, std::span<float> out) {
+  if (in.size() != bins() || out.size() != n_)
+    throw std::invalid_argument("RealFft::inverse_unscaled_destroying_input: expected " + std::to_string(bins()) + " bins and " +
+                                std::to_string(n_) + " samples, got " + std::to_string(in.size()) + " and " + std::to_string(out.size()));
+  impl_->inverse_unscaled(in.data(), out.data());
 }
 
 }  // namespace percept::dsp
