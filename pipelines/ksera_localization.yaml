@@ -4,11 +4,11 @@
 #
 #   video ─┬─> person_predict ─> person_{color,shape,motion,nn} ─> person_weights (sigma_pi) ─> person_update ─> tracks.txt
 #          │      ^  ^ (back-edges: posterior, moving flag)                                        ^ exclude
-#          └─> robot_predict ─> robot_{color,shape,motion} ─> robot_weights ─> robot_update ───────┘─> robot_tracks.txt
+#          └─> robot_predict ─> robot_motion ─> robot_update ─────────────────────────────────────┘─> robot_tracks.txt
 #                 ^ (back-edges: posterior, commanded velocity from robot_commands.csv)
 #
-# The person's filter cannot lock onto the moving robot: the robot's own filter (its known colours,
-# its shape memory, the motion cue and its commanded motion) tracks it, and person_update gives no
+# The person's filter cannot lock onto the moving robot: the robot's own filter (the motion cue and
+# its commanded motion) tracks it, and person_update gives no
 # weight to particles inside the robot's box (`exclude`). shape_nn was also trained with the robot as
 # a negative (config/ksera/README.md).
 #
@@ -74,8 +74,11 @@ nodes:
     inputs: {predicted: person_predict.particles, weights: person_weights.weights, exclude: robot_update.tracks}
     params: {id: 1, box_size: ["${box}", "${box}"], seed: 2, camera: "${camera}", tracked_height: 1.4, target_height: 1.7}
 
-  # The robot: (x, y, heading) moved by its commanded velocity; its appearance is known in advance
-  # (a light grey top with a red heading wedge), and its memories adapt from there.
+  # The robot: (x, y, heading) moved by its commanded velocity, weighed by the motion cue. Its known
+  # appearance (colour reference and shape memory, variant robot_appearance) was measured worse on the
+  # val split: on val/000 the robot's box centre was within 20 px of the truth in 0% of the frames
+  # with Sigma-Pi over colour, shape and motion, 6% with colour alone, 92% with motion alone (a 40-px
+  # patch on a 43-px disc is a quarter floor, and the pale floor matches its light-grey top).
   robot_predict:
     type: pf_predict
     inputs:
@@ -83,29 +86,13 @@ nodes:
       posterior: {from: robot_update.particles, back_edge: true}
       velocity: {from: commands.velocity, back_edge: true}
     params: {model: robot, particles: "${particles}", seed: 3, camera: "${camera}", plane_height: 0.58}
-  robot_color:
-    type: color_memory
-    inputs: {image: video.image, particles: robot_predict.particles, estimate: {from: robot_update.tracks, back_edge: true}}
-    params:
-      patch: "${patch}"
-      target_id: 100
-      reference_bgr: [222, 220, 218, 222, 220, 218, 222, 220, 218, 75, 70, 70, 30, 40, 225]
-      rise: 1.0
-  robot_shape:
-    type: shape_memory
-    inputs: {image: video.image, particles: robot_predict.particles, estimate: {from: robot_update.tracks, back_edge: true}}
-    params: {patch: "${patch}", target_id: 100}
   robot_motion:
     type: motion_cue
     inputs: {image: video.image, particles: robot_predict.particles, foreground: person_motion.foreground}
     params: {patch: "${patch}"}
-  robot_weights:
-    type: sigma_pi
-    inputs: {color: robot_color.scores, shape: robot_shape.scores, motion: robot_motion.scores}
-    params: {combination: sigma_pi, fixed: [motion]}
   robot_update:
     type: pf_update
-    inputs: {predicted: robot_predict.particles, weights: robot_weights.weights}
+    inputs: {predicted: robot_predict.particles, weights: robot_motion.scores}
     params: {id: 100, box_size: ["${box}", "${box}"], seed: 4, camera: "${camera}", tracked_height: 0.58, target_height: 0.58}
 
   tracks:
@@ -159,6 +146,26 @@ variants:
     doc: the offline-trained shape network alone weighs the person's particles
     nodes:
       person_update: {inputs: {weights: person_nn.scores}}
+  robot_appearance:
+    doc: "the robot's filter also weighs its known colours and its shape memory (Sigma-Pi over colour, shape and motion)"
+    nodes:
+      robot_color:
+        type: color_memory
+        inputs: {image: video.image, particles: robot_predict.particles, estimate: {from: robot_update.tracks, back_edge: true}}
+        params:
+          patch: "${patch}"
+          target_id: 100
+          reference_bgr: [222, 220, 218, 222, 220, 218, 222, 220, 218, 75, 70, 70, 30, 40, 225]
+          rise: 1.0
+      robot_shape:
+        type: shape_memory
+        inputs: {image: video.image, particles: robot_predict.particles, estimate: {from: robot_update.tracks, back_edge: true}}
+        params: {patch: "${patch}", target_id: 100}
+      robot_weights:
+        type: sigma_pi
+        inputs: {color: robot_color.scores, shape: robot_shape.scores, motion: robot_motion.scores}
+        params: {combination: sigma_pi, fixed: [motion]}
+      robot_update: {inputs: {weights: robot_weights.weights}}
   overlay:
     doc: "also write the ceiling view annotated as the seed's Figure 2: both particle clouds (the robot's with headings), both tracks, the ground truth"
     nodes:

@@ -21,10 +21,12 @@ std::optional<std::vector<std::filesystem::path>> dataset_recordings(const std::
   }
   std::vector<std::filesystem::path> out;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.is_directory() && std::filesystem::exists(entry.path() / "truth.csv")) out.push_back(entry.path());
+    // truth.csv: a speaker recording; gt.txt: a ceiling (tracking) recording (conventions.md).
+    if (entry.is_directory() && (std::filesystem::exists(entry.path() / "truth.csv") || std::filesystem::exists(entry.path() / "gt.txt")))
+      out.push_back(entry.path());
   std::sort(out.begin(), out.end());
   if (out.empty()) {
-    fmt::print(stderr, "error: '{}' holds no recording folder (a sub-folder with truth.csv)\n", dir.string());
+    fmt::print(stderr, "error: '{}' holds no recording folder (a sub-folder with truth.csv or gt.txt)\n", dir.string());
     return std::nullopt;
   }
   return out;
