@@ -122,6 +122,10 @@ variants:
     doc: the seed's Sigma-Pi (eq. 4) with Hebbian reliabilities (eqs. 6-7); the base pipeline, named for --variants lists
     nodes:
       person_weights: {params: {combination: sigma_pi}}
+  sigma_pi_no_nn:
+    doc: "Sigma-Pi over colour, shape and motion, the shape network left out (on the val split it took MOTA from -39.1% to +14.8%: the network fires off the person, nn_only -80%)"
+    nodes:
+      person_weights: {inputs: {color: person_color.scores, shape: person_shape.scores, motion: person_motion.scores, nn: null}}
   sum:
     doc: the weighted sum of the four activations (no products, no adaptation)
     nodes:

@@ -1,6 +1,9 @@
 // overlay_writer: the video comes back with every frame, the fused estimate is a red circle at the
 // column of its azimuth, faces are blue circles, the histogram strips are along the bottom, the stills
-// are written every `still_every` seconds, and the shared input frames are left untouched.
+// are written every `still_every` seconds, and the shared input frames are left untouched; for a
+// ceiling view, tracks, ground truth and both particle clouds (the robot's with headings).
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "vision_test_support.hpp"
@@ -61,6 +64,30 @@ TEST_F(OverlayWriter, DrawsTheEstimateFacesAndStripsOnACopy) {
     if (entry.path().extension() == ".png") stills.push_back(entry.path().filename().string());
   std::sort(stills.begin(), stills.end());
   EXPECT_THAT(stills, ::testing::ElementsAre("overlay_000000.000.png", "overlay_000000.500.png"));
+}
+
+TEST_F(OverlayWriter, DrawsTracksTruthAndBothParticleClouds) {
+  const auto dir = testing::fresh_temp_dir("overlay_tracks");
+  NodeHarness h("overlay_writer",
+                {{"path", (dir / "ceiling.avi").string()}, {"camera", vision_test::kHeadCamera}, {"fps", "15"}, {"still_every", "1"}});
+  h.feed("image", 0, vision_test::image_of(cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128))));
+  h.feed("particles", 0, ParticleSet{{Particle{100, 100, 0, 1}}, "image"});
+  h.feed("robot_particles", 0, ParticleSet{{Particle{300, 200, 0, 1}, Particle{500, 200, M_PI / 2, 1}}, "image"});
+  h.feed("tracks", 0, Tracks{{Track{1, Box{400, 300, 40, 40}, 0.9}}});
+  h.feed("truth", 0, Tracks{{Track{1, Box{100, 300, 40, 40}, 1.0}}});
+  h.run();
+  const cv::Mat still = cv::imread((dir / "ceiling_000000.000.png").string());  // PNG: the exact pixels
+  ASSERT_FALSE(still.empty());
+  EXPECT_EQ(still.at<cv::Vec3b>(100, 100), cv::Vec3b(0, 220, 255)) << "the person's particle, yellow";
+  // The robot's particles, cyan, each with a 6-px line along its heading: +u for 0, up (-v) for pi/2.
+  EXPECT_EQ(still.at<cv::Vec3b>(200, 305), cv::Vec3b(255, 220, 0));
+  EXPECT_EQ(still.at<cv::Vec3b>(195, 500), cv::Vec3b(255, 220, 0));
+  EXPECT_EQ(still.at<cv::Vec3b>(205, 500), cv::Vec3b(128, 128, 128)) << "nothing behind a heading";
+  EXPECT_TRUE(reddish(still.at<cv::Vec3b>(320, 400))) << "the track's box edge";
+  EXPECT_EQ(still.at<cv::Vec3b>(320, 420), cv::Vec3b(128, 128, 128)) << "inside the box";
+  const cv::Vec3b truth = still.at<cv::Vec3b>(320, 100);
+  EXPECT_GT(truth[1], 150) << "the ground-truth box edge, green";
+  EXPECT_LT(truth[2], 100);
 }
 
 TEST_F(OverlayWriter, WritesMp4) {
