@@ -14,17 +14,12 @@
 #include <vector>
 
 #include "percept/dsp/fft.hpp"
+#include "random_signal.hpp"
 
 namespace percept::dsp {
 namespace {
 
-std::vector<float> random_signal(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  std::vector<float> x(n);
-  for (float& v : x) v = u(rng);
-  return x;
-}
+using testing::random_signal;
 
 std::vector<FftBackend> backends() {
   std::vector<FftBackend> out{FftBackend::kOpenCv};

@@ -11,17 +11,12 @@
 
 #include "percept/dsp/convolution.hpp"
 #include "percept/dsp/fft.hpp"
+#include "random_signal.hpp"
 
 namespace percept::dsp {
 namespace {
 
-std::vector<float> random_signal(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  std::vector<float> x(n);
-  for (float& v : x) v = u(rng);
-  return x;
-}
+using testing::random_signal;
 
 std::vector<std::complex<double>> direct_dft(const std::vector<float>& x) {
   const std::size_t n = x.size();
