@@ -49,13 +49,13 @@ double ClearMotCounts::idr() const { return ratio(static_cast<double>(id_true_po
 
 std::vector<Labeled> labeled(const std::vector<MotRow>& rows) {
   std::vector<Labeled> out;
-  for (const MotRow& r : rows) out.push_back(Labeled{r.id, r.box, floor_position(r)});
+  for (const MotRow& r : rows) out.emplace_back(r.id, r.box, floor_position(r));
   return out;
 }
 
 std::vector<Labeled> labeled(const Tracks& tracks) {
   std::vector<Labeled> out;
-  for (const Track& t : tracks.items) out.push_back(Labeled{t.id, t.box, t.floor});
+  for (const Track& t : tracks.items) out.emplace_back(t.id, t.box, t.floor);
   return out;
 }
 
