@@ -7,6 +7,8 @@
 // bootstrap 95% interval (compare_bootstrap.hpp) over the recordings of the condition (over its
 // periods when it has a single recording). Writes compare.csv, compare.md (Markdown tables, the
 // command above them) and report.html (self-contained: tables and plots), and prints compare.md.
+// Runs of a tracking pipeline (a clear_mot.json and no estimates.csv) are pooled as CLEAR MOT counts
+// instead (compare_tracks.hpp: MOTA with its interval, the seed's Table 1): compare.csv and compare.md.
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
