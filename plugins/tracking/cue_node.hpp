@@ -11,10 +11,22 @@
 
 #include "cue_common.hpp"
 #include "percept/messages/image.hpp"
+#include "percept/messages/pose.hpp"
 #include "percept/messages/tracks.hpp"
 #include "percept/node.hpp"
 
 namespace percept::tracking {
+
+// The ports of every cue: the frame and the particles in, the scored particles out. Memory cues also
+// read the filter's previous estimate, where they learn.
+struct CuePorts {
+  static constexpr Input<Image> kImage{"image", "the frame (BGR, 8 bits)"};
+  static constexpr Input<ParticleSet> kParticles{"particles", "pf_predict's particles to score"};
+  static constexpr Output<ParticleSet> kScores{"scores", "the particles in the same order, weight = this cue's value in [0, cap]"};
+};
+struct MemoryCuePorts : CuePorts {
+  static constexpr Input<Tracks> kEstimate{"estimate", "the filter's previous estimate (pf_update.tracks, back-edge): where to learn"};
+};
 
 // The cue's value rises by `rise` per detecting frame up to `cap` (B2), and falls by `fall` otherwise.
 inline NodeContract with_detection_level(NodeContract c, double detect_threshold) {

@@ -17,12 +17,9 @@
 
 namespace percept::tracking {
 
-class MotionCue final : public Node {
+class MotionCue final : public Node, CuePorts {
  public:
-  static constexpr Input<Image> kImage{"image", "the frame (BGR, 8 bits)"};
-  static constexpr Input<ParticleSet> kParticles{"particles", "pf_predict's particles to score"};
   static constexpr Input<Image> kForegroundIn{"foreground", "another motion_cue's mask of the same frame, instead of subtracting here"};
-  static constexpr Output<ParticleSet> kScores{"scores", "the particles in the same order, weight = this cue's value in [0, cap]"};
   static constexpr Output<Flag> kMoving{"moving", "the target moves (to pf_predict's `moving`, through a back-edge)"};
   static constexpr Output<Image> kForeground{"foreground", "the foreground mask (8 bits, 255 = moving), at the frame's size"};
   static NodeContract contract() {

@@ -15,12 +15,8 @@
 
 namespace percept::tracking {
 
-class ShapeMemoryCue final : public Node {
+class ShapeMemoryCue final : public Node, MemoryCuePorts {
  public:
-  static constexpr Input<Image> kImage{"image", "the frame (BGR, 8 bits)"};
-  static constexpr Input<ParticleSet> kParticles{"particles", "pf_predict's particles to score"};
-  static constexpr Input<Tracks> kEstimate{"estimate", "the filter's previous estimate (pf_update.tracks, back-edge): where to learn"};
-  static constexpr Output<ParticleSet> kScores{"scores", "the particles in the same order, weight = this cue's value in [0, cap]"};
   static NodeContract contract() {
     return with_detection_level(
         with_learning(

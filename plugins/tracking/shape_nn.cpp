@@ -11,11 +11,8 @@
 
 namespace percept::tracking {
 
-class ShapeNnCue final : public Node {
+class ShapeNnCue final : public Node, CuePorts {
  public:
-  static constexpr Input<Image> kImage{"image", "the frame (BGR, 8 bits)"};
-  static constexpr Input<ParticleSet> kParticles{"particles", "pf_predict's particles to score"};
-  static constexpr Output<ParticleSet> kScores{"scores", "the particles in the same order, weight = this cue's value in [0, cap]"};
   static NodeContract contract() {
     return with_detection_level(
         NodeContract("shape_nn",
