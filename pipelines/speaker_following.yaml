@@ -57,6 +57,10 @@ nodes:
   objects:
     type: proto_objects
     inputs: {image: cam.image}
+    # Every proto-object above the threshold votes here (the seed's reading). With only each frame's
+    # strongest one (the node's default), the winner changes as the head pans and the product rule
+    # steps between neighbouring bins: 7.9° of pan peak-to-peak on following_still, against 5° allowed.
+    params: {max_objects: 0}
   visual_hist:
     type: visual_histogram
     inputs: {objects: objects.objects}

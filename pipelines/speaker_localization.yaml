@@ -12,9 +12,10 @@
 #   percept run pipelines/speaker_localization.yaml --set input=DIR --variant product_av
 #   percept train pipelines/speaker_localization.yaml --dataset DATA --tables config/fusion/likelihood_tables.yaml
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA \
-#       --variants bayes_filter,bayes_av,product_av,product,weighted_sum,max,audio_only,vision_only,face_baseline,block
+#       --variants weighted_sum,bayes_filter,bayes_av,product_av,product,max,audio_only,vision_only,face_baseline,block
+#   percept compare pipelines/speaker_localization.yaml --dataset DATA --seconds in_view --variants vision_only,vision_every_object,face_baseline
 #
-# The base (default) rule is `bayes_filter`, chosen on val/ for the best accuracy within ±10° over all
+# The base (default) rule is `weighted_sum`, chosen on val/ for the best accuracy within ±10° over all
 # conditions (docs/results.md); the seed's own rule is the `bayes_av` variant. The trained rules read
 # `${tables}`, shipped in config/fusion/ (regenerate: the `percept train` line above; it uses the
 # `train` variant). Without --set input=DIR the pipeline runs on the README's demo recording, which
@@ -59,9 +60,8 @@ nodes:
     inputs: {objects: objects.objects}
     params: {camera: "${input}/head_camera.yaml", period: "${period}", bins: 18}
   fusion:
-    type: bayes_filter
+    type: weighted_sum
     inputs: {audio: audio_hist.histogram, vision: visual_hist.histogram, voice: gate.voice}
-    params: {tables: "${tables}"}
   split:
     type: split_estimate
     inputs: {estimate: fusion.estimate}
@@ -91,15 +91,15 @@ variants:
     nodes:
       fusion: {type: product_av, params: {tables: "${tables}"}}
   bayes_filter:
-    doc: the trained posteriors through a discrete Bayes filter over time (the base pipeline; named for --variants lists)
+    doc: the trained posteriors through a discrete Bayes filter over time
     nodes:
-      fusion: {params: {tables: "${tables}"}}
+      fusion: {type: bayes_filter, params: {tables: "${tables}"}}
   product:
     doc: untrained bin-wise product of the histograms
     nodes:
       fusion: {type: product}
   weighted_sum:
-    doc: untrained average of the histograms
+    doc: untrained average of the histograms (the base pipeline; named for --variants lists)
     nodes:
       fusion: {type: weighted_sum}
   max:
@@ -113,6 +113,11 @@ variants:
   vision_only:
     doc: the proto-object histogram alone
     nodes:
+      fusion: {type: vision_only}
+  vision_every_object:
+    doc: "the proto-object histogram alone, every region above the threshold voting (max_objects: 0, the seed read literally)"
+    nodes:
+      objects: {params: {max_objects: 0}}
       fusion: {type: vision_only}
   face_baseline:
     doc: the seed's baseline, OpenCV's face detector alone (its detections' histogram)

@@ -61,6 +61,7 @@ struct EvalArgs {
   std::string truth;  // a recording folder (truth.csv, conditions.json) or a truth.csv
   std::string out;    // default <run_dir>/eval
   double period = 1.0;
+  std::string seconds = "present";  // which seconds are scored: present, in_view, speaking (eval_metrics.hpp)
 };
 int eval_run(const EvalArgs& args);
 
@@ -75,8 +76,9 @@ struct CompareArgs {
   int resamples = 2000;
   std::uint64_t seed = 1;
   double period = 1.0;
-  bool resume = false;           // keep the runs an interrupted compare into the same --out completed
-  std::string by = "condition";  // the conditions.json keys that make the columns, comma-separated
+  bool resume = false;              // keep the runs an interrupted compare into the same --out completed
+  std::string by = "condition";     // the conditions.json keys that make the columns, comma-separated
+  std::string seconds = "present";  // which seconds are scored: present, in_view, speaking (eval_metrics.hpp)
 };
 int compare_variants(const CompareArgs& args);
 

@@ -97,6 +97,10 @@ const MetricDef kMetrics[] = {
      [](const Metrics& a, const Metrics& b) {
        return PairedUnit{double(a.bin_correct), double(a.periods), double(b.bin_correct), double(b.periods)};
      }},
+    {"one_bin_accuracy", "Accuracy within one bin", true, &Metrics::one_bin_accuracy,
+     [](const Metrics& a, const Metrics& b) {
+       return PairedUnit{double(a.within_one_bin), double(a.periods), double(b.within_one_bin), double(b.periods)};
+     }},
     {"estimated_fraction", "Seconds with an estimate", true, &Metrics::estimated_fraction,
      [](const Metrics& a, const Metrics& b) {
        return PairedUnit{double(a.estimated), double(a.periods), double(b.estimated), double(b.periods)};
@@ -191,7 +195,8 @@ int compare_variants(const CompareArgs& args) {
           if (!std::filesystem::exists(job.out / "estimates.csv") && std::filesystem::exists(job.out / "clear_mot.json"))
             job.tracks = read_clear_mot_json(job.out / "clear_mot.json");
           else
-            job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period));
+            job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period),
+                                    *scored_seconds_named(args.seconds));
         } catch (const std::exception& e) {
           job.error = e.what();
         }
@@ -238,6 +243,7 @@ int compare_variants(const CompareArgs& args) {
   std::string command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
                                     args.split == "test" ? "" : " --split " + args.split);
   if (args.by != "condition") command += " --by " + args.by;
+  if (args.seconds != "present") command += " --seconds " + args.seconds;
   for (const auto& s : args.pipeline.sets) command += " --set " + s;
   // With one key the columns read better as its values alone.
   auto column = [&](const std::string& c) { return keys.size() == 1 && !keys.count("*") && c != "all" ? c.substr(c.find('=') + 1) : c; };
@@ -265,8 +271,11 @@ int compare_variants(const CompareArgs& args) {
   md.pop_back();
   md += fmt::format(
       "; differences are to `{}` with paired bootstrap 95% intervals ({} resamples over the recordings of each condition, "
-      "over its seconds when it has one).\n",
-      variants[0], args.resamples);
+      "over its seconds when it has one){}.\n",
+      variants[0], args.resamples,
+      args.seconds == "in_view"    ? "; only the seconds with the speaker in view are scored (`--seconds in_view`)"
+      : args.seconds == "speaking" ? "; only the seconds with the speaker speaking are scored (`--seconds speaking`)"
+                                   : "");
 
   // metrics[v][r]: variant v on recording r.
   std::vector<std::vector<Metrics>> per_recording(variants.size(), std::vector<Metrics>(recordings->size()));

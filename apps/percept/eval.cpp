@@ -36,7 +36,7 @@ int eval_run(const EvalArgs& args) {
   std::vector<ScoredPeriod> periods;
   std::vector<std::string> labels;
   try {
-    periods = score_run(read_estimates_csv(estimates), truth, seconds_to_ns(args.period));
+    periods = score_run(read_estimates_csv(estimates), truth, seconds_to_ns(args.period), *scored_seconds_named(args.seconds));
     labels = condition_labels(recording);
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());

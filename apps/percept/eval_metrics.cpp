@@ -80,9 +80,17 @@ std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path) {
   return rows;
 }
 
+std::optional<ScoredSeconds> scored_seconds_named(const std::string& name) {
+  if (name == "present") return ScoredSeconds::kPresent;
+  if (name == "in_view") return ScoredSeconds::kInView;
+  if (name == "speaking") return ScoredSeconds::kSpeaking;
+  return std::nullopt;
+}
+
 double ScoredPeriod::error_deg() const { return truth_deg && estimate_deg ? std::abs(*estimate_deg - *truth_deg) : NAN; }
 
-std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, const std::filesystem::path& truth_csv, Timestamp period) {
+std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, const std::filesystem::path& truth_csv, Timestamp period,
+                                    ScoredSeconds scored) {
   const std::vector<scene::TruthSample> truth = scene::read_truth_csv(truth_csv);
   std::vector<ScoredPeriod> out;
   if (truth.empty()) return out;
@@ -94,7 +102,8 @@ std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, c
     ScoredPeriod p;
     p.end = end;
     p.truth_deg = pt.azimuth_head_deg;
-    p.present = pt.present() && pt.azimuth_head_deg.has_value();
+    const bool counted = scored == ScoredSeconds::kInView ? pt.in_view : scored == ScoredSeconds::kSpeaking ? pt.speaking : pt.present();
+    p.present = counted && pt.azimuth_head_deg.has_value();
     if (p.truth_deg) p.truth_bin = head_bins().bin_of(*p.truth_deg);
     while (next_estimate < estimates.size() && estimates[next_estimate].t <= end - period) ++next_estimate;
     const EstimateRow* chosen = nullptr;
@@ -120,6 +129,7 @@ void Metrics::add(const ScoredPeriod& p) {
   error_sum += e;
   within_10 += e <= 10.0 ? 1 : 0;
   bin_correct += p.estimate_bin == p.truth_bin && p.truth_bin >= 0 ? 1 : 0;
+  within_one_bin += std::abs(p.estimate_bin - p.truth_bin) <= 1 && p.truth_bin >= 0 && p.estimate_bin >= 0 ? 1 : 0;
 }
 
 void Metrics::add(const Metrics& m) {
@@ -127,6 +137,7 @@ void Metrics::add(const Metrics& m) {
   estimated += m.estimated;
   within_10 += m.within_10;
   bin_correct += m.bin_correct;
+  within_one_bin += m.within_one_bin;
   error_sum += m.error_sum;
   false_estimates += m.false_estimates;
 }
@@ -134,6 +145,7 @@ void Metrics::add(const Metrics& m) {
 double Metrics::mae_deg() const { return estimated ? error_sum / estimated : NAN; }
 double Metrics::accuracy_10() const { return periods ? static_cast<double>(within_10) / periods : NAN; }
 double Metrics::bin_accuracy() const { return periods ? static_cast<double>(bin_correct) / periods : NAN; }
+double Metrics::one_bin_accuracy() const { return periods ? static_cast<double>(within_one_bin) / periods : NAN; }
 double Metrics::estimated_fraction() const { return periods ? static_cast<double>(estimated) / periods : NAN; }
 
 Metrics summarize(const std::vector<ScoredPeriod>& periods) {

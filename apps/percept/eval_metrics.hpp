@@ -3,10 +3,11 @@
 // - the period ending at T covers [T − period, T); its estimate is the last estimates.csv row
 //   stamped in (T − period, T] with a finite azimuth and evidence other than "none";
 // - its truth is the median of the truth rows in the period; the speaker is present when speaking or
-//   in view in at least half of them (fusion/period_truth.hpp);
+//   in view in at least half of them (fusion/period_truth.hpp); `ScoredSeconds` can narrow that to
+//   the seconds in view (a visual branch's own measure) or speaking (an audio branch's);
 // - over the periods with the speaker present and a known azimuth: MAE of the reported (sub-bin)
-//   azimuth over those with an estimate; accuracy within ±10°, bin accuracy and the fraction with an
-//   estimate over all of them (a period without an estimate is a miss).
+//   azimuth over those with an estimate; accuracy within ±10°, bin accuracy, accuracy within one bin
+//   and the fraction with an estimate over all of them (a period without an estimate is a miss).
 #pragma once
 
 #include <filesystem>
@@ -32,6 +33,11 @@ struct EstimateRow {
 // std::runtime_error as `file:line:column: problem` (missing column, bad cell, times out of order).
 std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path);
 
+// Which seconds count as "speaker present".
+enum class ScoredSeconds { kPresent, kInView, kSpeaking };
+// "present", "in_view" or "speaking"; nullopt for anything else.
+std::optional<ScoredSeconds> scored_seconds_named(const std::string& name);
+
 // One period of a run against the truth.
 struct ScoredPeriod {
   Timestamp end = 0;
@@ -44,18 +50,20 @@ struct ScoredPeriod {
 
 // Scores every period [T − period, T) up to the end of the truth.
 std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, const std::filesystem::path& truth_csv,
-                                    Timestamp period = kNanosPerSecond);
+                                    Timestamp period = kNanosPerSecond, ScoredSeconds scored = ScoredSeconds::kPresent);
 
 struct Metrics {
   int periods = 0;          // with the speaker present
   int estimated = 0;        // of those, with an estimate
   int within_10 = 0;        // of those, within ±10°
   int bin_correct = 0;      // of those, in the true bin
+  int within_one_bin = 0;   // of those, in the true bin or a neighbour
   double error_sum = 0;     // Σ |error| over the estimated ones
   int false_estimates = 0;  // estimates while no speaker was present
   double mae_deg() const;
   double accuracy_10() const;
   double bin_accuracy() const;
+  double one_bin_accuracy() const;
   double estimated_fraction() const;
   void add(const ScoredPeriod& p);
   void add(const Metrics& m);

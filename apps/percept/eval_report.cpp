@@ -12,22 +12,22 @@ std::string fixed(double v, int digits) { return std::isfinite(v) ? fmt::format(
 std::string percent(double v) { return std::isfinite(v) ? fmt::format("{:.1f}%", 100 * v) : "-"; }
 
 std::string metrics_csv_header() {
-  return "condition,periods,estimated,mae_deg,accuracy_10deg,bin_accuracy,estimated_fraction,false_estimates\n";
+  return "condition,periods,estimated,mae_deg,accuracy_10deg,bin_accuracy,one_bin_accuracy,estimated_fraction,false_estimates\n";
 }
 
 std::string metrics_csv_row(const std::string& label, const Metrics& m) {
   auto num = [](double v) { return std::isfinite(v) ? fmt::format("{:.6f}", v) : std::string(); };
-  return fmt::format("{},{},{},{},{},{},{},{}\n", label, m.periods, m.estimated, num(m.mae_deg()), num(m.accuracy_10()),
-                     num(m.bin_accuracy()), num(m.estimated_fraction()), m.false_estimates);
+  return fmt::format("{},{},{},{},{},{},{},{},{}\n", label, m.periods, m.estimated, num(m.mae_deg()), num(m.accuracy_10()),
+                     num(m.bin_accuracy()), num(m.one_bin_accuracy()), num(m.estimated_fraction()), m.false_estimates);
 }
 
 std::string metrics_markdown(const std::vector<std::pair<std::string, Metrics>>& rows) {
   std::string md =
-      "| condition | seconds | MAE (deg) | within ±10° | bin accuracy | with an estimate | estimates without a speaker |\n"
-      "|---|---:|---:|---:|---:|---:|---:|\n";
+      "| condition | seconds | MAE (deg) | within ±10° | bin accuracy | within one bin | with an estimate | estimates without a speaker |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [label, m] : rows)
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", label, m.periods, fixed(m.mae_deg()), percent(m.accuracy_10()),
-                      percent(m.bin_accuracy()), percent(m.estimated_fraction()), m.false_estimates);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", label, m.periods, fixed(m.mae_deg()), percent(m.accuracy_10()),
+                      percent(m.bin_accuracy()), percent(m.one_bin_accuracy()), percent(m.estimated_fraction()), m.false_estimates);
   return md;
 }
 

@@ -61,6 +61,11 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--truth", eval.truth, "the recording folder (truth.csv, conditions.json) or a truth.csv")->required();
   eval_cmd->add_option("--out", eval.out, "where to write metrics and plots (default <run_dir>/eval)");
   eval_cmd->add_option("--period", eval.period, "the estimates' period in seconds")->capture_default_str();
+  eval_cmd
+      ->add_option("--seconds", eval.seconds,
+                   "the seconds scored: present (speaking or in view), in_view (a visual branch's measure), speaking (an audio branch's)")
+      ->check(CLI::IsMember({"present", "in_view", "speaking"}))
+      ->capture_default_str();
 
   CompareArgs compare;
   auto* compare_cmd = app.add_subcommand("compare", "run variants of a pipeline over a data set and compare them with bootstrap intervals");
@@ -81,6 +86,11 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--by", compare.by, "conditions.json keys whose values make the columns, comma-separated; * for every key")
       ->capture_default_str();
   compare_cmd->add_option("--period", compare.period, "the estimates' period in seconds")->capture_default_str();
+  compare_cmd
+      ->add_option("--seconds", compare.seconds,
+                   "the seconds scored: present (speaking or in view), in_view (a visual branch's measure), speaking (an audio branch's)")
+      ->check(CLI::IsMember({"present", "in_view", "speaking"}))
+      ->capture_default_str();
 
   SimulateCommand simulate(app);
   RecordingCommands recording(app, add_pipeline_options, run.threads);

@@ -4,6 +4,10 @@
 // `calibration` seconds: the mean saliency of the proto-objects found in those frames (the mean of
 // the saliency map when there were none). The calibration frames are held back until it is known,
 // then filtered like every later frame, so the output is stamped up to twice `calibration` late.
+// Of the regions above the threshold, a frame yields its `max_objects` most salient ones: attention's
+// winner-take-all (Walther & Koch 2006). Every region above the threshold voting with its saliency
+// lets the many regions of a textured background outvote one face (README.md, "Proto-objects").
+#include <algorithm>
 #include <deque>
 
 #include "image_checks.hpp"
@@ -32,6 +36,9 @@ class ProtoObjects final : public Node {
         .param(ParamSpec::real("min_area", "smallest region kept").defaults_to(400).at_least(0).in_unit("px"))
         .param(ParamSpec::integer("work_width", "frames are reduced to this width first").defaults_to(160).range(16, 4096).in_unit("px"))
         .param(ParamSpec::real("max_aspect", "boxes more elongated than this lose saliency in proportion").defaults_to(2.0).at_least(1))
+        .param(ParamSpec::integer("max_objects", "the most salient regions above the threshold a frame yields; 0: all of them")
+                   .defaults_to(1)
+                   .at_least(0))
         .param(ParamSpec::boolean("white_balance", "shades-of-grey white balance before the skin model").defaults_to(true));
   }
 
@@ -46,6 +53,7 @@ class ProtoObjects final : public Node {
     p.max_aspect = ctx.param<double>("max_aspect");
     p.skin.white_balance = ctx.param<bool>("white_balance");
     segmenter_ = ProtoObjectSegmenter(p);
+    max_objects_ = static_cast<std::size_t>(ctx.param<int>("max_objects"));
     calibration_ = seconds_to_ns(ctx.param<double>("calibration"));
     calibrated_ = calibration_ == 0;
     // Held frames are released by the first frame at or after the calibration's end, which can lie up
@@ -58,11 +66,11 @@ class ProtoObjects final : public Node {
     const Image& image = *ctx.get(kImage);
     check_image(ctx, image, kImage.name, true);
     std::vector<ProtoObject> found = segmenter_.segment(image.pixels.input());
-    if (calibrated_) return emit(ctx, ctx.timestamp(), found);
+    if (calibrated_) return emit(ctx, ctx.timestamp(), std::move(found));
     if (held_.empty()) calibration_end_ = ctx.timestamp() + calibration_;
     if (ctx.timestamp() >= calibration_end_) {
       calibrate(ctx);
-      return emit(ctx, ctx.timestamp(), found);
+      return emit(ctx, ctx.timestamp(), std::move(found));
     }
     held_.push_back({ctx.timestamp(), std::move(found)});
     map_sum_ += cv::mean(segmenter_.saliency_map())[0];
@@ -83,10 +91,13 @@ class ProtoObjects final : public Node {
     for (const auto& [t, objects] : held_) emit(ctx, t, objects);
     held_.clear();
   }
-  void emit(Context& ctx, Timestamp t, const std::vector<ProtoObject>& objects) {
+  void emit(Context& ctx, Timestamp t, std::vector<ProtoObject> objects) {
+    std::erase_if(objects, [&](const ProtoObject& o) { return o.saliency < threshold_; });
+    // Stable: regions of equal saliency keep the segmenter's (raster) order, so runs are reproducible.
+    std::stable_sort(objects.begin(), objects.end(), [](const ProtoObject& a, const ProtoObject& b) { return a.saliency > b.saliency; });
+    if (max_objects_ > 0 && objects.size() > max_objects_) objects.resize(max_objects_);
     Detections out;
-    for (const ProtoObject& o : objects)
-      if (o.saliency >= threshold_) out.items.push_back({{o.box.x, o.box.y, o.box.width, o.box.height}, o.saliency, "proto_object"});
+    for (const ProtoObject& o : objects) out.items.push_back({{o.box.x, o.box.y, o.box.width, o.box.height}, o.saliency, "proto_object"});
     ctx.emit(kObjects, t, std::move(out));
   }
 
@@ -94,6 +105,7 @@ class ProtoObjects final : public Node {
   Timestamp calibration_ = 0, calibration_end_ = 0;
   bool calibrated_ = false;
   double threshold_ = 0, map_sum_ = 0;
+  std::size_t max_objects_ = 1;
   std::deque<std::pair<Timestamp, std::vector<ProtoObject>>> held_;
 };
 

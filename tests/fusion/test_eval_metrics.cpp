@@ -24,11 +24,14 @@ class EvalMetrics : public ::testing::Test {
   void SetUp() override { dir_ = percept::testing::fresh_temp_dir("eval"); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   // 10 truth rows per second for `seconds` seconds; speaking and azimuth per second.
-  void write_truth(const std::vector<double>& azimuth, const std::vector<int>& speaking) {
+  // in_view per second, or unknown when empty.
+  void write_truth(const std::vector<double>& azimuth, const std::vector<int>& speaking, const std::vector<int>& in_view = {}) {
     std::ofstream f(dir_ / "truth.csv");
     f << kTruthHeader;
     for (std::size_t s = 0; s < azimuth.size(); ++s)
-      for (int i = 0; i < 10; ++i) f << fmt::format("{}.{},{},0,{},{},,0\n", s, i, azimuth[s], azimuth[s], speaking[s]);
+      for (int i = 0; i < 10; ++i)
+        f << fmt::format("{}.{},{},0,{},{},{},0\n", s, i, azimuth[s], azimuth[s], speaking[s],
+                         in_view.empty() ? "" : std::to_string(in_view[s]));
   }
   std::filesystem::path write_estimates(const std::string& rows) {
     std::ofstream(dir_ / "estimates.csv") << "t,azimuth_head_deg,azimuth_body_deg,confidence,evidence\n" << rows;
@@ -49,10 +52,29 @@ TEST_F(EvalMetrics, HandMadeRunAgainstHandMadeTruth) {
   EXPECT_EQ(m.periods, 4);
   EXPECT_EQ(m.estimated, 3);
   EXPECT_DOUBLE_EQ(m.mae_deg(), (2.0 + 13.0 + 4.0) / 3);
-  EXPECT_DOUBLE_EQ(m.accuracy_10(), 2.0 / 4);   // 47 and 91; the miss counts against
-  EXPECT_DOUBLE_EQ(m.bin_accuracy(), 2.0 / 4);  // 47 in bin 4 like 45; 58 in bin 5; 91 in bin 9 like 95
+  EXPECT_DOUBLE_EQ(m.accuracy_10(), 2.0 / 4);       // 47 and 91; the miss counts against
+  EXPECT_DOUBLE_EQ(m.bin_accuracy(), 2.0 / 4);      // 47 in bin 4 like 45; 58 in bin 5; 91 in bin 9 like 95
+  EXPECT_DOUBLE_EQ(m.one_bin_accuracy(), 3.0 / 4);  // 58 is in the neighbour of 45's bin
   EXPECT_DOUBLE_EQ(m.estimated_fraction(), 3.0 / 4);
   EXPECT_EQ(m.false_estimates, 1);
+}
+
+TEST_F(EvalMetrics, TheScoredSecondsCanBeThoseInViewOrThoseSpeaking) {
+  // Five seconds at 95°: speaking in the first three, in view in the last three.
+  write_truth({95, 95, 95, 95, 95}, {1, 1, 1, 0, 0}, {0, 0, 1, 1, 1});
+  const auto est = read_estimates_csv(write_estimates("1,95,,1,audio\n2,95,,1,audio\n3,95,,1,both\n4,60,,1,vision\n5,,,0,none\n"));
+  const Metrics present = summarize(score_run(est, dir_ / "truth.csv"));
+  const Metrics in_view = summarize(score_run(est, dir_ / "truth.csv", kNanosPerSecond, ScoredSeconds::kInView));
+  const Metrics speaking = summarize(score_run(est, dir_ / "truth.csv", kNanosPerSecond, ScoredSeconds::kSpeaking));
+  EXPECT_EQ(present.periods, 5);
+  EXPECT_EQ(in_view.periods, 3);
+  EXPECT_DOUBLE_EQ(in_view.one_bin_accuracy(), 1.0 / 3);  // 95 right, 60 three bins off, then none
+  EXPECT_EQ(in_view.false_estimates, 2);                  // the first two seconds are not in view
+  EXPECT_EQ(speaking.periods, 3);
+  EXPECT_DOUBLE_EQ(speaking.accuracy_10(), 1.0);
+  EXPECT_EQ(speaking.false_estimates, 1);
+  EXPECT_EQ(scored_seconds_named("in_view"), ScoredSeconds::kInView);
+  EXPECT_FALSE(scored_seconds_named("inview").has_value());
 }
 
 TEST_F(EvalMetrics, TruthWithMissingColumnsOrTimesOutOfOrderIsAClearError) {

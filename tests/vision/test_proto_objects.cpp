@@ -1,6 +1,9 @@
 // proto_objects on synthetic frames: a skin disc is the strongest proto-object and its box is where it
 // was drawn; the calibration threshold (the mean saliency of the first 0.5 s's proto-objects) drops
-// the weaker ones; motion raises a region's saliency; the weights are parameters.
+// the weaker ones; a frame yields its `max_objects` most salient regions, strongest first; motion
+// raises a region's saliency; the weights are parameters.
+#include <algorithm>
+
 #include "saliency.hpp"
 #include "vision_test_support.hpp"
 
@@ -28,7 +31,7 @@ std::vector<Detections> run(const std::map<std::string, std::string>& params, co
 }
 
 TEST_F(ProtoObjects, TheSkinDiscIsTheStrongestAndItsBoxIsWhereItWasDrawn) {
-  const auto out = run({{"calibration", "0"}}, {two_objects(1)});
+  const auto out = run({{"calibration", "0"}, {"max_objects", "0"}}, {two_objects(1)});
   ASSERT_EQ(out.size(), 1u);
   ASSERT_GE(out[0].items.size(), 2u) << "the disc and the square";
   const Detection* best = &out[0].items[0];
@@ -45,8 +48,8 @@ TEST_F(ProtoObjects, TheSkinDiscIsTheStrongestAndItsBoxIsWhereItWasDrawn) {
 TEST_F(ProtoObjects, TheCalibrationThresholdDropsTheWeakerObject) {
   std::vector<cv::Mat> frames;
   for (int k = 0; k < 30; ++k) frames.push_back(two_objects(k));
-  const auto all = run({{"calibration", "0"}}, frames);
-  const auto kept = run({{"calibration", "0.5"}}, frames);
+  const auto all = run({{"calibration", "0"}, {"max_objects", "0"}}, frames);
+  const auto kept = run({{"calibration", "0.5"}, {"max_objects", "0"}}, frames);
   // The threshold: the mean saliency of every object found in the frames before 0.5 s.
   double sum = 0;
   int n = 0;
@@ -62,6 +65,22 @@ TEST_F(ProtoObjects, TheCalibrationThresholdDropsTheWeakerObject) {
     ASSERT_FALSE(kept[k].items.empty());
     EXPECT_NEAR(kept[k].items[0].box.x + kept[k].items[0].box.width / 2, 200, 6) << "the skin disc stays";
   }
+}
+
+TEST_F(ProtoObjects, AFrameYieldsItsMostSalientRegionsStrongestFirst) {
+  const auto all = run({{"calibration", "0"}, {"max_objects", "0"}}, {two_objects(1)})[0].items;
+  ASSERT_GE(all.size(), 2u);
+  std::vector<double> scores;
+  for (const auto& d : all) scores.push_back(d.score);
+  std::sort(scores.rbegin(), scores.rend());
+  const auto one = run({{"calibration", "0"}}, {two_objects(1)})[0].items;  // the default: 1
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].score, scores[0]);
+  EXPECT_NEAR(one[0].box.x + one[0].box.width / 2, 200, 6) << "the skin disc";
+  const auto two = run({{"calibration", "0"}, {"max_objects", "2"}}, {two_objects(1)})[0].items;
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].score, scores[0]);
+  EXPECT_EQ(two[1].score, scores[1]);
 }
 
 TEST_F(ProtoObjects, MotionRaisesTheSaliencyOfAMovingRegion) {
@@ -87,7 +106,7 @@ TEST_F(ProtoObjects, MotionRaisesTheSaliencyOfAMovingRegion) {
 }
 
 TEST_F(ProtoObjects, WithoutTheSkinWeightTheSquareWins) {
-  const auto out = run({{"calibration", "0"}, {"skin_weight", "0"}}, {two_objects(1)});
+  const auto out = run({{"calibration", "0"}, {"skin_weight", "0"}, {"max_objects", "0"}}, {two_objects(1)});
   ASSERT_FALSE(out[0].items.empty());
   const Detection* best = &out[0].items[0];
   for (const auto& d : out[0].items)
