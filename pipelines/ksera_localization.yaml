@@ -72,7 +72,11 @@ nodes:
   person_update:
     type: pf_update
     inputs: {predicted: person_predict.particles, weights: person_weights.weights, exclude: robot_update.tracks}
-    params: {id: 1, box_size: ["${box}", "${box}"], seed: 2, camera: "${camera}", tracked_height: 1.4, target_height: 1.7}
+    # min_confidence 0.3 (the node's default is 0.5), chosen on val/: a track is emitted when 30% of
+    # the weight lies in its box. val/ MOTA at 0.5 / 0.3 / 0.15: motion_only 27.1% / 35.1% / 31.5%;
+    # at 0.5 / 0.3: sigma_pi -39.1% / -37.0%, sigma_pi_no_nn 14.8% / 17.5%.
+    params: {id: 1, box_size: ["${box}", "${box}"], seed: 2, camera: "${camera}", tracked_height: 1.4, target_height: 1.7,
+             min_confidence: 0.3}
 
   # The robot: (x, y, heading) moved by its commanded velocity, weighed by the motion cue. Its known
   # appearance (colour reference and shape memory, variant robot_appearance) was measured worse on the
