@@ -129,6 +129,11 @@ std::vector<std::string> split_names(const std::string& text) {
 }  // namespace
 
 int compare_variants(const CompareArgs& args) {
+  const std::optional<ScoredSeconds> scored = scored_seconds_named(args.seconds);
+  if (!scored) {
+    fmt::print(stderr, "error: --seconds must be present, in_view or speaking, got '{}'\n", args.seconds);
+    return kExitInvalid;
+  }
   const std::vector<std::string> variants = split_names(args.variants);
   if (variants.empty()) {
     fmt::print(stderr, "error: --variants names no variant; give a comma-separated list, e.g. --variants bayes_av,audio_only\n");
@@ -195,8 +200,8 @@ int compare_variants(const CompareArgs& args) {
           if (!std::filesystem::exists(job.out / "estimates.csv") && std::filesystem::exists(job.out / "clear_mot.json"))
             job.tracks = read_clear_mot_json(job.out / "clear_mot.json");
           else
-            job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period),
-                                    *scored_seconds_named(args.seconds));
+            job.periods =
+                score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period), *scored);
         } catch (const std::exception& e) {
           job.error = e.what();
         }

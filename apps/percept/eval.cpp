@@ -29,6 +29,11 @@ int eval_run(const EvalArgs& args) {
     fmt::print(stderr, "error: {} does not exist; --truth names a recording folder (with truth.csv) or a truth.csv\n", truth.string());
     return kExitInvalid;
   }
+  const std::optional<ScoredSeconds> scored = scored_seconds_named(args.seconds);
+  if (!scored) {
+    fmt::print(stderr, "error: --seconds must be present, in_view or speaking, got '{}'\n", args.seconds);
+    return kExitInvalid;
+  }
   if (!(args.period > 0)) {
     fmt::print(stderr, "error: --period must be positive\n");
     return kExitInvalid;
@@ -36,7 +41,7 @@ int eval_run(const EvalArgs& args) {
   std::vector<ScoredPeriod> periods;
   std::vector<std::string> labels;
   try {
-    periods = score_run(read_estimates_csv(estimates), truth, seconds_to_ns(args.period), *scored_seconds_named(args.seconds));
+    periods = score_run(read_estimates_csv(estimates), truth, seconds_to_ns(args.period), *scored);
     labels = condition_labels(recording);
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
