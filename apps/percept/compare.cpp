@@ -129,9 +129,11 @@ std::vector<std::string> split_names(const std::string& text) {
 }  // namespace
 
 int compare_variants(const CompareArgs& args) {
-  const std::optional<ScoredSeconds> scored = scored_seconds_named(args.seconds);
-  if (!scored) {
-    fmt::print(stderr, "error: --seconds must be present, in_view or speaking, got '{}'\n", args.seconds);
+  ScoredSeconds scored = ScoredSeconds::kPresent;
+  try {
+    scored = parse_scored_seconds(args.seconds);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
     return kExitInvalid;
   }
   const std::vector<std::string> variants = split_names(args.variants);
@@ -201,7 +203,7 @@ int compare_variants(const CompareArgs& args) {
             job.tracks = read_clear_mot_json(job.out / "clear_mot.json");
           else
             job.periods =
-                score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period), *scored);
+                score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period), scored);
         } catch (const std::exception& e) {
           job.error = e.what();
         }
@@ -248,7 +250,7 @@ int compare_variants(const CompareArgs& args) {
   std::string command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
                                     args.split == "test" ? "" : " --split " + args.split);
   if (args.by != "condition") command += " --by " + args.by;
-  if (args.seconds != "present") command += " --seconds " + args.seconds;
+  if (scored != ScoredSeconds::kPresent) command += " --seconds " + args.seconds;
   for (const auto& s : args.pipeline.sets) command += " --set " + s;
   // With one key the columns read better as its values alone.
   auto column = [&](const std::string& c) { return keys.size() == 1 && !keys.count("*") && c != "all" ? c.substr(c.find('=') + 1) : c; };
@@ -277,10 +279,7 @@ int compare_variants(const CompareArgs& args) {
   md += fmt::format(
       "; differences are to `{}` with paired bootstrap 95% intervals ({} resamples over the recordings of each condition, "
       "over its seconds when it has one){}.\n",
-      variants[0], args.resamples,
-      args.seconds == "in_view"    ? "; only the seconds with the speaker in view are scored (`--seconds in_view`)"
-      : args.seconds == "speaking" ? "; only the seconds with the speaker speaking are scored (`--seconds speaking`)"
-                                   : "");
+      variants[0], args.resamples, scored == ScoredSeconds::kPresent ? "" : "; " + scored_seconds_note(scored));
 
   // metrics[v][r]: variant v on recording r.
   std::vector<std::vector<Metrics>> per_recording(variants.size(), std::vector<Metrics>(recordings->size()));

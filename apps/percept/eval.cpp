@@ -29,19 +29,16 @@ int eval_run(const EvalArgs& args) {
     fmt::print(stderr, "error: {} does not exist; --truth names a recording folder (with truth.csv) or a truth.csv\n", truth.string());
     return kExitInvalid;
   }
-  const std::optional<ScoredSeconds> scored = scored_seconds_named(args.seconds);
-  if (!scored) {
-    fmt::print(stderr, "error: --seconds must be present, in_view or speaking, got '{}'\n", args.seconds);
-    return kExitInvalid;
-  }
   if (!(args.period > 0)) {
     fmt::print(stderr, "error: --period must be positive\n");
     return kExitInvalid;
   }
   std::vector<ScoredPeriod> periods;
   std::vector<std::string> labels;
+  ScoredSeconds scored = ScoredSeconds::kPresent;
   try {
-    periods = score_run(read_estimates_csv(estimates), truth, seconds_to_ns(args.period), *scored);
+    scored = parse_scored_seconds(args.seconds);
+    periods = score_run(read_estimates_csv(estimates), truth, seconds_to_ns(args.period), scored);
     labels = condition_labels(recording);
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
@@ -55,8 +52,9 @@ int eval_run(const EvalArgs& args) {
     rows.emplace_back(label, m);
     csv += metrics_csv_row(label, m);
   }
-  std::string md = fmt::format("Run `{}` against `{}` (`percept eval`; {} periods of {} s).\n\n{}", run.string(), truth.string(),
-                               periods.size(), args.period, metrics_markdown(rows));
+  std::string md =
+      fmt::format("Run `{}` against `{}` (`percept eval`; {} periods of {} s{}).\n\n{}", run.string(), truth.string(), periods.size(),
+                  args.period, scored == ScoredSeconds::kPresent ? "" : "; " + scored_seconds_note(scored), metrics_markdown(rows));
   // A face detector's run (detections.csv) is also scored box by box against faces.csv.
   if (std::filesystem::exists(run / "detections.csv") && std::filesystem::exists(recording / "faces.csv")) {
     FaceScore faces;

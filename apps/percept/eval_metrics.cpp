@@ -80,11 +80,23 @@ std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path) {
   return rows;
 }
 
-std::optional<ScoredSeconds> scored_seconds_named(const std::string& name) {
+ScoredSeconds parse_scored_seconds(const std::string& name) {
   if (name == "present") return ScoredSeconds::kPresent;
   if (name == "in_view") return ScoredSeconds::kInView;
   if (name == "speaking") return ScoredSeconds::kSpeaking;
-  return std::nullopt;
+  throw std::invalid_argument(fmt::format("--seconds must be present, in_view or speaking, got '{}'", name));
+}
+
+std::string scored_seconds_note(ScoredSeconds scored) {
+  switch (scored) {
+    case ScoredSeconds::kInView:
+      return "only the seconds with the speaker in view are scored (`--seconds in_view`)";
+    case ScoredSeconds::kSpeaking:
+      return "only the seconds with the speaker speaking are scored (`--seconds speaking`)";
+    case ScoredSeconds::kPresent:
+      break;
+  }
+  return "";
 }
 
 double ScoredPeriod::error_deg() const { return truth_deg && estimate_deg ? std::abs(*estimate_deg - *truth_deg) : NAN; }

@@ -35,8 +35,11 @@ std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path);
 
 // Which seconds count as "speaker present".
 enum class ScoredSeconds { kPresent, kInView, kSpeaking };
-// "present", "in_view" or "speaking"; nullopt for anything else.
-std::optional<ScoredSeconds> scored_seconds_named(const std::string& name);
+// "present", "in_view" or "speaking"; throws std::invalid_argument, saying what is expected, for
+// anything else.
+ScoredSeconds parse_scored_seconds(const std::string& name);
+// What a report says of the scored seconds: empty for kPresent (the default).
+std::string scored_seconds_note(ScoredSeconds scored);
 
 // One period of a run against the truth.
 struct ScoredPeriod {

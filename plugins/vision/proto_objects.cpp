@@ -88,7 +88,7 @@ class ProtoObjects final : public Node {
       for (const ProtoObject& o : objects) sum += o.saliency, ++n;
     threshold_ = n > 0 ? sum / static_cast<double>(n) : map_sum_ / static_cast<double>(std::max<std::size_t>(1, held_.size()));
     calibrated_ = true;
-    for (const auto& [t, objects] : held_) emit(ctx, t, objects);
+    for (auto& [t, objects] : held_) emit(ctx, t, std::move(objects));
     held_.clear();
   }
   void emit(Context& ctx, Timestamp t, std::vector<ProtoObject> objects) {

@@ -73,8 +73,8 @@ TEST_F(EvalMetrics, TheScoredSecondsCanBeThoseInViewOrThoseSpeaking) {
   EXPECT_EQ(speaking.periods, 3);
   EXPECT_DOUBLE_EQ(speaking.accuracy_10(), 1.0);
   EXPECT_EQ(speaking.false_estimates, 1);
-  EXPECT_EQ(scored_seconds_named("in_view"), ScoredSeconds::kInView);
-  EXPECT_FALSE(scored_seconds_named("inview").has_value());
+  EXPECT_EQ(parse_scored_seconds("in_view"), ScoredSeconds::kInView);
+  EXPECT_THROW(parse_scored_seconds("inview"), std::invalid_argument);
 }
 
 TEST_F(EvalMetrics, TruthWithMissingColumnsOrTimesOutOfOrderIsAClearError) {
