@@ -12,7 +12,7 @@
 #   percept run pipelines/speaker_localization.yaml --set input=DIR --variant product_av
 #   percept train pipelines/speaker_localization.yaml --dataset DATA --tables config/fusion/likelihood_tables.yaml
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA \
-#       --variants weighted_sum,bayes_filter,bayes_av,product_av,product,max,audio_only,vision_only,face_baseline,block
+#       --variants weighted_sum,bayes_filter,bayes_av,product_av,product,max,audio_only,vision_only,face_baseline,block,audio_count
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA --seconds in_view --variants vision_only,vision_every_object,face_baseline
 #
 # The base (default) rule is `weighted_sum`, chosen on val/ for the best accuracy within ±10° over all
@@ -46,9 +46,11 @@ nodes:
     inputs: {frames: mic.frames}
     params: {calibration: 1.0, margin_db: "${margin_db}"}
   audio_hist:
+    # Each gated window votes with its GCC peak's height × sharpness, not once (the seed's §A3 count is
+    # the `audio_count` variant): windows where a noise burst or a reflection blurs the peak count less.
     type: doa_histogram
     inputs: {direction: doa.direction, voice: gate.voice}
-    params: {period: "${period}", bins: 18}
+    params: {period: "${period}", bins: 18, weighting: confidence}
   video:
     type: video_source
     params: {source: "${input}/video.avi", live: "no"}
@@ -134,6 +136,10 @@ variants:
         type: csv_sink
         inputs: {in: faces.faces}
         params: {path: "${out}/detections.csv"}
+  audio_count:
+    doc: the audio histogram as the seed's §A3 counts it, every gated window once (the base weighs each by its GCC confidence)
+    nodes:
+      audio_hist: {params: {weighting: count}}
   block:
     doc: "accumulated-GCC audio front end: cross-spectra summed over each gated second, the GCC as p(A)"
     nodes:
