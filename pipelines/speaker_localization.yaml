@@ -47,7 +47,8 @@ nodes:
     params: {calibration: 1.0, margin_db: "${margin_db}"}
   audio_hist:
     # Each gated window votes with its GCC peak's height × sharpness, not once (the seed's §A3 count is
-    # the `audio_count` variant): windows where a noise burst or a reflection blurs the peak count less.
+    # the `audio_count` variant): windows dominated by diffuse noise or reverberation, whose peak is
+    # low and broad, count less (docs/results.md: +3.5 points on val/).
     type: doa_histogram
     inputs: {direction: doa.direction, voice: gate.voice}
     params: {period: "${period}", bins: 18, weighting: confidence}
