@@ -59,6 +59,9 @@ class DoaHistogram final : public Node {
     if (!accepted) return;
     if (!std::isfinite(d->azimuth_head_deg))
       ctx.fail(fmt::format("the direction estimate at t = {} s has a non-finite azimuth ({})", format_seconds(t), d->azimuth_head_deg));
+    if (by_confidence_ && !(d->confidence >= 0 && std::isfinite(d->confidence)))
+      ctx.fail(fmt::format("the direction estimate at t = {} s has confidence {}; `weighting: confidence` needs a finite value ≥ 0",
+                           format_seconds(t), d->confidence));
     const int bin = current_.bin_of(d->azimuth_head_deg);
     if (bin < 0) return;
     current_.probability[static_cast<std::size_t>(bin)] += by_confidence_ ? d->confidence : 1.0;

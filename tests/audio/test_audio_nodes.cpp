@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <tuple>
 
@@ -228,6 +229,40 @@ TEST_F(AudioNodes, DoaHistogramCountsGatedEstimatesPerSecondAndSaysNoEvidence) {
   for (double p : second.probability) EXPECT_EQ(p, 0.0) << "no evidence is not a flat vector";
   EXPECT_EQ(out[2].timestamp(), seconds_to_ns(3.0)) << "the last, partial period is flushed at end of stream";
   EXPECT_DOUBLE_EQ(out[2].get<AngleHistogram>().probability[0], 1.0);
+}
+
+TEST_F(AudioNodes, DoaHistogramWeighsEachEstimateByItsConfidenceWhenAsked) {
+  // Two weak windows at 95° (bin 9) and one confident window at 40° (bin 4): counted, bin 9 wins 2:1;
+  // weighed, bin 4 holds 0.9 of the 1.3 in the period.
+  auto histogram_with = [](const std::string& weighting) {
+    NodeHarness h("doa_histogram", {{"weighting", weighting}});
+    for (const auto& [t, deg, confidence] :
+         std::vector<std::tuple<double, double, double>>{{0.1, 95, 0.2}, {0.3, 95, 0.2}, {0.5, 40, 0.9}}) {
+      DirectionEstimate d = at_deg(deg);
+      d.confidence = confidence;
+      h.feed("direction", seconds_to_ns(t), d);
+    }
+    h.run();
+    return h.values<AngleHistogram>("histogram").at(0);
+  };
+  const AngleHistogram counted = histogram_with("count"), weighed = histogram_with("confidence");
+  EXPECT_NEAR(counted.probability[9], 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(counted.probability[4], 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(weighed.probability[9], 0.4 / 1.3, 1e-12);
+  EXPECT_NEAR(weighed.probability[4], 0.9 / 1.3, 1e-12);
+}
+
+TEST_F(AudioNodes, DoaHistogramRefusesANonFiniteConfidenceWhenWeighingByIt) {
+  NodeHarness h("doa_histogram", {{"weighting", "confidence"}});
+  DirectionEstimate d = at_deg(90);
+  d.confidence = std::numeric_limits<double>::quiet_NaN();
+  h.feed("direction", seconds_to_ns(0.1), d);
+  try {
+    h.run();
+    FAIL() << "a NaN confidence was accepted";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("needs a finite value ≥ 0"));
+  }
 }
 
 TEST_F(AudioNodes, DoaHistogramRefusesAGapLongerThanAPeriod) {
