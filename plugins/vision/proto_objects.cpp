@@ -39,12 +39,7 @@ class ProtoObjects final : public Node {
         .param(ParamSpec::integer("max_objects", "the most salient regions above the threshold a frame yields; 0: all of them")
                    .defaults_to(1)
                    .at_least(0))
-        .param(ParamSpec::boolean("white_balance", "shades-of-grey white balance before the skin model").defaults_to(true))
-        .param(ParamSpec::real("skin_exposure_reference",
-                               "mean luma of a frame below which the skin model's margin around neutral shrinks in proportion (a dim "
-                               "frame keeps less chroma); 0: a fixed margin")
-                   .defaults_to(128)
-                   .range(0, 255));
+        .param(ParamSpec::boolean("white_balance", "shades-of-grey white balance before the skin model").defaults_to(true));
   }
 
   void open(Context& ctx) override {
@@ -57,7 +52,6 @@ class ProtoObjects final : public Node {
     p.work_width = ctx.param<int>("work_width");
     p.max_aspect = ctx.param<double>("max_aspect");
     p.skin.white_balance = ctx.param<bool>("white_balance");
-    p.skin.exposure_reference = ctx.param<double>("skin_exposure_reference");
     segmenter_ = ProtoObjectSegmenter(p);
     max_objects_ = static_cast<std::size_t>(ctx.param<int>("max_objects"));
     calibration_ = seconds_to_ns(ctx.param<double>("calibration"));

@@ -6,33 +6,17 @@
 
 namespace percept::vision {
 
-namespace {
-
-uchar graded(double box_distance, double chroma, double margin, double softness) {
-  const double outside = box_distance + std::max(0.0, margin - chroma);
-  return cv::saturate_cast<uchar>(255.0 * std::max(0.0, 1.0 - outside / softness));
-}
-
-}  // namespace
-
-SkinModel::SkinModel(const SkinModelParams& params)
-    : params_(params), lut_(256, 256, CV_8U), box_distance_(256, 256, CV_64F), chroma_(256, 256, CV_64F) {
+SkinModel::SkinModel(const SkinModelParams& params) : params_(params), lut_(256, 256, CV_8U) {
   for (int i = 0; i < 256; ++i) power_[static_cast<std::size_t>(i)] = std::pow(i / 255.0, params_.minkowski_p);
   const double soft = std::max(1, params_.softness);
   for (int cr = 0; cr < 256; ++cr) {
     const int dcr = std::max({0, params_.cr_min - cr, cr - params_.cr_max});
     for (int cb = 0; cb < 256; ++cb) {
       const int dcb = std::max({0, params_.cb_min - cb, cb - params_.cb_max});
-      box_distance_.at<double>(cr, cb) = std::hypot(dcr, dcb);
-      chroma_.at<double>(cr, cb) = std::hypot(cr - 128.0, cb - 128.0);
-      lut_.at<uchar>(cr, cb) = graded(box_distance_.at<double>(cr, cb), chroma_.at<double>(cr, cb), params_.min_chroma, soft);
+      const double outside = std::hypot(dcr, dcb) + std::max(0.0, params_.min_chroma - std::hypot(cr - 128.0, cb - 128.0));
+      lut_.at<uchar>(cr, cb) = cv::saturate_cast<uchar>(255.0 * std::max(0.0, 1.0 - outside / soft));
     }
   }
-}
-
-double SkinModel::neutral_margin(double mean_luma) const {
-  if (params_.exposure_reference <= 0 || mean_luma >= params_.exposure_reference) return params_.min_chroma;
-  return params_.min_chroma * std::max(0.0, mean_luma) / params_.exposure_reference;
 }
 
 std::array<double, 3> SkinModel::white_balance_gains(const cv::Mat& bgr) const {
@@ -64,17 +48,10 @@ cv::Mat SkinModel::apply_gains(const cv::Mat& bgr, const std::array<double, 3>& 
 
 cv::Mat SkinModel::likelihood_of_ycrcb(const cv::Mat& ycrcb) const {
   cv::Mat out(ycrcb.size(), CV_8U);
-  const double margin = ycrcb.empty() ? params_.min_chroma : neutral_margin(cv::mean(ycrcb)[0]);
-  const double soft = std::max(1, params_.softness);
   for (int r = 0; r < ycrcb.rows; ++r) {
     const auto* p = ycrcb.ptr<cv::Vec3b>(r);
     auto* o = out.ptr<uchar>(r);
-    if (margin == params_.min_chroma) {
-      for (int c = 0; c < ycrcb.cols; ++c) o[c] = lut_.at<uchar>(p[c][1], p[c][2]);
-    } else {
-      for (int c = 0; c < ycrcb.cols; ++c)
-        o[c] = graded(box_distance_.at<double>(p[c][1], p[c][2]), chroma_.at<double>(p[c][1], p[c][2]), margin, soft);
-    }
+    for (int c = 0; c < ycrcb.cols; ++c) o[c] = lut_.at<uchar>(p[c][1], p[c][2]);
   }
   return out;
 }

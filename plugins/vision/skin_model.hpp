@@ -6,10 +6,6 @@
 //      linear fall-off of `softness` levels outside it, so that the likelihood is graded (0–255).
 // Without step 1 the box marks 56% of the background as skin under a warm cast (a white wall turns
 // orange); with it the face recall stays at 0.88–0.95 and the background rate at 0.14–0.20.
-// Whites and greys are kept out by a margin around neutral, `min_chroma`. Chroma (Cr − 128, Cb − 128)
-// scales with the light, so in a dim frame a face keeps only a fraction of its daylight chroma (the
-// night faces of the speaker data set lie 6–7 levels from neutral against 22–24 by day): the margin
-// shrinks in proportion to the frame's mean luma below `exposure_reference` (docs/results.md, issue 7).
 #pragma once
 
 #include <array>
@@ -21,9 +17,8 @@ struct SkinModelParams {
   bool white_balance = true;
   double minkowski_p = 6.0;
   int cr_min = 133, cr_max = 173, cb_min = 77, cb_max = 127;
-  int softness = 8;                 // levels of Cr/Cb over which the likelihood falls from 255 to 0 outside the box
-  double min_chroma = 12;           // distance of (Cr, Cb) from neutral (128, 128) below which nothing is skin (whites, greys)
-  double exposure_reference = 128;  // mean luma at and above which the margin is min_chroma in full; 0: always in full
+  int softness = 8;        // levels of Cr/Cb over which the likelihood falls from 255 to 0 outside the box
+  double min_chroma = 12;  // distance of (Cr, Cb) from neutral (128, 128) below which nothing is skin (whites, greys)
 };
 
 class SkinModel {
@@ -36,8 +31,6 @@ class SkinModel {
   static cv::Mat apply_gains(const cv::Mat& bgr, const std::array<double, 3>& gains);
   // Skin likelihood 0–255 (CV_8U) of a YCrCb image that is already white-balanced.
   cv::Mat likelihood_of_ycrcb(const cv::Mat& ycrcb) const;
-  // The neutral margin for a frame of this mean luma.
-  double neutral_margin(double mean_luma) const;
   // Both steps on a BGR image: white balance, YCrCb, likelihood.
   cv::Mat likelihood(const cv::Mat& bgr) const;
 
@@ -46,8 +39,7 @@ class SkinModel {
  private:
   SkinModelParams params_;
   std::array<double, 256> power_{};  // (x/255)^p
-  cv::Mat lut_;                      // 256×256 CV_8U, row Cr, column Cb: the likelihood at the full margin
-  cv::Mat box_distance_, chroma_;    // 256×256 CV_64F: distance of (Cr, Cb) from the box, and from neutral
+  cv::Mat lut_;                      // 256×256 CV_8U, row Cr, column Cb
 };
 
 }  // namespace percept::vision
