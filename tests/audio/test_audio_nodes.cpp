@@ -232,22 +232,16 @@ TEST_F(AudioNodes, DoaHistogramCountsGatedEstimatesPerSecondAndSaysNoEvidence) {
 }
 
 TEST_F(AudioNodes, DoaHistogramWeighsEachEstimateByItsConfidenceWhenAsked) {
-  // Two weak windows at 95° (bin 9) and one confident window at 40° (bin 4): counted, bin 9 wins 2:1;
-  // weighed, bin 4 holds 0.9 of the 1.3 in the period.
-  auto histogram_with = [](const std::string& weighting) {
-    NodeHarness h("doa_histogram", {{"weighting", weighting}});
-    for (const auto& [t, deg, confidence] :
-         std::vector<std::tuple<double, double, double>>{{0.1, 95, 0.2}, {0.3, 95, 0.2}, {0.5, 40, 0.9}}) {
-      DirectionEstimate d = at_deg(deg);
-      d.confidence = confidence;
-      h.feed("direction", seconds_to_ns(t), d);
-    }
-    h.run();
-    return h.values<AngleHistogram>("histogram").at(0);
-  };
-  const AngleHistogram counted = histogram_with("count"), weighed = histogram_with("confidence");
-  EXPECT_NEAR(counted.probability[9], 2.0 / 3.0, 1e-12);
-  EXPECT_NEAR(counted.probability[4], 1.0 / 3.0, 1e-12);
+  // Two weak windows at 95° (bin 9) and one confident window at 40° (bin 4). Counted, bin 9 would win
+  // 2:1 (the test above counts); weighed, bin 4 holds 0.9 of the 1.3 in the period.
+  NodeHarness h("doa_histogram", {{"weighting", "confidence"}});
+  for (const auto& [t, deg, confidence] : std::vector<std::tuple<double, double, double>>{{0.1, 95, 0.2}, {0.3, 95, 0.2}, {0.5, 40, 0.9}}) {
+    DirectionEstimate d = at_deg(deg);
+    d.confidence = confidence;
+    h.feed("direction", seconds_to_ns(t), d);
+  }
+  h.run();
+  const AngleHistogram weighed = h.values<AngleHistogram>("histogram").at(0);
   EXPECT_NEAR(weighed.probability[9], 0.4 / 1.3, 1e-12);
   EXPECT_NEAR(weighed.probability[4], 0.9 / 1.3, 1e-12);
 }
