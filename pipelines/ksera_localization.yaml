@@ -2,10 +2,13 @@
 # B2, B7): two particle filters, each a pf_predict/pf_update pair closed through a back-edge, four
 # cues scoring the person's particles, Sigma-Pi combining them, CLEAR MOT scoring the person.
 #
-#   video ─┬─> person_predict ─> person_{color,shape,motion,nn} ─> person_weights (sigma_pi) ─> person_update ─> tracks.txt
-#          │      ^  ^ (back-edges: posterior, moving flag)                                        ^ exclude
+#   video ─┬─> person_predict ─> person_{color,shape,motion,nn} ─> person_weights (sigma_pi) ─> person_update ─> person_floor ─> tracks.txt
+#          │      ^  ^ (back-edges: posterior, moving flag; person_motion holds the track)        ^ exclude      (foot_point)
 #          └─> robot_predict ─> robot_motion ─> robot_update ─────────────────────────────────────┘─> robot_tracks.txt
 #                 ^ (back-edges: posterior, commanded velocity from robot_commands.csv)
+#
+# person_floor puts the person's floor position at the feet of their foreground silhouette (the
+# point nearest the lens's nadir), which holds for any height and for sitting.
 #
 # The person's filter cannot lock onto the moving robot: the robot's own filter (the motion cue and
 # its commanded motion) tracks it, and person_update gives no
@@ -57,9 +60,11 @@ nodes:
     type: shape_memory
     inputs: {image: video.image, particles: person_predict.particles, estimate: {from: person_update.tracks, back_edge: true}}
     params: {patch: "${patch}", target_id: 1, learn_confidence: 0.9}
+  # The background is not learnt under the person's track (`hold`), so a person who sits down stays
+  # foreground (val/: motion_only 37.4% -> 44.3% MOTA).
   person_motion:
     type: motion_cue
-    inputs: {image: video.image, particles: person_predict.particles}
+    inputs: {image: video.image, particles: person_predict.particles, hold: {from: person_update.tracks, back_edge: true}}
     params: {patch: "${patch}"}
   person_nn:
     type: shape_nn
@@ -77,6 +82,12 @@ nodes:
     # at 0.5 / 0.3: sigma_pi -39.1% / -37.0%, sigma_pi_no_nn 14.8% / 17.5%.
     params: {id: 1, box_size: ["${box}", "${box}"], seed: 2, camera: "${camera}", tracked_height: 1.4, target_height: 1.7,
              min_confidence: 0.3}
+  # The person's floor position at the feet of their silhouette, whatever their height or posture
+  # (val/: motion_only 44.3% -> 56.3% MOTA against the estimate mapped at 1.4 m).
+  person_floor:
+    type: foot_point
+    inputs: {tracks: person_update.tracks, foreground: person_motion.foreground}
+    params: {camera: "${camera}", target_height: 1.7}
 
   # The robot: (x, y, heading) moved by its commanded velocity, weighed by the motion cue. Its known
   # appearance (colour reference and shape memory, variant robot_appearance) was measured worse on the
@@ -101,7 +112,7 @@ nodes:
 
   tracks:
     type: mot_sink
-    inputs: {tracks: person_update.tracks}
+    inputs: {tracks: person_floor.tracks}
     params: {path: "${out}/tracks.txt", fps: "${fps}"}
   robot_tracks:
     type: mot_sink
@@ -113,7 +124,7 @@ nodes:
     params: {path: "${out}/robot_pose.csv"}
   score:
     type: clear_mot
-    inputs: {tracks: person_update.tracks}
+    inputs: {tracks: person_floor.tracks}
     params:
       ground_truth: "${input}/gt.txt"
       fps: "${fps}"
@@ -154,6 +165,15 @@ variants:
     doc: the offline-trained shape network alone weighs the person's particles
     nodes:
       person_update: {inputs: {weights: person_nn.scores}}
+  no_hold:
+    doc: "ablation: the person's motion cue learns the background everywhere, under the person too"
+    nodes:
+      person_motion: {inputs: {image: video.image, particles: person_predict.particles, hold: null}}
+  centroid_floor:
+    doc: "ablation: the person's floor position is pf_update's estimate mapped to the floor at 1.4 m (no foot_point)"
+    nodes:
+      tracks: {inputs: {tracks: person_update.tracks}}
+      score: {inputs: {tracks: person_update.tracks}}
   robot_appearance:
     doc: "the robot's filter also weighs its known colours and its shape memory (Sigma-Pi over colour, shape and motion)"
     nodes:
@@ -182,6 +202,6 @@ variants:
         params: {path: "${input}/gt.txt", fps: "${fps}"}
       overlay:
         type: overlay_writer
-        inputs: {image: video.image, truth: truth.tracks, tracks: person_update.tracks, robot_tracks: robot_update.tracks,
+        inputs: {image: video.image, truth: truth.tracks, tracks: person_floor.tracks, robot_tracks: robot_update.tracks,
                  particles: person_update.particles, robot_particles: robot_update.particles}
         params: {path: "${out}/overlay.mp4", fps: "${fps}", still_every: 2, camera: "${camera}"}

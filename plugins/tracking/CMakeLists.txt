@@ -12,5 +12,5 @@ set_target_properties(percept_tracking_algorithms PROPERTIES CXX_VISIBILITY_PRES
 percept_add_plugin(percept_tracking
   SOURCES library.cpp clear_mot_node.cpp mot_source.cpp mot_sink.cpp
           pf_predict.cpp pf_update.cpp color_memory.cpp shape_memory.cpp motion_cue.cpp shape_nn.cpp shape_nn_trainer.cpp
-          sigma_pi_node.cpp base_velocity_source.cpp
+          sigma_pi_node.cpp base_velocity_source.cpp foot_point.cpp
   LIBRARIES percept_tracking_algorithms)

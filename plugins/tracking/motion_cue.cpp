@@ -5,10 +5,25 @@
 // weighted mean drift toward the side the particles come from: a lag behind a walking person). The
 // "moving" flag for the person's random walk (B1, eq. 3) is the foreground share expected under the
 // predicted particles: high when the particles sit on a moving target, low when it stands still.
+// `hold` takes the filter's own track (a back-edge): the background is not learnt inside its box, so a
+// person who sits down stays foreground instead of fading into the background within MOG2's history
+// (selective update). The frame is classified as it is and learnt with the held boxes painted over
+// by the background model's own image.
 // A second filter reuses the first one's mask through `foreground` instead of subtracting again.
+//
+// Before subtracting, each frame is scaled to the first frame's mean brightness (a camera's
+// auto-gain), and a frame so brightened is smoothed against its amplified noise: when the lamps go
+// down to a quarter, the picture stays the picture, so MOG2 neither floods at the switch nor loses a
+// person who is then a few grey levels from the floor. On the KSERA val/ night recordings the
+// foreground's best 40-px patch lay on the target in 71-74% of the frames without either, 91-93% with
+// both. Frames at their normal light are not smoothed: on small objects (the synthetic 320x240 scene
+// of tests/) a blurred mask let the robot's filter start on the walking person.
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/background_segm.hpp>
 #include <optional>
+#include <vector>
 
 #include "cue_node.hpp"
 #include "percept/messages/flag.hpp"
@@ -20,6 +35,7 @@ namespace percept::tracking {
 class MotionCue final : public Node, CuePorts {
  public:
   static constexpr Input<Image> kForegroundIn{"foreground", "another motion_cue's mask of the same frame, instead of subtracting here"};
+  static constexpr Input<Tracks> kHold{"hold", "tracks whose boxes the background must not learn (the filter's own, back-edge)"};
   static constexpr Output<Flag> kMoving{"moving", "the target moves (to pf_predict's `moving`, through a back-edge)"};
   static constexpr Output<Image> kForeground{"foreground", "the foreground mask (8 bits, 255 = moving), at the frame's size"};
   static NodeContract contract() {
@@ -28,6 +44,7 @@ class MotionCue final : public Node, CuePorts {
             .input(kImage)
             .input(kParticles)
             .optional_input(kForegroundIn)
+            .optional_input(kHold)
             .output(kScores)
             .output(kMoving)
             .output(kForeground)
@@ -39,6 +56,17 @@ class MotionCue final : public Node, CuePorts {
             .param(ParamSpec::real("scale", "subtract on the frame scaled by this (speed); the mask is scaled back")
                        .defaults_to(0.5)
                        .range(0.05, 1))
+            .param(ParamSpec::boolean("normalize_gain", "scale each frame to the first frame's mean brightness before subtracting")
+                       .defaults_to(true))
+            .param(ParamSpec::integer("blur",
+                                      "Gaussian smoothing of a brightened frame, kernel side at the subtraction's scale (odd; 1: none)")
+                       .defaults_to(5)
+                       .range(1, 31)
+                       .in_unit("px"))
+            .param(ParamSpec::real("blur_from_gain", "smooth only frames the normalization brightens at least this much")
+                       .defaults_to(1.5)
+                       .at_least(1))
+            .param(ParamSpec::real("hold_margin", "grows each held box on every side").defaults_to(10.0).at_least(0).in_unit("px"))
             .param(ParamSpec::real("full_fraction", "foreground share of a patch that scores the full value when no particle has more")
                        .defaults_to(0.3)
                        .range(0.01, 1))
@@ -50,6 +78,12 @@ class MotionCue final : public Node, CuePorts {
   void open(Context& ctx) override {
     patch_ = static_cast<int>(ctx.param<std::int64_t>("patch"));
     level_.emplace(detection_level(ctx));
+    blur_ = static_cast<int>(ctx.param<std::int64_t>("blur"));
+    if (blur_ % 2 == 0) ctx.fail(fmt::format("parameter 'blur' must be odd (a kernel centred on the pixel), got {}", blur_));
+    if (ctx.connected(kForegroundIn.name) && ctx.connected(kHold.name))
+      ctx.fail(
+          "input 'hold' needs this node's own background model, but 'foreground' is connected: hold the boxes on the motion_cue that "
+          "subtracts");
     if (!ctx.connected(kForegroundIn.name))
       subtractor_ = cv::createBackgroundSubtractorMOG2(static_cast<int>(ctx.param<std::int64_t>("history")),
                                                        ctx.param<double>("var_threshold"), false);
@@ -88,12 +122,51 @@ class MotionCue final : public Node, CuePorts {
     const double scale = ctx.param<double>("scale");
     cv::Mat small, mask_small, mask;
     cv::resize(frame, small, cv::Size(), scale, scale, cv::INTER_AREA);
-    subtractor_->apply(small, mask_small);
+    double gain = 1.0;
+    if (ctx.param<bool>("normalize_gain")) {
+      const cv::Scalar m = cv::mean(small);
+      const double brightness = std::max(1.0, (m[0] + m[1] + m[2]) / 3.0);
+      if (!reference_brightness_) reference_brightness_ = brightness;
+      gain = std::min(kMaxGain, *reference_brightness_ / brightness);
+      small.convertTo(small, -1, gain);
+    }
+    if (blur_ > 1 && gain >= ctx.param<double>("blur_from_gain")) cv::GaussianBlur(small, small, cv::Size(blur_, blur_), 0);
+    const std::vector<cv::Rect> held = held_boxes(ctx, scale, small.size());
+    if (held.empty()) {
+      subtractor_->apply(small, mask_small);
+    } else {
+      subtractor_->apply(small, mask_small, 0.0);
+      cv::Mat background, learnt = small.clone(), unused;
+      subtractor_->getBackgroundImage(background);
+      for (const cv::Rect& r : held) background(r).copyTo(learnt(r));
+      subtractor_->apply(learnt, unused);
+    }
     cv::resize(mask_small, mask, frame.size(), 0, 0, cv::INTER_NEAREST);
     return mask;
   }
 
-  int patch_ = 0;
+  // The held boxes in the subtraction's pixels, clipped to the frame (empty boxes dropped).
+  std::vector<cv::Rect> held_boxes(const Context& ctx, double scale, cv::Size size) const {
+    std::vector<cv::Rect> out;
+    const Tracks* hold = ctx.get(kHold);
+    if (!hold) return out;
+    const double m = ctx.param<double>("hold_margin");
+    for (const Track& t : hold->items) {
+      const cv::Rect r =
+          cv::Rect(cv::Point(static_cast<int>(std::floor((t.box.x - m) * scale)), static_cast<int>(std::floor((t.box.y - m) * scale))),
+                   cv::Point(static_cast<int>(std::ceil((t.box.x + t.box.width + m) * scale)),
+                             static_cast<int>(std::ceil((t.box.y + t.box.height + m) * scale)))) &
+          cv::Rect(cv::Point(0, 0), size);
+      if (!r.empty()) out.push_back(r);
+    }
+    return out;
+  }
+
+  // A frame gone black is not brightened beyond this: it would be noise alone.
+  static constexpr double kMaxGain = 16.0;
+
+  int patch_ = 0, blur_ = 1;
+  std::optional<double> reference_brightness_;
   std::optional<DetectionLevel> level_;
   cv::Ptr<cv::BackgroundSubtractorMOG2> subtractor_;
 };

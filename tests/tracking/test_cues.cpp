@@ -122,6 +122,107 @@ TEST(MotionCueNode, ParticlesOnTheMovingBlobScoreAndRaiseTheMovingFlag) {
   EXPECT_TRUE(moving.back().value);
 }
 
+// The seed's night light change (as the simulator's night scene has it): the lamps go down to a
+// quarter at frame kDimmedFrom while the person walks, and the sensor noise (sigma 5 grey levels)
+// grows to 6. Returns the scores of a particle on the person and of one 100 px away.
+constexpr int kSwitchFrames = 60, kDimmedFrom = 45;
+std::vector<ParticleSet> motion_scores_through_a_light_switch(const char* normalize_gain) {
+  SyntheticCeiling scene;
+  scene.with_robot = false;
+  const cv::Mat floor = scene.floor();
+  cv::theRNG().state = 6;
+  NodeHarness h("motion_cue", {{"patch", "20"}, {"rise", "1"}, {"normalize_gain", normalize_gain}});
+  for (int k = 0; k < kSwitchFrames; ++k) {
+    const Timestamp t = seconds_to_ns(k / scene.fps);
+    const cv::Mat picture = k < 30 ? floor.clone() : scene.render(k, floor, {});
+    cv::Mat exposed, noise(picture.size(), CV_16SC3), frame;
+    picture.convertTo(exposed, CV_16SC3, k < kDimmedFrom ? 1.0 : 0.25);
+    cv::randn(noise, 0, k < kDimmedFrom ? 5 : 6);
+    cv::Mat(exposed + noise).convertTo(frame, CV_8UC3);
+    const auto p = scene.person_at(k / scene.fps);
+    h.feed("image", t, image_of(frame));
+    h.feed("particles", t, particles_at({{p.u, p.v}, {p.u + 100 > 300 ? p.u - 100 : p.u + 100, p.v}}));
+  }
+  h.run();
+  return h.values<ParticleSet>("scores");
+}
+
+// With the gain normalized the picture stays the picture: the person still scores, and the far
+// patch sees the grown noise only (measured 0.21 on average; flooded it would score 1).
+TEST(MotionCueNode, ALightSwitchToAQuarterNeitherFloodsTheFloorNorLosesThePerson) {
+  const auto scores = motion_scores_through_a_light_switch("yes");
+  ASSERT_EQ(scores.size(), static_cast<std::size_t>(kSwitchFrames));
+  double floor_mean = 0;
+  for (int k = kDimmedFrom; k < kSwitchFrames; ++k) {
+    EXPECT_GT(scores[k].particles[0].weight, 0.9) << "on the person, frame " << k;
+    floor_mean += scores[k].particles[1].weight / (kSwitchFrames - kDimmedFrom);
+  }
+  EXPECT_LT(floor_mean, 0.35) << "100 px away, after the switch";
+}
+
+// The counter-check: without the normalization the same switch turns the whole frame foreground.
+TEST(MotionCueNode, WithoutGainNormalizationALightSwitchFloodsTheFloor) {
+  const auto scores = motion_scores_through_a_light_switch("no");
+  ASSERT_EQ(scores.size(), static_cast<std::size_t>(kSwitchFrames));
+  for (int k = kDimmedFrom; k < kDimmedFrom + 5; ++k) EXPECT_GT(scores[k].particles[1].weight, 0.9) << "100 px away, frame " << k;
+}
+
+// A person who walks in and then stands still for 60 frames, twice MOG2's history of 30 frames.
+// Returns the scores of a particle on the person; `hold` feeds a track on the person to `hold`.
+constexpr int kStillFrom = 40, kStillFrames = 100;
+std::vector<ParticleSet> motion_scores_of_a_person_standing_still(bool hold) {
+  SyntheticCeiling scene;
+  scene.with_robot = false;
+  const cv::Mat floor = scene.floor();
+  cv::theRNG().state = 7;
+  NodeHarness h("motion_cue", {{"patch", "20"}, {"rise", "1"}, {"history", "30"}});
+  if (hold) h.back_edge("hold");
+  for (int k = 0; k < kStillFrames; ++k) {
+    const Timestamp t = seconds_to_ns(k / scene.fps);
+    const int pose = std::min(k, kStillFrom);
+    cv::Mat frame = k < 20 ? floor.clone() : scene.render(pose, floor, {}), noise(frame.size(), CV_8UC3);
+    cv::randu(noise, 0, 6);
+    frame += noise;
+    const auto p = scene.person_at(pose / scene.fps);
+    h.feed("image", t, image_of(frame));
+    h.feed("particles", t, particles_at({{p.u, p.v}}));
+    if (hold) h.feed("hold", t, Tracks{{Track{1, Box{p.u - 10, p.v - 10, 20, 20}, 0.9}}});
+  }
+  h.run();
+  return h.values<ParticleSet>("scores");
+}
+
+// Selective update: the background is not learnt under the held track, so the still person stays
+// foreground however long they stand.
+TEST(MotionCueNode, APersonStandingStillUnderTheHeldTrackStaysForeground) {
+  const auto scores = motion_scores_of_a_person_standing_still(true);
+  ASSERT_EQ(scores.size(), static_cast<std::size_t>(kStillFrames));
+  for (int k = kStillFrom; k < kStillFrames; ++k) EXPECT_GT(scores[k].particles[0].weight, 0.9) << "frame " << k;
+}
+
+// The counter-check: without `hold` MOG2 absorbs the still person within its history.
+TEST(MotionCueNode, WithoutHoldAPersonStandingStillFadesIntoTheBackground) {
+  const auto scores = motion_scores_of_a_person_standing_still(false);
+  ASSERT_EQ(scores.size(), static_cast<std::size_t>(kStillFrames));
+  EXPECT_GT(scores[kStillFrom].particles[0].weight, 0.9) << "walking";
+  EXPECT_LT(scores.back().particles[0].weight, 0.2) << "after twice the history standing still";
+}
+
+TEST(MotionCueNode, HoldWithoutItsOwnBackgroundModelIsAnErrorSayingWhichNodeToHold) {
+  NodeHarness h("motion_cue", {{"patch", "20"}});
+  h.back_edge("hold");
+  h.feed("image", 0, image_of(cv::Mat(60, 60, CV_8UC3, cv::Scalar(0, 0, 0))));
+  h.feed("foreground", 0, Image{ReadOnlyMat(cv::Mat(60, 60, CV_8U, cv::Scalar(0))), 0, "foreground"});
+  h.feed("particles", 0, particles_at({{30, 30}}));
+  h.feed("hold", 0, Tracks{});
+  try {
+    h.run();
+    FAIL() << "hold with foreground connected was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("input 'hold' needs this node's own background model"));
+  }
+}
+
 TEST(ShapeMemoryNode, LearntKeypointsScoreTheTargetInTheNextFrame) {
   // A textured target (a chessboard patch) on a plain floor moves 3 px between frames.
   auto frame_with_target = [](int dx) {
@@ -163,6 +264,7 @@ class ShapeNetwork : public ::testing::Test {
 };
 
 TEST_F(ShapeNetwork, TrainedOnBlobsItScoresABlobAboveTheFloor) {
+  cv::theRNG().state = 8;  // the network's initial weights, the same whichever tests ran before
   SyntheticCeiling scene;
   scene.with_robot = false;
   const cv::Mat floor = scene.floor();

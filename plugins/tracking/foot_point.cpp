@@ -1,0 +1,127 @@
+// A tracked person's floor position from their foreground silhouette: the silhouette's point nearest
+// the ceiling camera's nadir is their feet, on the floor whatever their height or posture.
+//
+// Why: pf_update maps its estimate to the floor at one assumed height (the shoulders of a standing
+// adult). Through a fish-eye a pixel near the image edge spans a third of a metre, so a person 20 cm
+// shorter than assumed, or sitting, lands outside the 0.3 m gate even when the box is on them. Seen
+// from above, the head lies outward and the feet inward of the body, and the feet are on the floor.
+// On the KSERA val/ recordings, with the silhouette taken inside the ground-truth box, the feet
+// mapped at height 0 were within 0.3 m of the truth in 99-100% of the frames of standing and walking
+// people (the centroid at 1.4 m: 61-100%, worst for the shortest) and 61% (against 42%) while seated.
+//
+// For each track: the foreground within `window` of the box centre and `half_width` of the radial
+// line through it (from the nadir); its `percentile` nearest pixel to the nadir (robust to a stray
+// pixel), on that line, is the feet. The box is re-centred half-way between the feet and the top at `target_height`, as pf_update
+// draws it. A track with too small a silhouette keeps its own floor position.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <vector>
+
+#include "percept/camera/camera_model.hpp"
+#include "percept/messages/image.hpp"
+#include "percept/messages/tracks.hpp"
+#include "percept/node.hpp"
+#include "percept/plugin.hpp"
+
+namespace percept::tracking {
+
+class FootPoint final : public Node {
+ public:
+  static constexpr Input<Tracks> kTracksIn{"tracks", "the filter's tracks (pf_update.tracks)"};
+  static constexpr Input<Image> kForeground{"foreground", "the foreground mask of the same frame (motion_cue.foreground)"};
+  static constexpr Output<Tracks> kTracks{"tracks", "the same tracks, floor position at the silhouette's feet"};
+  static NodeContract contract() {
+    return NodeContract("foot_point", "a tracked person's floor position at the feet of their foreground silhouette (ceiling camera)")
+        .input(kTracksIn)
+        .input(kForeground)
+        .output(kTracks)
+        .param(ParamSpec::path("camera", "ceiling camera calibration; empty: the tracks pass unchanged (as pf_update without one)")
+                   .defaults_to(""))
+        .param(ParamSpec::integer("window", "side of the square around the box centre searched for the silhouette")
+                   .defaults_to(120)
+                   .range(8, 4096)
+                   .in_unit("px"))
+        .param(ParamSpec::real("half_width", "foreground farther than this from the radial line through the box centre is not theirs")
+                   .defaults_to(20.0)
+                   .greater_than(0)
+                   .in_unit("px"))
+        .param(
+            ParamSpec::real("percentile", "share of the silhouette's pixels nearer the nadir than its feet").defaults_to(0.05).range(0, 1))
+        .param(ParamSpec::integer("min_pixels", "with fewer foreground pixels than this the track keeps its floor position")
+                   .defaults_to(20)
+                   .at_least(1))
+        .param(ParamSpec::real("feet_height", "height of the feet's visible top").defaults_to(0.0).at_least(0).in_unit("m"))
+        .param(ParamSpec::real("target_height", "height of the target's top, for the box").defaults_to(1.7).at_least(0).in_unit("m"));
+  }
+
+  void open(Context& ctx) override {
+    if (ctx.param<std::string>("camera").empty()) return;
+    camera_.emplace(CameraModel::load(ctx.param<std::string>("camera")));
+    if (camera_->mounting() != CameraMounting::kCeiling)
+      ctx.fail(fmt::format("parameter 'camera': '{}' is not a ceiling camera (mounting: ceiling with a height)",
+                           ctx.param<std::string>("camera")));
+    nadir_ = camera_->pixel_of_floor(camera_->below_lens(), 0.0);
+  }
+
+  void process(Context& ctx) override {
+    if (!camera_) {
+      ctx.emit(kTracks, ctx.timestamp(), *ctx.get(kTracksIn));
+      return;
+    }
+    const cv::Mat mask = ctx.get(kForeground)->pixels.input().getMat();
+    if (mask.type() != CV_8U || mask.cols != camera_->width() || mask.rows != camera_->height())
+      ctx.fail(fmt::format("input 'foreground' must be an 8-bit mask of the camera's {}x{} image, got {}x{} of type {}", camera_->width(),
+                           camera_->height(), mask.cols, mask.rows, mask.type()));
+    Tracks out = *ctx.get(kTracksIn);
+    for (Track& t : out.items)
+      if (const std::optional<PixelPoint> feet = feet_of(ctx, mask, t.box)) {
+        const FloorPoint floor = camera_->floor_of(*feet, ctx.param<double>("feet_height"));
+        const PixelPoint bottom = camera_->pixel_of_floor(floor, 0.0),
+                         top = camera_->pixel_of_floor(floor, ctx.param<double>("target_height"));
+        t.box.x = (bottom.u + top.u) / 2 - t.box.width / 2;
+        t.box.y = (bottom.v + top.v) / 2 - t.box.height / 2;
+        t.floor = FloorPosition{floor.x, floor.y};
+      }
+    ctx.emit(kTracks, ctx.timestamp(), std::move(out));
+  }
+
+ private:
+  // The feet: the `percentile` nearest foreground pixel to the nadir within the window, among those
+  // at most `half_width` from the radial line through the box centre. Not one connected component:
+  // from above, the feet are a blob of their own, apart from the shoulders near the image edge.
+  std::optional<PixelPoint> feet_of(const Context& ctx, const cv::Mat& mask, const Box& box) const {
+    const int side = static_cast<int>(ctx.param<std::int64_t>("window"));
+    const double half_width = ctx.param<double>("half_width");
+    const double cu = box.x + box.width / 2, cv_ = box.y + box.height / 2;
+    const double du = cu - nadir_.u, dv = cv_ - nadir_.v, length = std::hypot(du, dv);
+    if (length < 1e-9) return std::nullopt;  // under the lens: the feet are hidden and the floor error is small
+    const double ru = du / length, rv = dv / length;
+    const cv::Rect window =
+        cv::Rect(static_cast<int>(std::lround(cu)) - side / 2, static_cast<int>(std::lround(cv_)) - side / 2, side, side) &
+        cv::Rect(0, 0, mask.cols, mask.rows);
+    std::vector<double> along;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+      const auto* row = mask.ptr<std::uint8_t>(y);
+      for (int x = window.x; x < window.x + window.width; ++x) {
+        if (!row[x]) continue;
+        const double pu = x - nadir_.u, pv = y - nadir_.v;
+        if (std::abs(pu * rv - pv * ru) <= half_width) along.push_back(pu * ru + pv * rv);
+      }
+    }
+    if (along.size() < static_cast<std::size_t>(ctx.param<std::int64_t>("min_pixels"))) return std::nullopt;
+    const auto nth = along.begin() + static_cast<std::ptrdiff_t>(ctx.param<double>("percentile") * static_cast<double>(along.size() - 1));
+    std::nth_element(along.begin(), nth, along.end());
+    return PixelPoint{nadir_.u + ru * *nth, nadir_.v + rv * *nth};
+  }
+
+  std::optional<CameraModel> camera_;
+  PixelPoint nadir_;
+};
+
+PERCEPT_REGISTER_NODE(FootPoint);
+
+}  // namespace percept::tracking
