@@ -21,6 +21,7 @@
 #include <optional>
 #include <vector>
 
+#include "particle_filter.hpp"
 #include "percept/camera/camera_model.hpp"
 #include "percept/messages/image.hpp"
 #include "percept/messages/tracks.hpp"
@@ -80,10 +81,9 @@ class FootPoint final : public Node {
     for (Track& t : out.items)
       if (const std::optional<PixelPoint> feet = feet_of(ctx, mask, t.box)) {
         const FloorPoint floor = camera_->floor_of(*feet, ctx.param<double>("feet_height"));
-        const PixelPoint bottom = camera_->pixel_of_floor(floor, 0.0),
-                         top = camera_->pixel_of_floor(floor, ctx.param<double>("target_height"));
-        t.box.x = (bottom.u + top.u) / 2 - t.box.width / 2;
-        t.box.y = (bottom.v + top.v) / 2 - t.box.height / 2;
+        const PixelPoint centre = silhouette_centre(*camera_, floor, ctx.param<double>("target_height"));
+        t.box.x = centre.u - t.box.width / 2;
+        t.box.y = centre.v - t.box.height / 2;
         t.floor = FloorPosition{floor.x, floor.y};
       }
     ctx.emit(kTracks, ctx.timestamp(), std::move(out));

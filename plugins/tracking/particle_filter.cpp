@@ -137,4 +137,9 @@ Estimate weighted_mean(const ParticleSet& set, const std::vector<double>& weight
   return e;
 }
 
+PixelPoint silhouette_centre(const CameraModel& camera, FloorPoint feet, double top_height) {
+  const PixelPoint bottom = camera.pixel_of_floor(feet, 0.0), top = camera.pixel_of_floor(feet, top_height);
+  return {(bottom.u + top.u) / 2, (bottom.v + top.v) / 2};
+}
+
 }  // namespace percept::tracking

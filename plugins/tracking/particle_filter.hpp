@@ -76,4 +76,8 @@ struct Estimate {
 // mass inside a box_w x box_h box around it (how sure the filter is that the target is there).
 Estimate weighted_mean(const ParticleSet& set, const std::vector<double>& weights, double box_w, double box_h);
 
+// The centre of the silhouette of someone standing at `feet` (the ground truth's box convention):
+// half-way in the image between their feet on the floor and their top at `top_height`.
+PixelPoint silhouette_centre(const CameraModel& camera, FloorPoint feet, double top_height);
+
 }  // namespace percept::tracking

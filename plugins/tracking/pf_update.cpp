@@ -93,9 +93,9 @@ class PfUpdate final : public Node {
     Track t{static_cast<int>(ctx.param<std::int64_t>("id")), {}, confidence, std::nullopt};
     if (camera_) {
       const FloorPoint feet = camera_->floor_of({x, y}, ctx.param<double>("tracked_height"));
-      const PixelPoint bottom = camera_->pixel_of_floor(feet, 0.0), top = camera_->pixel_of_floor(feet, ctx.param<double>("target_height"));
-      x = (bottom.u + top.u) / 2;
-      y = (bottom.v + top.v) / 2;
+      const PixelPoint centre = silhouette_centre(*camera_, feet, ctx.param<double>("target_height"));
+      x = centre.u;
+      y = centre.v;
       t.floor = FloorPosition{feet.x, feet.y};
     }
     t.box = Box{x - box_[0] / 2, y - box_[1] / 2, box_[0], box_[1]};
