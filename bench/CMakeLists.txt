@@ -36,7 +36,7 @@ endif()
 # KSERA localization frames per second: the shipped pipeline on synthetic ceiling recordings (issue 10).
 if(TARGET percept_tracking)
   add_executable(bench_ksera bench_ksera.cpp)
-  target_link_libraries(bench_ksera PRIVATE percept::core opencv_imgproc opencv_videoio benchmark::benchmark)
+  target_link_libraries(bench_ksera PRIVATE percept::core percept::camera opencv_imgproc opencv_videoio benchmark::benchmark)
   target_include_directories(bench_ksera PRIVATE ${PROJECT_SOURCE_DIR}/tests/tracking)
   target_compile_definitions(bench_ksera PRIVATE PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PERCEPT_PLUGIN_DIR="${PERCEPT_PLUGIN_OUTPUT_DIR}")
   add_dependencies(bench_ksera percept_tracking percept_vision percept_io)

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <opencv2/core.hpp>
 
+#include "percept/camera/camera_model.hpp"
 #include "percept/runtime/executor.hpp"
 #include "percept/runtime/pipeline.hpp"
 #include "percept/runtime/registry.hpp"
@@ -20,7 +21,7 @@ namespace {
 using namespace percept;
 
 constexpr int kFrames = 90;
-const std::filesystem::path kRoot = std::filesystem::temp_directory_path() / "percept_bench_ksera_v1";
+const std::filesystem::path kRoot = std::filesystem::temp_directory_path() / "percept_bench_ksera_v2";
 
 Registry& registry() {
   static Registry* r = [] {
@@ -31,10 +32,12 @@ Registry& registry() {
   return *r;
 }
 
-void run_pipeline(const std::filesystem::path& file, std::map<std::string, std::string> variables) {
+void run_pipeline(const std::filesystem::path& file, std::map<std::string, std::string> variables,
+                  std::map<std::string, std::string> overrides = {}) {
   PipelineRequest request;
   request.path = file;
   request.variables = std::move(variables);
+  request.overrides = std::move(overrides);
   LoadedPipeline loaded = load_pipeline(request);
   Graph graph = build_graph(loaded.file.name, loaded.nodes, registry());
   ExecutorOptions options;
@@ -53,6 +56,11 @@ std::filesystem::path recording(int width) {
   scene.height = width * 3 / 4;
   scene.frames = kFrames;
   scene.write(dir);
+  // A ceiling pinhole over the synthetic floor, so that foot_point does its work (its cost, not its answer, is measured).
+  CameraModel::from_intrinsics(scene.width, scene.height, 100 * scene.scale, 100 * scene.scale, scene.width / 2.0, scene.height / 2.0,
+                               CameraMounting::kCeiling)
+      .with_ceiling_mounting(2.9, {0, 0})
+      .save(dir / "ceiling_camera.yaml");
   std::ofstream(dir / "train.yaml")
       << "pipeline: train\nnodes:\n"
          "  video: {type: video_source, params: {source: \"${input}/ceiling.avi\", timestamps: fps, fps: 15, live: \"no\"}}\n"
@@ -70,20 +78,17 @@ void BM_KseraLocalization(benchmark::State& state) {
   const auto dir = recording(width);
   const auto out = kRoot / ("out_" + std::to_string(width) + "_" + particles);
   const std::string pipeline = std::string(PERCEPT_SOURCE_DIR) + "/pipelines/ksera_localization.yaml";
-  const double scale = width / 320.0;
   for (auto _ : state)
-    run_pipeline(pipeline, {{"input", dir.string()},
-                            {"out", out.string()},
-                            {"camera", ""},
-                            {"model", (dir / "shape_nn.yml").string()},
-                            {"particles", particles},
-                            {"patch", std::to_string(width / 8)},
-                            {"box", std::to_string(width / 8)},
-                            {"fx", std::to_string(100 * scale)},
-                            {"fy", std::to_string(100 * scale)},
-                            {"cx", std::to_string(width / 2.0)},
-                            {"cy", std::to_string(width * 3 / 8.0)},
-                            {"camera_height", "1"}});
+    run_pipeline(pipeline,
+                 {{"input", dir.string()},
+                  {"out", out.string()},
+                  {"camera", ""},  // the synthetic robot's speed is in pixels per second
+                  {"model", (dir / "shape_nn.yml").string()},
+                  {"particles", particles},
+                  {"patch", std::to_string(width / 8)},
+                  {"box", std::to_string(width / 8)},
+                  {"match_rule", "iou"}},  // the synthetic gt.txt has no floor points
+                 {{"person_floor.camera", (dir / "ceiling_camera.yaml").string()}});
   state.counters["fps"] =
       benchmark::Counter(static_cast<double>(kFrames) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(std::to_string(width) + "x" + std::to_string(width * 3 / 4) + ", " + particles + " particles per filter");
