@@ -48,7 +48,7 @@ void run_pipeline(const std::filesystem::path& file, std::map<std::string, std::
 // The recording at `width` (320 or 640) and a shape network trained on it (speed does not depend on
 // what the network learnt, only on its layout).
 std::filesystem::path recording(int width) {
-  const auto dir = kRoot / std::to_string(width);
+  auto dir = kRoot / std::to_string(width);
   if (std::filesystem::exists(dir / "shape_nn.yml")) return dir;
   testing::SyntheticCeiling scene;
   scene.scale = width / 320.0;

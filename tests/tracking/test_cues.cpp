@@ -28,13 +28,13 @@ using namespace percept::tracking;
 
 Image image_of(cv::Mat bgr) { return Image{ReadOnlyMat(std::move(bgr)), 0, "ceiling"}; }
 
-ParticleSet particles_at(std::vector<cv::Point2d> points) {
+ParticleSet particles_at(const std::vector<cv::Point2d>& points) {
   ParticleSet s;
   for (const auto& p : points) s.particles.push_back(Particle{p.x, p.y, 0, 1.0 / static_cast<double>(points.size())});
   return s;
 }
 
-cv::Mat cloth(cv::Scalar bgr, double brightness) {
+cv::Mat cloth(const cv::Scalar& bgr, double brightness) {
   cv::Mat m(32, 32, CV_8UC3, bgr * brightness);
   cv::Mat noise(m.size(), CV_8UC3);
   cv::theRNG().state = 4;
@@ -240,7 +240,7 @@ TEST(ShapeMemoryNode, LearntKeypointsScoreTheTargetInTheNextFrame) {
   NodeHarness h("shape_memory", {{"patch", "32"}, {"rise", "1"}, {"target_id", "1"}, {"learn_confidence", "0.5"}});
   h.back_edge("estimate");
   Tracks at_target;
-  at_target.items.push_back(Track{1, Box{140, 100, 24, 24}, 0.9});
+  at_target.items.emplace_back(1, Box{140, 100, 24, 24}, 0.9);
   for (int k = 0; k < 3; ++k) {
     const Timestamp t = seconds_to_ns(0.1 * (k + 1));
     // As pf_update would: an estimate stamped with each frame, which the memory learns from in that frame.

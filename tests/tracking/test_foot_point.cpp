@@ -28,7 +28,7 @@ CameraModel ceiling_fisheye() {
 }
 
 std::filesystem::path saved(const CameraModel& c) {
-  const auto path = std::filesystem::temp_directory_path() / ("percept_foot_point_" + std::to_string(::getpid()) + ".yaml");
+  auto path = std::filesystem::temp_directory_path() / ("percept_foot_point_" + std::to_string(::getpid()) + ".yaml");
   c.save(path);
   return path;
 }
