@@ -5,11 +5,12 @@
 // weighted mean drift toward the side the particles come from: a lag behind a walking person). The
 // "moving" flag for the person's random walk (B1, eq. 3) is the foreground share expected under the
 // predicted particles: high when the particles sit on a moving target, low when it stands still.
+// A second filter reuses the first one's mask through `foreground` instead of subtracting again.
+//
 // `hold` takes the filter's own track (a back-edge): the background is not learnt inside its box, so a
 // person who sits down stays foreground instead of fading into the background within MOG2's history
 // (selective update). The frame is classified as it is and learnt with the held boxes painted over
 // by the background model's own image.
-// A second filter reuses the first one's mask through `foreground` instead of subtracting again.
 //
 // Before subtracting, each frame is scaled to the first frame's mean brightness (a camera's
 // auto-gain), and a frame so brightened is smoothed against its amplified noise: when the lamps go
@@ -20,6 +21,7 @@
 // of tests/) a blurred mask let the robot's filter start on the walking person.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/background_segm.hpp>
 #include <optional>
@@ -131,15 +133,19 @@ class MotionCue final : public Node, CuePorts {
       small.convertTo(small, -1, gain);
     }
     if (blur_ > 1 && gain >= ctx.param<double>("blur_from_gain")) cv::GaussianBlur(small, small, cv::Size(blur_, blur_), 0);
+    // MOG2's own learning schedule (a running mean, then 1/history), counted here: a held frame calls
+    // apply() twice, and MOG2 would count it twice.
+    ++frames_;
+    const double rate = 1.0 / static_cast<double>(std::min(2 * frames_, ctx.param<std::int64_t>("history")));
     const std::vector<cv::Rect> held = held_boxes(ctx, scale, small.size());
     if (held.empty()) {
-      subtractor_->apply(small, mask_small);
+      subtractor_->apply(small, mask_small, rate);
     } else {
       subtractor_->apply(small, mask_small, 0.0);
       cv::Mat background, learnt = small.clone(), unused;
       subtractor_->getBackgroundImage(background);
       for (const cv::Rect& r : held) background(r).copyTo(learnt(r));
-      subtractor_->apply(learnt, unused);
+      subtractor_->apply(learnt, unused, rate);
     }
     cv::resize(mask_small, mask, frame.size(), 0, 0, cv::INTER_NEAREST);
     return mask;
@@ -166,6 +172,7 @@ class MotionCue final : public Node, CuePorts {
   static constexpr double kMaxGain = 16.0;
 
   int patch_ = 0, blur_ = 1;
+  std::int64_t frames_ = 0;
   std::optional<double> reference_brightness_;
   std::optional<DetectionLevel> level_;
   cv::Ptr<cv::BackgroundSubtractorMOG2> subtractor_;
