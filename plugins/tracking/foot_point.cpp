@@ -2,7 +2,7 @@
 // the ceiling camera's nadir is their feet, on the floor whatever their height or posture.
 //
 // Why: pf_update maps its estimate to the floor at one assumed height (the shoulders of a standing
-// adult). Through a fish-eye a pixel near the image edge spans a third of a metre, so a person 20 cm
+// adult). Through a fish-eye a dozen pixels near the image edge span a third of a metre, so a person 20 cm
 // shorter than assumed, or sitting, lands outside the 0.3 m gate even when the box is on them. Seen
 // from above, the head lies outward and the feet inward of the body, and the feet are on the floor.
 // On the KSERA val/ recordings, with the silhouette taken inside the ground-truth box, the feet
@@ -11,13 +11,14 @@
 //
 // For each track: the foreground within `window` of the box centre and `half_width` of the radial
 // line through it (from the nadir); its `percentile` nearest pixel to the nadir (robust to a stray
-// pixel), on that line, is the feet. The box is re-centred half-way between the feet and the top at `target_height`, as pf_update
-// draws it. A track with too small a silhouette keeps its own floor position.
+// pixel), on that line, is the feet. The box is re-centred half-way between the feet and the top at
+// `target_height`, as pf_update draws it. A track with too small a silhouette keeps its own floor
+// position.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
 
