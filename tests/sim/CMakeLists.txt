@@ -13,7 +13,8 @@ target_link_libraries(test_acoustics_accuracy PRIVATE percept_acoustics)
 # Scene files, the simulator's signals, `percept simulate` and the percept_sim nodes.
 percept_test(test_scene unit
   test_scene_parser.cpp
-  test_scene_signals.cpp)
+  test_scene_signals.cpp
+  test_dataset_paths.cpp)
 target_link_libraries(test_scene PRIVATE percept_scene)
 percept_test(test_scene_simulation integration
   test_scene_simulation.cpp

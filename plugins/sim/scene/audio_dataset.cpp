@@ -55,12 +55,6 @@ bool inside(const Vec3& p, const Vec3& size, double margin) {
   return p.x >= margin && p.y >= margin && p.x <= size.x - margin && p.y <= size.y - margin && p.z > 0.1 && p.z < size.z - 0.1;
 }
 
-// A path to `target` from `dir`, both made absolute first (so scene files stay valid wherever the
-// data set is, as long as it keeps its place relative to the data).
-std::string path_from_to(const fs::path& target, const fs::path& dir) {
-  return fs::weakly_canonical(target).lexically_relative(fs::weakly_canonical(dir)).generic_string();
-}
-
 // The bin-centre azimuths a cell gets. Full: all 18. Quick: one off-axis and two within 35-145°,
 // rotated from cell to cell so that every split still covers most angles.
 std::vector<double> angles_for(std::size_t cell, bool quick, int split) {

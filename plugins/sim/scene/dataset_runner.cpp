@@ -15,6 +15,11 @@
 
 namespace percept::scene {
 
+std::string path_from_to(const std::filesystem::path& target, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  return fs::weakly_canonical(fs::absolute(target)).lexically_relative(fs::weakly_canonical(fs::absolute(dir))).generic_string();
+}
+
 void simulate_planned(const std::vector<PlannedRecording>& plan, int jobs,
                       const std::function<void(std::size_t done, std::size_t total)>& progress) {
   for (const auto& p : plan) {

@@ -58,10 +58,6 @@ constexpr const char* kNoiseFile = "doing_the_dishes.wav";
 
 std::string num(double v) { return fmt::format("{}", std::round(v * 1e4) / 1e4); }
 std::string vec(const Vec3& v) { return fmt::format("[{}, {}, {}]", num(v.x), num(v.y), num(v.z)); }
-std::string path_from_to(const fs::path& target, const fs::path& dir) {
-  return fs::weakly_canonical(target).lexically_relative(fs::weakly_canonical(dir)).generic_string();
-}
-
 struct Planned {
   std::string split, name, condition;
   fs::path dir;
