@@ -8,7 +8,8 @@
 #                 ^ (back-edges: posterior, commanded velocity from robot_commands.csv)
 #
 # person_floor puts the person's floor position at the feet of their foreground silhouette (the
-# point nearest the lens's nadir), which holds for any height and for sitting.
+# point nearest the lens's nadir), which holds for any height, and under the lap of a seated person
+# (whose feet are half a metre ahead).
 #
 # The person's filter cannot lock onto the moving robot: the robot's own filter (the motion cue and
 # its commanded motion) tracks it, and person_update gives no
@@ -82,8 +83,9 @@ nodes:
     # at 0.5 / 0.3: sigma_pi -39.1% / -37.0%, sigma_pi_no_nn 14.8% / 17.5%.
     params: {id: 1, box_size: ["${box}", "${box}"], seed: 2, camera: "${camera}", tracked_height: 1.4, target_height: 1.7,
              min_confidence: 0.3}
-  # The person's floor position at the feet of their silhouette, whatever their height or posture
-  # (val/: motion_only 44.3% -> 56.3% MOTA against the estimate mapped at 1.4 m).
+  # The person's floor position at the feet of their silhouette, whatever their height, or under
+  # their lap when they sit (val/: motion_only 44.3% -> 56.3% MOTA against the estimate mapped at
+  # 1.4 m; 58.0% -> 64.9% with the seated rule, moving_and_sitting 10.0% -> 50.7%).
   person_floor:
     type: foot_point
     inputs: {tracks: person_update.tracks, foreground: person_motion.foreground}

@@ -1,5 +1,5 @@
-// A tracked person's floor position from their foreground silhouette: the silhouette's point nearest
-// the ceiling camera's nadir is their feet, on the floor whatever their height or posture.
+// A tracked person's floor position from their foreground silhouette: at their feet while they stand
+// or walk, under their lap while they sit.
 //
 // Why: pf_update maps its estimate to the floor at one assumed height (the shoulders of a standing
 // adult). Through a fish-eye a dozen pixels near the image edge span a third of a metre, so a person 20 cm
@@ -9,16 +9,29 @@
 // mapped at height 0 were within 0.3 m of the truth in 99-100% of the frames of standing and walking
 // people (the centroid at 1.4 m: 61-100%, worst for the shortest) and 61% (against 42%) while seated.
 //
+// A seated person's feet are half a metre ahead of them, so their feet are the wrong point. Which
+// posture: the silhouette's thickest point (the maximum of its distance transform: the shoulders of
+// a standing person; the lap with the forearms on it of a seated one) lies above the feet at the
+// height h* at which its ray meets the feet's distance from the nadir. Standing, h* is about the
+// shoulders' height (1.2-1.9 m, 5th-95th percentile of the tracked silhouettes of train/; 0.94-1.91
+// on val/); seated, 0.7-1.4 (train/) and 0.2-1.3 (val/), mostly below 0.9. Below `seated_below`
+// (1 m) the person sits and their floor position is the thickest point mapped at `lap_height`.
+// Within 0.3 m of the truth on those silhouettes (train/ / val/, motion_only): seated 66% / 78% of the
+// frames by the feet, 83% / 79% with the switch; standing 95.9% / 96.5% by the feet, 96.4% /
+// 96.8% with it. 0.9 m and 1 m tie there; 1 m keeps the demo scene's seated person (h* 0.86-0.95,
+// config/scenes/ksera_moving_sitting.yaml) seated.
+//
 // For each track: the foreground within `window` of the box centre and `half_width` of the radial
 // line through it (from the nadir); its `percentile` nearest pixel to the nadir (robust to a stray
-// pixel), on that line, is the feet. The box is re-centred half-way between the feet and the top at
-// `target_height`, as pf_update draws it. A track with too small a silhouette keeps its own floor
-// position.
+// pixel), on that line, is the feet. The box is re-centred half-way between the floor point and the
+// top at `target_height`, as pf_update draws it. A track with too small a silhouette keeps its own
+// floor position.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <vector>
 
@@ -57,6 +70,14 @@ class FootPoint final : public Node {
                    .defaults_to(20)
                    .at_least(1))
         .param(ParamSpec::real("feet_height", "height of the feet's visible top").defaults_to(0.0).at_least(0).in_unit("m"))
+        .param(ParamSpec::real("seated_below", "a thickest point this low above the feet (h*) is a seated person's lap; 0: never seated")
+                   .defaults_to(1.0)
+                   .at_least(0)
+                   .in_unit("m"))
+        .param(ParamSpec::real("lap_height", "height at which a seated person's thickest point is mapped to the floor")
+                   .defaults_to(0.4)
+                   .at_least(0)
+                   .in_unit("m"))
         .param(ParamSpec::real("target_height", "height of the target's top, for the box").defaults_to(1.7).at_least(0).in_unit("m"));
   }
 
@@ -80,8 +101,8 @@ class FootPoint final : public Node {
                            camera_->height(), mask.cols, mask.rows, mask.type()));
     Tracks out = *ctx.get(kTracksIn);
     for (Track& t : out.items)
-      if (const std::optional<PixelPoint> feet = feet_of(ctx, mask, t.box)) {
-        const FloorPoint floor = camera_->floor_of(*feet, ctx.param<double>("feet_height"));
+      if (const std::optional<Silhouette> s = silhouette_of(ctx, mask, t.box)) {
+        const FloorPoint floor = floor_of(ctx, *s);
         const PixelPoint centre = silhouette_centre(*camera_, floor, ctx.param<double>("target_height"));
         t.box.x = centre.u - t.box.width / 2;
         t.box.y = centre.v - t.box.height / 2;
@@ -91,10 +112,15 @@ class FootPoint final : public Node {
   }
 
  private:
+  struct Silhouette {
+    PixelPoint feet, thickest;
+  };
+
   // The feet: the `percentile` nearest foreground pixel to the nadir within the window, among those
   // at most `half_width` from the radial line through the box centre. Not one connected component:
-  // from above, the feet are a blob of their own, apart from the shoulders near the image edge.
-  std::optional<PixelPoint> feet_of(const Context& ctx, const cv::Mat& mask, const Box& box) const {
+  // from above, the feet are a blob of their own, apart from the shoulders near the image edge. The
+  // thickest point: the maximum of the distance transform of the same pixels.
+  std::optional<Silhouette> silhouette_of(const Context& ctx, const cv::Mat& mask, const Box& box) const {
     const int side = static_cast<int>(ctx.param<std::int64_t>("window"));
     const double half_width = ctx.param<double>("half_width");
     const double cu = box.x + box.width / 2, cv_ = box.y + box.height / 2;
@@ -104,19 +130,44 @@ class FootPoint final : public Node {
     const cv::Rect window =
         cv::Rect(static_cast<int>(std::lround(cu)) - side / 2, static_cast<int>(std::lround(cv_)) - side / 2, side, side) &
         cv::Rect(0, 0, mask.cols, mask.rows);
+    if (window.empty()) return std::nullopt;
     std::vector<double> along;
+    cv::Mat band(window.size(), CV_8U, cv::Scalar(0));
     for (int y = window.y; y < window.y + window.height; ++y) {
       const auto* row = mask.ptr<std::uint8_t>(y);
+      auto* in_band = band.ptr<std::uint8_t>(y - window.y);
       for (int x = window.x; x < window.x + window.width; ++x) {
         if (!row[x]) continue;
         const double pu = x - nadir_.u, pv = y - nadir_.v;
-        if (std::abs(pu * rv - pv * ru) <= half_width) along.push_back(pu * ru + pv * rv);
+        if (std::abs(pu * rv - pv * ru) > half_width) continue;
+        along.push_back(pu * ru + pv * rv);
+        in_band[x - window.x] = 255;
       }
     }
     if (along.size() < static_cast<std::size_t>(ctx.param<std::int64_t>("min_pixels"))) return std::nullopt;
     const auto nth = along.begin() + static_cast<std::ptrdiff_t>(ctx.param<double>("percentile") * static_cast<double>(along.size() - 1));
     std::nth_element(along.begin(), nth, along.end());
-    return PixelPoint{nadir_.u + ru * *nth, nadir_.v + rv * *nth};
+    cv::Mat distance;
+    cv::distanceTransform(band, distance, cv::DIST_L2, 3);
+    cv::Point deepest;
+    cv::minMaxLoc(distance, nullptr, nullptr, nullptr, &deepest);
+    return Silhouette{{nadir_.u + ru * *nth, nadir_.v + rv * *nth},
+                      {static_cast<double>(window.x + deepest.x), static_cast<double>(window.y + deepest.y)}};
+  }
+
+  // The feet while standing; the thickest point at lap height while seated (h* below `seated_below`).
+  // Every ray's floor point moves linearly toward the point below the lens as the plane rises, so
+  // the distance from there at height h is r(0)·(1 − h/H).
+  FloorPoint floor_of(const Context& ctx, const Silhouette& s) const {
+    const FloorPoint feet = camera_->floor_of(s.feet, ctx.param<double>("feet_height"));
+    const double seated_below = ctx.param<double>("seated_below");
+    if (seated_below <= 0) return feet;
+    const FloorPoint lens = camera_->below_lens(), thickest = camera_->floor_of(s.thickest, 0.0);
+    const double r_thickest = std::hypot(thickest.x - lens.x, thickest.y - lens.y);
+    const double r_feet = std::hypot(feet.x - lens.x, feet.y - lens.y);
+    if (r_thickest < 1e-9) return feet;
+    const double h_star = camera_->mounting_height_m() * (1.0 - r_feet / r_thickest);
+    return h_star < seated_below ? camera_->floor_of(s.thickest, ctx.param<double>("lap_height")) : feet;
   }
 
   std::optional<CameraModel> camera_;

@@ -30,3 +30,9 @@ percept_test(test_compare_tracks unit
   ${PROJECT_SOURCE_DIR}/apps/percept/compare_tracks.cpp
   ${PROJECT_SOURCE_DIR}/apps/percept/compare_bootstrap.cpp)
 target_include_directories(test_compare_tracks PRIVATE ${PROJECT_SOURCE_DIR}/apps/percept)
+
+# The shipped pipeline on the simulator's seated scene (percept simulate, then percept run twice):
+# tens of seconds.
+percept_test(test_ksera_seated accuracy
+  test_ksera_seated.cpp)
+add_dependencies(test_ksera_seated percept_tracking percept_vision percept_sim)
