@@ -37,9 +37,10 @@ class KseraSeated : public test_support::SceneTest {
   // within 0.3 m of the truth.
   double seated_within_gate(const std::string& extra) {
     const fs::path run = dir_ / ("run" + std::to_string(runs_++));
-    const auto r = percept(fmt::format("run '{}' --variant motion_only --set input='{}' {} --out '{}' --quiet",
-                                       (fs::path(PERCEPT_SOURCE_DIR) / "pipelines" / "ksera_localization.yaml").string(),
-                                       recording().string(), extra, run.string()));
+    const fs::path source(PERCEPT_SOURCE_DIR);
+    const auto r = percept(fmt::format("run '{}' --variant motion_only --set input='{}' --set model='{}' {} --out '{}' --quiet",
+                                       (source / "pipelines" / "ksera_localization.yaml").string(), recording().string(),
+                                       (source / "config" / "ksera" / "shape_nn.yml").string(), extra, run.string()));
     if (r.code != 0) ADD_FAILURE() << show(r);
     const auto truth = floor_points(recording() / "gt.txt"), tracks = floor_points(run / "tracks.txt");
     int frames = 0, within = 0;
