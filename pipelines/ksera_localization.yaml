@@ -176,6 +176,10 @@ variants:
     nodes:
       tracks: {inputs: {tracks: person_update.tracks}}
       score: {inputs: {tracks: person_update.tracks}}
+  feet_only:
+    doc: "ablation: a seated person is placed at their feet too (foot_point's seated rule off)"
+    nodes:
+      person_floor: {params: {seated_below: 0}}
   robot_appearance:
     doc: "the robot's filter also weighs its known colours and its shape memory (Sigma-Pi over colour, shape and motion)"
     nodes:
