@@ -143,6 +143,13 @@ variants:
     doc: "Sigma-Pi over colour, shape and motion, the shape network left out (on the val split it took MOTA from -39.1% to +14.8%: the network fires off the person, nn_only -80%)"
     nodes:
       person_weights: {inputs: {color: person_color.scores, shape: person_shape.scores, motion: person_motion.scores, nn: null}}
+  sigma_pi_gated:
+    doc: "Sigma-Pi with every term that leaves out the motion cue held at reliability 0: the memories, learnt at the estimate, count only where something moves (val/: 62.0%)"
+    nodes:
+      person_weights:
+        params:
+          alpha: [0, 0, 1, 0, 0, 1, 0, 1, 0, 1, 1, 0, 1, 1]
+          fixed: [motion, color, shape, nn, color*shape, color*nn, shape*nn, color*shape*nn]
   sum:
     doc: the weighted sum of the four activations (no products, no adaptation)
     nodes:
