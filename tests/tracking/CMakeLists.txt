@@ -35,4 +35,6 @@ target_include_directories(test_compare_tracks PRIVATE ${PROJECT_SOURCE_DIR}/app
 # tens of seconds.
 percept_test(test_ksera_seated accuracy
   test_ksera_seated.cpp)
+target_link_libraries(test_ksera_seated PRIVATE percept_tracking_algorithms)
+target_include_directories(test_ksera_seated PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 add_dependencies(test_ksera_seated percept_tracking percept_vision percept_sim)

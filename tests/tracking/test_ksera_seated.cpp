@@ -6,11 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "sim/scene_test_support.hpp"
+#include "tracking/mot_file.hpp"
 
 namespace percept::scene {
 namespace {
@@ -18,16 +17,11 @@ namespace {
 namespace fs = std::filesystem;
 using test_support::show;
 
-// A MOTChallenge file's id-1 rows: frame -> floor point (columns 8 and 9, the world x, y).
+// A MOTChallenge file's id-1 rows: frame -> floor point.
 std::map<int, std::pair<double, double>> floor_points(const fs::path& file) {
   std::map<int, std::pair<double, double>> out;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<double> v;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
-    if (v.size() >= 9 && v[1] == 1) out[static_cast<int>(v[0])] = {v[7], v[8]};
-  }
+  for (const tracking::MotRow& row : tracking::read_mot_file(file.string()))
+    if (row.id == 1) out[row.frame] = {row.x, row.y};
   return out;
 }
 
