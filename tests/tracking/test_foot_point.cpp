@@ -31,10 +31,18 @@ CameraModel ceiling_fisheye() {
   return c;
 }
 
+// The camera saved to this process's temporary file, which is removed at exit.
 std::filesystem::path saved(const CameraModel& c) {
-  auto path = std::filesystem::temp_directory_path() / ("percept_foot_point_" + std::to_string(::getpid()) + ".yaml");
-  c.save(path);
-  return path;
+  struct RemovedAtExit {
+    std::filesystem::path path = std::filesystem::temp_directory_path() / ("percept_foot_point_" + std::to_string(::getpid()) + ".yaml");
+    ~RemovedAtExit() {
+      std::error_code ignored;
+      std::filesystem::remove(path, ignored);
+    }
+  };
+  static const RemovedAtExit file;
+  c.save(file.path);
+  return file.path;
 }
 
 // A body part: an ellipse `ahead` m in front of the person's floor point and `left` m to their left,
@@ -125,8 +133,6 @@ TEST(FootPointNode, AShortPersonNearTheImageEdgeIsPlacedAtTheirFeet) {
   EXPECT_DOUBLE_EQ(out.items[0].confidence, 0.8);
 }
 
-// Seated 2.2 m from the nadir, facing it: the feet are half a metre from where the person sits, and
-// the lap (the silhouette's thickest part) is not.
 // Standing people, short and tall, anywhere off the nadir, are placed at their feet: the seated rule
 // does not take them for seated.
 TEST(FootPointNode, APersonStandingAnywhereOffTheNadirIsNotTakenForSeated) {
