@@ -3,18 +3,21 @@
 # cues scoring the person's particles, Sigma-Pi combining them, CLEAR MOT scoring the person.
 #
 #   video ─┬─> person_predict ─> person_{color,shape,motion,nn} ─> person_weights (sigma_pi) ─> person_update ─> person_floor ─> tracks.txt
-#          │      ^  ^ (back-edges: posterior, moving flag; person_motion holds the track)        ^ exclude      (foot_point)
-#          └─> robot_predict ─> robot_motion ─> robot_update ─────────────────────────────────────┘─> robot_tracks.txt
-#                 ^ (back-edges: posterior, commanded velocity from robot_commands.csv)
+#          │      ^  ^ (back-edges: posterior, moving flag; person_motion holds the track)        ^ exclude ┐   (foot_point)
+#          └─> robot_predict ─> robot_motion ─> robot_update ─────────────────────────────────────┘─────────│─> robot_tracks.txt
+#                 ^ (back-edges: posterior, commanded velocity from robot_commands.csv)  ^ exclude (back-edge) ┘
 #
 # person_floor puts the person's floor position at the feet of their foreground silhouette (the
 # point nearest the lens's nadir), which holds for any height, and under the lap of a seated person
 # (whose feet are half a metre ahead).
 #
 # The person's filter cannot lock onto the moving robot: the robot's own filter (the motion cue and
-# its commanded motion) tracks it, and person_update gives no
-# weight to particles inside the robot's box (`exclude`). shape_nn was also trained with the robot as
-# a negative (config/ksera/README.md).
+# its commanded motion) tracks it, and person_update gives no weight to particles inside the robot's
+# box (`exclude`). The robot's filter likewise stays out of the person's box, and each filter gives
+# way only to a track at least as confident as its own (`exclude_only_surer`), so a robot filter that
+# strays onto the person does not push the person's filter off (variant one_way_exclusion: the
+# robot's filter free to sit on the person). shape_nn was also trained with the robot as a negative
+# (config/ksera/README.md).
 #
 #   percept simulate config/scenes/ksera_person_moving.yaml --out rec/ksera_person_moving
 #   percept run pipelines/ksera_localization.yaml --set input=rec/ksera_person_moving --out out/ksera
@@ -82,7 +85,7 @@ nodes:
     # the weight lies in its box. val/ MOTA at 0.5 / 0.3 / 0.15: motion_only 27.1% / 35.1% / 31.5%;
     # at 0.5 / 0.3: sigma_pi -39.1% / -37.0%, sigma_pi_no_nn 14.8% / 17.5%.
     params: {id: 1, box_size: ["${box}", "${box}"], seed: 2, camera: "${camera}", tracked_height: 1.4, target_height: 1.7,
-             min_confidence: 0.3}
+             min_confidence: 0.3, exclude_only_surer: true}
   # The person's floor position at the feet of their silhouette, whatever their height, or under
   # their lap when they sit (val/: motion_only 44.3% -> 56.3% MOTA against the estimate mapped at
   # 1.4 m; 58.0% -> 64.9% with the seated rule, moving_and_sitting 10.0% -> 50.7%).
@@ -107,10 +110,17 @@ nodes:
     type: motion_cue
     inputs: {image: video.image, particles: robot_predict.particles, foreground: person_motion.foreground}
     params: {patch: "${patch}"}
+  # The robot's filter stays out of the person's last box (no margin: the slow robot often stands
+  # beside the person) unless it is surer of its own track. Chosen on val/: motion_only 64.9% ->
+  # 67.1% MOTA (the robot's filter had sat on the person in the first seconds of most recordings,
+  # and person_update's exclusion then pushed the person's filter off); 68.9% with every box
+  # excluded, but then, on the seated scene of tests/tracking/test_ksera_seated.cpp, the robot's
+  # filter strayed onto the sitting person and the two filters swapped for good (MOTA 69% -> 23%).
   robot_update:
     type: pf_update
-    inputs: {predicted: robot_predict.particles, weights: robot_motion.scores}
-    params: {id: 100, box_size: ["${box}", "${box}"], seed: 4, camera: "${camera}", tracked_height: 0.58, target_height: 0.58}
+    inputs: {predicted: robot_predict.particles, weights: robot_motion.scores, exclude: {from: person_update.tracks, back_edge: true}}
+    params: {id: 100, box_size: ["${box}", "${box}"], seed: 4, camera: "${camera}", tracked_height: 0.58, target_height: 0.58,
+             exclusion_margin: 0, exclude_only_surer: true}
 
   tracks:
     type: mot_sink
@@ -187,6 +197,11 @@ variants:
     doc: "ablation: a seated person is placed at their feet too (foot_point's seated rule off)"
     nodes:
       person_floor: {params: {seated_below: 0}}
+  one_way_exclusion:
+    doc: "ablation: only the person's filter stays out of the robot's box, whatever the confidences (until session 9)"
+    nodes:
+      robot_update: {inputs: {exclude: null}}
+      person_update: {params: {exclude_only_surer: false}}
   robot_appearance:
     doc: "the robot's filter also weighs its known colours and its shape memory (Sigma-Pi over colour, shape and motion)"
     nodes:

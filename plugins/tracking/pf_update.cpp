@@ -5,6 +5,10 @@
 // `exclude` keeps one filter off another's target: the person's filter takes the robot filter's
 // track, and particles inside that box (grown by `exclusion_margin`) lose their weight, so the moving
 // robot, which the motion cue sees as well as the person, cannot capture the person's particles.
+// When two filters exclude each other, `exclude_only_surer` gives a contested target to the filter
+// more sure of it: a box whose track is less confident than this filter's own last track is not
+// excluded. Without it, a robot filter that strays onto the person pushes the person's filter off its
+// own target and onto the robot, and each then keeps the other out: the two swap for good.
 //
 // The track's box follows the ground truth's convention (the silhouette's bounding box): with a
 // `camera`, the estimate is taken to be at `tracked_height` (the cues see the shoulders and head, or
@@ -55,7 +59,10 @@ class PfUpdate final : public Node {
                    .at_least(0)
                    .in_unit("m"))
         .param(ParamSpec::real("target_height", "with camera: height of the target's top").defaults_to(1.7).at_least(0).in_unit("m"))
-        .param(ParamSpec::real("exclusion_margin", "grows each excluded box on every side").defaults_to(10.0).at_least(0).in_unit("px"));
+        .param(ParamSpec::real("exclusion_margin", "grows each excluded box on every side").defaults_to(10.0).at_least(0).in_unit("px"))
+        .param(ParamSpec::boolean("exclude_only_surer",
+                                  "stay out of an excluded box only when its track is at least as confident as this filter's last one")
+                   .defaults_to(false));
   }
 
   void open(Context& ctx) override {
@@ -75,11 +82,14 @@ class PfUpdate final : public Node {
                            scored.particles.size(), predicted.particles.size()));
     std::vector<double> raw(scored.particles.size());
     for (std::size_t i = 0; i < raw.size(); ++i) raw[i] = scored.particles[i].weight;
-    if (const Tracks* exclude = ctx.get(kExclude)) suppress_excluded(predicted, *exclude, ctx.param<double>("exclusion_margin"), raw);
+    if (const Tracks* exclude = ctx.get(kExclude))
+      suppress_excluded(predicted, *exclude, ctx.param<double>("exclusion_margin"),
+                        ctx.param<bool>("exclude_only_surer") ? last_confidence_ : -1.0, raw);
     const std::vector<double> w = normalized_weights(raw);
     const Estimate e = weighted_mean(predicted, w, box_[0], box_[1]);
     Tracks tracks;
     if (e.mass_in_box >= ctx.param<double>("min_confidence")) tracks.items.push_back(track_at(ctx, e.x, e.y, e.mass_in_box));
+    last_confidence_ = tracks.items.empty() ? 0.0 : e.mass_in_box;
     ParticleSet weighted = predicted;
     for (std::size_t i = 0; i < w.size(); ++i) weighted.particles[i].weight = w[i];
     ctx.emit(kTracks, ctx.timestamp(), std::move(tracks));
@@ -102,19 +112,25 @@ class PfUpdate final : public Node {
     return t;
   }
 
-  static void suppress_excluded(const ParticleSet& set, const Tracks& exclude, double margin, std::vector<double>& raw) {
-    for (const Track& t : exclude.items)
+  // Zeroes the weights inside every excluded box (grown by `margin`) whose track is at least
+  // `own_confidence` sure (-1: every box).
+  static void suppress_excluded(const ParticleSet& set, const Tracks& exclude, double margin, double own_confidence,
+                                std::vector<double>& raw) {
+    for (const Track& t : exclude.items) {
+      if (t.confidence < own_confidence) continue;
       for (std::size_t i = 0; i < raw.size(); ++i) {
         const Particle& p = set.particles[i];
         if (p.x >= t.box.x - margin && p.x <= t.box.x + t.box.width + margin && p.y >= t.box.y - margin &&
             p.y <= t.box.y + t.box.height + margin)
           raw[i] = 0.0;
       }
+    }
   }
 
   std::vector<double> box_;
   ParticleRng rng_;
   std::optional<CameraModel> camera_;
+  double last_confidence_ = 0.0;
 };
 
 PERCEPT_REGISTER_NODE(PfUpdate);

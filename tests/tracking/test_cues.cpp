@@ -339,5 +339,47 @@ TEST(PfNodes, EmptyPredictedSetIsAnError) {
   }
 }
 
+// Two frames of pf_update. First 16 particles on A and 4 on B, those on B weighing a quarter: a
+// track on A with 16/17 of the weight in its box. Then half the particles on A and half on B, equally
+// weighted, while another filter's track of the given confidence covers A. Returns the second estimate.
+Pose2D estimate_with_a_contested_target(double other_confidence, bool exclude_only_surer) {
+  NodeHarness h("pf_update", {{"exclude_only_surer", exclude_only_surer ? "true" : "false"}, {"exclusion_margin", "0"}});
+  const cv::Point2d a{100, 100}, b{300, 300};
+  std::vector<cv::Point2d> mostly_a(16, a);
+  mostly_a.insert(mostly_a.end(), 4, b);
+  ParticleSet weights = particles_at(mostly_a);
+  for (std::size_t i = 16; i < 20; ++i) weights.particles[i].weight /= 4;
+  std::vector<cv::Point2d> split(10, a);
+  split.insert(split.end(), 10, b);
+  h.feed("predicted", 0, particles_at(mostly_a));
+  h.feed("weights", 0, weights);
+  h.feed("exclude", 0, Tracks{});
+  h.feed("predicted", 1, particles_at(split));
+  h.feed("weights", 1, particles_at(split));
+  h.feed("exclude", 1, Tracks{{Track{100, Box{80, 80, 40, 40}, other_confidence}}});
+  h.run();
+  return h.values<Pose2D>("pose").at(1);
+}
+
+// This filter's last track on A was 94% sure: a less sure track of another filter there does not push
+// it off, so the estimate stays between A and B (the mean of both halves).
+TEST(PfNodes, ExcludeOnlySurerKeepsATargetAgainstALessConfidentTrackOfAnotherFilter) {
+  const Pose2D e = estimate_with_a_contested_target(0.6, true);
+  EXPECT_NEAR(e.x, 200, 1e-6);
+  EXPECT_NEAR(e.y, 200, 1e-6);
+}
+
+TEST(PfNodes, ExcludeOnlySurerGivesWayToATrackAtLeastAsConfident) {
+  const Pose2D e = estimate_with_a_contested_target(0.97, true);
+  EXPECT_NEAR(e.x, 300, 1e-6);
+  EXPECT_NEAR(e.y, 300, 1e-6);
+}
+
+TEST(PfNodes, ByDefaultEveryExcludedBoxIsLeftWhateverItsConfidence) {
+  const Pose2D e = estimate_with_a_contested_target(0.6, false);
+  EXPECT_NEAR(e.x, 300, 1e-6);
+  EXPECT_NEAR(e.y, 300, 1e-6);
+}
+
 }  // namespace
 }  // namespace percept::testing
