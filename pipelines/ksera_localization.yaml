@@ -110,12 +110,13 @@ nodes:
     type: motion_cue
     inputs: {image: video.image, particles: robot_predict.particles, foreground: person_motion.foreground}
     params: {patch: "${patch}"}
-  # The robot's filter stays out of the person's last box (no margin: the slow robot often stands
-  # beside the person) unless it is surer of its own track. Chosen on val/: motion_only 64.9% ->
-  # 67.1% MOTA (the robot's filter had sat on the person in the first seconds of most recordings,
-  # and person_update's exclusion then pushed the person's filter off); 68.9% with every box
-  # excluded, but then, on the seated scene of tests/tracking/test_ksera_seated.cpp, the robot's
-  # filter strayed onto the sitting person and the two filters swapped for good (MOTA 69% -> 23%).
+  # The robot's filter stays out of the person's last box unless it is surer of its own track.
+  # Chosen on val/: motion_only 64.9% -> 67.1% MOTA (the robot's filter had sat on the person in the
+  # first seconds of most recordings, and person_update's exclusion then pushed the person's filter
+  # off); 68.9% with every box excluded, but then, on the seated scene of
+  # tests/tracking/test_ksera_seated.cpp, the robot's filter strayed onto the sitting person and the
+  # two filters swapped for good (MOTA 69% -> 23%). Margins of 10 / 20 px: 68.6% / 60.5%, within
+  # the runs' noise at 10; test/ was scored with 0.
   robot_update:
     type: pf_update
     inputs: {predicted: robot_predict.particles, weights: robot_motion.scores, exclude: {from: person_update.tracks, back_edge: true}}
