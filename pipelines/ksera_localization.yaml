@@ -3,9 +3,10 @@
 # cues scoring the person's particles, Sigma-Pi combining them, CLEAR MOT scoring the person.
 #
 #   video ─┬─> person_predict ─> person_{color,shape,motion,nn} ─> person_weights (sigma_pi) ─> person_update ─> person_floor ─> tracks.txt
-#          │      ^  ^ (back-edges: posterior, moving flag; person_motion holds the track)        ^ exclude ┐   (foot_point)
-#          └─> robot_predict ─> robot_motion ─> robot_update ─────────────────────────────────────┘─────────│─> robot_tracks.txt
-#                 ^ (back-edges: posterior, commanded velocity from robot_commands.csv)  ^ exclude (back-edge) ┘
+#          │      ^  ^ (back-edges: posterior, moving flag; person_motion holds the track)        ^ exclude      (foot_point)
+#          └─> robot_predict ─> robot_motion ─> robot_update ─────────────────────────────────────┘─> robot_tracks.txt
+#                 ^ (back-edges: posterior, velocity)   ^ exclude: person_update.tracks (back-edge)
+#                   (the commanded velocity comes from robot_commands.csv)
 #
 # person_floor puts the person's floor position at the feet of their foreground silhouette (the
 # point nearest the lens's nadir), which holds for any height, and under the lap of a seated person

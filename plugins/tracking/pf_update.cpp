@@ -84,7 +84,7 @@ class PfUpdate final : public Node {
     for (std::size_t i = 0; i < raw.size(); ++i) raw[i] = scored.particles[i].weight;
     if (const Tracks* exclude = ctx.get(kExclude))
       suppress_excluded(predicted, *exclude, ctx.param<double>("exclusion_margin"),
-                        ctx.param<bool>("exclude_only_surer") ? last_confidence_ : -1.0, raw);
+                        ctx.param<bool>("exclude_only_surer") ? std::optional<double>(last_confidence_) : std::nullopt, raw);
     const std::vector<double> w = normalized_weights(raw);
     const Estimate e = weighted_mean(predicted, w, box_[0], box_[1]);
     Tracks tracks;
@@ -112,12 +112,12 @@ class PfUpdate final : public Node {
     return t;
   }
 
-  // Zeroes the weights inside every excluded box (grown by `margin`) whose track is at least
-  // `own_confidence` sure (-1: every box).
-  static void suppress_excluded(const ParticleSet& set, const Tracks& exclude, double margin, double own_confidence,
+  // Zeroes the weights inside every excluded box (grown by `margin`), or, given `own_confidence`,
+  // inside those whose track is at least that sure.
+  static void suppress_excluded(const ParticleSet& set, const Tracks& exclude, double margin, std::optional<double> own_confidence,
                                 std::vector<double>& raw) {
     for (const Track& t : exclude.items) {
-      if (t.confidence < own_confidence) continue;
+      if (own_confidence && t.confidence < *own_confidence) continue;
       for (std::size_t i = 0; i < raw.size(); ++i) {
         const Particle& p = set.particles[i];
         if (p.x >= t.box.x - margin && p.x <= t.box.x + t.box.width + margin && p.y >= t.box.y - margin &&
