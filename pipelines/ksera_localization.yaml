@@ -53,12 +53,9 @@ nodes:
       posterior: {from: person_update.particles, back_edge: true}
       moving: {from: person_motion.moving, back_edge: true}
     # The random walk has no velocity (eq. 3), so a narrow walk lags behind a walking person (0.5 m/s
-    # at 15 fps is ~8 px a frame at 640x480 here, and val/004's runner 2-3 m/s). sigma_moving chosen
-    # on val/ over three seed sets of the four filters (motion_only, mean MOTA): 12 px 64.0% (61.1-67.1),
-    # 18 px 69.0% (65.2-71.9), 24 px 69.7%, 32 px 68.5%. 18, since at 24 the seated scene of
-    # tests/tracking/test_ksera_seated.cpp keeps 77% of its seated frames in the gate, below that
-    # test's 80% (met at 12 and 18): with `hold` a seated person stays foreground, so the wide walk
-    # applies while they sit. On test/: 68.6% -> 66.1% (docs/results.md).
+    # at 15 fps is ~8 px a frame at 640x480 here). sigma_moving was chosen on val/ over three seed sets
+    # (12 px: 64.0% mean MOTA, 18 px: 69.0%); 24 px scored as well but fails the seated scene's test,
+    # since a held seated person keeps the `moving` flag up. Measurements: docs/results.md, session 10.
     params: {model: person, particles: "${particles}", seed: 1, sigma_still: 2, sigma_moving: 18}
   person_color:
     type: color_memory
