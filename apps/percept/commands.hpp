@@ -23,6 +23,9 @@ struct PipelineArgs {
   std::vector<std::string> sets;  // name=value or node.param=value
   std::string variant;
   std::string out;
+  // Added to every node parameter named `seed` that is 0 or more (-1, "the scene's own", is kept): the
+  // same pipeline with other random draws, for results that do not hang on one draw.
+  std::int64_t seed_offset = 0;
   // A last change to the loaded pipeline before it is validated (`percept record` attaches a recorder).
   std::function<void(LoadedPipeline&)> amend;
 };
@@ -79,6 +82,9 @@ struct CompareArgs {
   bool resume = false;              // keep the runs an interrupted compare into the same --out completed
   std::string by = "condition";     // the conditions.json keys that make the columns, comma-separated
   std::string seconds = "present";  // which seconds are scored: present, in_view, speaking (eval_metrics.hpp)
+  // Every variant runs on every recording once per offset (`percept run --seed-offset`); the runs of
+  // a recording are pooled as if they were one longer recording, so the intervals stay paired.
+  std::vector<std::int64_t> seed_offsets{0};
 };
 int compare_variants(const CompareArgs& args);
 

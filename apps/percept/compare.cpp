@@ -9,6 +9,10 @@
 // command above them) and report.html (self-contained: tables and plots), and prints compare.md.
 // Runs of a tracking pipeline (a clear_mot.json and no estimates.csv) are pooled as CLEAR MOT counts
 // instead (compare_tracks.hpp: MOTA with its interval, the seed's Table 1): compare.csv and compare.md.
+// With --seed-offsets every variant runs once per offset (runs/<variant>/seed+<offset>/<recording>/):
+// a particle filter that takes or loses its target at one frame goes another way for the rest of the
+// recording, so one draw can move a total by points; the draws of a recording are pooled like one
+// longer recording (the bootstrap stays paired over recordings), and a table shows each draw's total.
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -41,6 +45,7 @@ namespace {
 
 struct Job {
   std::string variant;
+  std::int64_t seed_offset = 0;
   std::filesystem::path recording, out;
   int code = -1;
   std::vector<ScoredPeriod> periods;
@@ -50,12 +55,14 @@ struct Job {
 
 // With --resume: a run folder whose summary.json says the variant ran to its end (not interrupted;
 // a failed run writes no summary) is kept instead of run again.
-bool completed_run(const std::filesystem::path& summary, const std::string& variant) {
+bool completed_run(const std::filesystem::path& summary, const std::string& variant, std::int64_t seed_offset) {
   std::ifstream in(summary);
   if (!in) return false;
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return text.find("\"interrupted\": false") != std::string::npos &&
-         text.find(fmt::format("\"variant\": \"{}\"", variant)) != std::string::npos;
+  auto has = [&](const std::string& s) { return text.find(s) != std::string::npos; };
+  // Summaries written before --seed-offset existed name no offset: theirs was 0.
+  const bool offset_matches = has(fmt::format("\"seed_offset\": {},", seed_offset)) || (seed_offset == 0 && !has("\"seed_offset\""));
+  return has("\"interrupted\": false") && has(fmt::format("\"variant\": \"{}\"", variant)) && offset_matches;
 }
 
 int spawn_and_wait(const std::vector<std::string>& argv, const std::filesystem::path& log) {
@@ -136,6 +143,11 @@ int compare_variants(const CompareArgs& args) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitInvalid;
   }
+  if (std::set<std::int64_t>(args.seed_offsets.begin(), args.seed_offsets.end()).size() != args.seed_offsets.size()) {
+    fmt::print(stderr, "error: --seed-offsets {} names an offset twice; give each once, e.g. --seed-offsets 0,10,20\n",
+               fmt::join(args.seed_offsets, ","));
+    return kExitInvalid;
+  }
   const std::vector<std::string> variants = split_names(args.variants);
   if (variants.empty()) {
     fmt::print(stderr, "error: --variants names no variant; give a comma-separated list, e.g. --variants bayes_av,audio_only\n");
@@ -181,9 +193,17 @@ int compare_variants(const CompareArgs& args) {
   }
   if (!valid) return kExitInvalid;
 
+  // jobs[job_index(r, v, s)]: variant v on recording r with the s-th seed offset.
+  const std::vector<std::int64_t>& offsets = args.seed_offsets;
+  const bool several_draws = offsets.size() > 1 || offsets.front() != 0;
+  auto job_index = [&](std::size_t r, std::size_t v, std::size_t s) { return (r * variants.size() + v) * offsets.size() + s; };
   std::vector<Job> jobs;
   for (const auto& rec : *recordings)
-    for (const auto& v : variants) jobs.push_back(Job{v, rec, out / "runs" / v / rec.filename(), -1, {}, {}, {}});
+    for (const auto& v : variants)
+      for (const std::int64_t o : offsets) {
+        const auto dir = several_draws ? out / "runs" / v / fmt::format("seed+{}", o) / rec.filename() : out / "runs" / v / rec.filename();
+        jobs.push_back(Job{v, o, rec, dir, -1, {}, {}, {}});
+      }
   std::atomic<std::size_t> next{0};
   std::mutex print;
   std::size_t done = 0;
@@ -191,10 +211,21 @@ int compare_variants(const CompareArgs& args) {
     for (std::size_t i; (i = next++) < jobs.size();) {
       Job& job = jobs[i];
       std::filesystem::create_directories(job.out);
-      const bool reused = args.resume && completed_run(job.out / "summary.json", job.variant);
-      std::vector<std::string> argv{
-          "percept",        "run",     args.pipeline.path, "--variant", job.variant, "--out",
-          job.out.string(), "--quiet", "--threads",        "1",         "--set",     "input=" + job.recording.string()};
+      const bool reused = args.resume && completed_run(job.out / "summary.json", job.variant, job.seed_offset);
+      std::vector<std::string> argv{"percept",
+                                    "run",
+                                    args.pipeline.path,
+                                    "--variant",
+                                    job.variant,
+                                    "--out",
+                                    job.out.string(),
+                                    "--quiet",
+                                    "--threads",
+                                    "1",
+                                    "--seed-offset",
+                                    std::to_string(job.seed_offset),
+                                    "--set",
+                                    "input=" + job.recording.string()};
       for (const auto& s : args.pipeline.sets) argv.push_back(s);
       job.code = reused ? 0 : spawn_and_wait(argv, job.out / "run.log");
       if (job.code == 0) {
@@ -210,7 +241,8 @@ int compare_variants(const CompareArgs& args) {
       }
       std::lock_guard lock(print);
       ++done;
-      fmt::print(stderr, "[{}/{}] {} on {}: {}\n", done, jobs.size(), job.variant, job.recording.filename().string(),
+      fmt::print(stderr, "[{}/{}] {}{} on {}: {}\n", done, jobs.size(), job.variant,
+                 several_draws ? fmt::format(" (seed +{})", job.seed_offset) : "", job.recording.filename().string(),
                  job.code != 0       ? fmt::format("failed (exit {}; see {})", job.code, (job.out / "run.log").string())
                  : job.error.empty() ? (reused ? "ok (kept from an earlier run)" : "ok")
                                      : job.error);
@@ -251,20 +283,50 @@ int compare_variants(const CompareArgs& args) {
                                     args.split == "test" ? "" : " --split " + args.split);
   if (args.by != "condition") command += " --by " + args.by;
   if (scored != ScoredSeconds::kPresent) command += " --seconds " + args.seconds;
+  if (several_draws) command += fmt::format(" --seed-offsets {}", fmt::join(offsets, ","));
   for (const auto& s : args.pipeline.sets) command += " --set " + s;
   // With one key the columns read better as its values alone.
   auto column = [&](const std::string& c) { return keys.size() == 1 && !keys.count("*") && c != "all" ? c.substr(c.find('=') + 1) : c; };
   std::string csv = "metric,variant,condition,recordings,periods,value,difference,lo95,hi95\n";
-  std::string md = fmt::format("```sh\n{}\n```\n\n{} recordings of `{}`.\n", command, recordings->size(),
-                               (std::filesystem::path(args.dataset) / args.split).string());
+  std::string md = fmt::format(
+      "```sh\n{}\n```\n\n{} recordings of `{}`{}.\n", command, recordings->size(),
+      (std::filesystem::path(args.dataset) / args.split).string(),
+      several_draws ? fmt::format(", each run with {} seed offsets and the runs of a recording pooled", offsets.size()) : std::string());
+  // A table of one number per variant and seed offset, over all recordings: how much a result hangs on the draw.
+  auto per_draw_table = [&](const std::string& title, auto&& value_of) {
+    if (!several_draws) return std::string();
+    std::string t = fmt::format("\n**{}, over all recordings, per seed offset**\n\n| variant |", title);
+    for (const std::int64_t o : offsets) t += fmt::format(" +{} |", o);
+    t += " spread |\n|---|";
+    for (std::size_t s = 0; s <= offsets.size(); ++s) t += "---:|";
+    t += "\n";
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      t += fmt::format("| {} |", variants[v]);
+      double lo = INFINITY, hi = -INFINITY;
+      for (std::size_t s = 0; s < offsets.size(); ++s) {
+        const double x = value_of(v, s);
+        lo = std::min(lo, x), hi = std::max(hi, x);
+        t += " " + percent(x) + " |";
+      }
+      t += fmt::format(" {:.1f} |\n", 100 * (hi - lo));
+    }
+    return t;
+  };
 
   if (std::all_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.tracks.has_value(); })) {
     std::vector<std::vector<ClearMotTotals>> totals(variants.size(), std::vector<ClearMotTotals>(recordings->size()));
-    for (std::size_t i = 0; i < jobs.size(); ++i) totals[i % variants.size()][i / variants.size()] = *jobs[i].tracks;
+    for (std::size_t r = 0; r < recordings->size(); ++r)
+      for (std::size_t v = 0; v < variants.size(); ++v)
+        for (std::size_t s = 0; s < offsets.size(); ++s) totals[v][r].add(*jobs[job_index(r, v, s)].tracks);
     std::vector<std::string> columns;
     std::vector<std::vector<std::size_t>> column_members;
     for (const auto& c : conditions) columns.push_back(column(c)), column_members.push_back(members[c]);
     md += tracks_markdown(variants, columns, column_members, totals, args.resamples, args.seed, csv);
+    md += per_draw_table("MOTA", [&](std::size_t v, std::size_t s) {
+      ClearMotTotals t;
+      for (std::size_t r = 0; r < recordings->size(); ++r) t.add(*jobs[job_index(r, v, s)].tracks);
+      return t.mota();
+    });
     write_text_file((out / "compare.csv").string(), csv);
     write_text_file((out / "compare.md").string(), md);
     fmt::print("{}\nwritten to {} (compare.csv, compare.md)\n", md, out.string());
@@ -283,7 +345,18 @@ int compare_variants(const CompareArgs& args) {
 
   // metrics[v][r]: variant v on recording r.
   std::vector<std::vector<Metrics>> per_recording(variants.size(), std::vector<Metrics>(recordings->size()));
-  for (std::size_t i = 0; i < jobs.size(); ++i) per_recording[i % variants.size()][i / variants.size()] = summarize(jobs[i].periods);
+  for (std::size_t r = 0; r < recordings->size(); ++r)
+    for (std::size_t v = 0; v < variants.size(); ++v)
+      for (std::size_t s = 0; s < offsets.size(); ++s) per_recording[v][r].add(summarize(jobs[job_index(r, v, s)].periods));
+  // The periods of a recording over every draw, in the same order for every variant (the pairs of a one-recording condition).
+  auto periods_of = [&](std::size_t r, std::size_t v) {
+    std::vector<ScoredPeriod> all;
+    for (std::size_t s = 0; s < offsets.size(); ++s) {
+      const auto& p = jobs[job_index(r, v, s)].periods;
+      all.insert(all.end(), p.begin(), p.end());
+    }
+    return all;
+  };
   auto pooled = [&](std::size_t v, const std::string& c) {
     Metrics m;
     for (std::size_t r : members[c]) m.add(per_recording[v][r]);
@@ -295,8 +368,8 @@ int compare_variants(const CompareArgs& args) {
     if (recs.size() >= 2) {
       for (std::size_t r : recs) units.push_back(def.unit(per_recording[0][r], per_recording[v][r]));
     } else {
-      const auto& a = jobs[recs[0] * variants.size()].periods;
-      const auto& b = jobs[recs[0] * variants.size() + v].periods;
+      const auto a = periods_of(recs[0], 0);
+      const auto b = periods_of(recs[0], v);
       for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
         Metrics ma, mb;
         ma.add(a[k]);
@@ -347,12 +420,17 @@ int compare_variants(const CompareArgs& args) {
     }
     html_tables += "</table>\n";
   }
+  md += per_draw_table(kMetrics[0].title, [&](std::size_t v, std::size_t s) {
+    Metrics m;
+    for (std::size_t r = 0; r < recordings->size(); ++r) m.add(summarize(jobs[job_index(r, v, s)].periods));
+    return (m.*kMetrics[0].value)();
+  });
   // Variants with a face detector (a detections.csv in their runs) are also scored box by box.
   for (std::size_t v = 0; v < variants.size(); ++v) {
     FaceScore faces;
     bool scored = false;
     for (std::size_t r = 0; r < recordings->size(); ++r) {
-      const Job& job = jobs[r * variants.size() + v];
+      const Job& job = jobs[job_index(r, v, 0)];
       if (!std::filesystem::exists(job.out / "detections.csv") || !std::filesystem::exists(job.recording / "faces.csv")) continue;
       try {
         faces.add(score_faces(job.out / "detections.csv", job.recording));
@@ -386,8 +464,9 @@ int compare_variants(const CompareArgs& args) {
       {"accuracy.png", bar_chart("accuracy within 10 deg", "fraction", 1.0, columns, variants, acc)},
       {"mae.png", bar_chart("mean absolute error", "deg", std::ceil(mae_max / 10) * 10, columns, variants, mae)}};
   for (std::size_t v = 0; v < variants.size(); ++v)
-    plots.emplace_back(fmt::format("estimate_vs_truth_{}.png", variants[v]),
-                       estimate_vs_truth_plot(jobs[v].periods, variants[v] + " on " + recordings->front().filename().string()));
+    plots.emplace_back(
+        fmt::format("estimate_vs_truth_{}.png", variants[v]),
+        estimate_vs_truth_plot(jobs[job_index(0, v, 0)].periods, variants[v] + " on " + recordings->front().filename().string()));
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>percept compare: "
       "{}</title>\n<style>body{{font-family:sans-serif;margin:2em}}"

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
     sub->add_option("--set", a.sets, "name=value for a ${name} variable, or node.param=value")->take_all();
     sub->add_option("--variant", a.variant, "a variant of the pipeline, several joined with + (a+b), or base");
     sub->add_option("--out", a.out, "the output folder (default out/<pipeline name>), the ${out} variable");
+    sub->add_option("--seed-offset", a.seed_offset, "added to every node's `seed` of 0 or more: the same pipeline with other random draws")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
   };
 
   RunArgs run;
@@ -82,6 +85,12 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--out", compare.pipeline.out, "the output folder (default out/compare-<pipeline name>)");
   compare_cmd->add_option("--resamples", compare.resamples, "bootstrap resamples")->check(CLI::Range(100, 1000000))->capture_default_str();
   compare_cmd->add_option("--seed", compare.seed, "bootstrap seed")->capture_default_str();
+  compare_cmd
+      ->add_option("--seed-offsets", compare.seed_offsets,
+                   "run every variant once per offset (percept run --seed-offset), pooling the runs of each recording, e.g. 0,10,20")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   compare_cmd->add_flag("--resume", compare.resume, "keep the runs an earlier compare into the same --out completed, run the rest");
   compare_cmd->add_option("--by", compare.by, "conditions.json keys whose values make the columns, comma-separated; * for every key")
       ->capture_default_str();

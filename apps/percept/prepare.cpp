@@ -34,6 +34,12 @@ bool prepare(const PipelineArgs& args, PreparedPipeline& out, int& exit_code) {
     exit_code = kExitInvalid;
     return false;
   }
+  if (args.seed_offset != 0)
+    for (GraphNode& node : out.graph.nodes) {
+      if (!node.params.has("seed")) continue;
+      const auto* seed = std::get_if<std::int64_t>(&node.params.value("seed"));
+      if (seed && *seed >= 0) node.params.set("seed", *seed + args.seed_offset);
+    }
   return true;
 }
 

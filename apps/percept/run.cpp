@@ -63,11 +63,12 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-void write_summary(const std::filesystem::path& file, const PreparedPipeline& p, const std::string& variant, const RunSummary& s) {
+void write_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args, const RunSummary& s) {
+  const std::string& variant = args.variant;
   std::ofstream out(file);
   out << "{\n  \"pipeline\": " << json_string(p.loaded.file.name) << ",\n  \"file\": " << json_string(p.loaded.file.path.string())
-      << ",\n  \"variant\": " << json_string(variant.empty() ? "base" : variant) << ",\n  \"revision\": " << json_string(code_revision())
-      << ",\n  \"interrupted\": " << (s.interrupted ? "true" : "false")
+      << ",\n  \"variant\": " << json_string(variant.empty() ? "base" : variant) << ",\n  \"seed_offset\": " << args.seed_offset
+      << ",\n  \"revision\": " << json_string(code_revision()) << ",\n  \"interrupted\": " << (s.interrupted ? "true" : "false")
       << ",\n  \"wall_seconds\": " << fmt::format("{:.6f}", s.wall_seconds) << ",\n  \"variables\": {";
   bool first = true;
   for (const auto& [k, v] : p.loaded.variables) {
@@ -129,7 +130,7 @@ int run_pipeline(const RunArgs& args) {
   }
   g_executor = nullptr;
   progress.finish();
-  write_summary(out_dir / "summary.json", p, args.pipeline.variant, summary);
+  write_summary(out_dir / "summary.json", p, args.pipeline, summary);
 
   if (!args.quiet) {
     fmt::print("{:<20} {:<20} {:>9} {:>9} {:>9} {:>9} {:>12}\n", "node", "type", "in", "out", "mean ms", "max ms", "latency ms");

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "audio/recording_writer.hpp"
 #include "likelihood_tables.hpp"
@@ -127,6 +128,41 @@ TEST_F(FusionCli, TrainThenCompareVariantsOnTheTestSplit) {
   EXPECT_THAT(eval.out, HasSubstr("| side=left |"));
   for (const char* f : {"metrics.csv", "metrics.md", "periods.csv", "error_over_time.png", "estimate_vs_truth.png"})
     EXPECT_TRUE(fs::exists(*dir_ / "out/cmp/runs/base/b135/eval" / f)) << f;
+}
+
+TEST_F(FusionCli, SeedOffsetsRunEveryVariantOncePerOffsetAndPoolThem) {
+  // No node of this pipeline draws random numbers, so both draws give the same estimates: the pooled
+  // accuracy stays 100% and the spread between the draws is 0.
+  const Result cmp = cli("compare pipeline.yaml --variants base,weighted --dataset data --seed-offsets 0,10 --out out/seeds");
+  ASSERT_EQ(cmp.code, 0) << cmp.err;
+  for (const char* run : {"runs/base/seed+0/a045", "runs/weighted/seed+10/b135"})
+    EXPECT_TRUE(fs::exists(*dir_ / "out/seeds" / run / "estimates.csv")) << run;
+  EXPECT_THAT(percept::testing::read_file(*dir_ / "out/seeds/runs/weighted/seed+10/b135/summary.json"), HasSubstr("\"seed_offset\": 10,"));
+  EXPECT_THAT(cmp.err, HasSubstr("[8/8] "));
+  EXPECT_THAT(cmp.out, HasSubstr("each run with 2 seed offsets"));
+  EXPECT_THAT(cmp.out, HasSubstr("| +0 | +10 | spread |"));
+  EXPECT_THAT(cmp.out, HasSubstr("| weighted | 100.0% | 100.0% | 0.0 |"));
+  // Pooled: each recording's seconds count once per draw.
+  const Result single = cli("compare pipeline.yaml --variants base,weighted --dataset data --out out/single");
+  ASSERT_EQ(single.code, 0) << single.err;
+  auto all_row = [](const std::string& csv) {
+    const auto at = csv.find("accuracy_10deg,weighted,all,");
+    std::vector<std::string> cells;
+    if (at == std::string::npos) return cells;
+    std::istringstream row(csv.substr(at, csv.find('\n', at) - at));
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  const auto pooled = all_row(percept::testing::read_file(*dir_ / "out/seeds/compare.csv"));
+  const auto once = all_row(percept::testing::read_file(*dir_ / "out/single/compare.csv"));
+  ASSERT_EQ(pooled.size(), 9u);
+  ASSERT_EQ(once.size(), 9u);
+  EXPECT_EQ(std::stoi(pooled[4]), 2 * std::stoi(once[4]));
+  EXPECT_EQ(pooled[5], "1.000000");
+
+  const Result twice = cli("compare pipeline.yaml --variants base --dataset data --seed-offsets 0,0");
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_THAT(twice.err, HasSubstr("names an offset twice"));
 }
 
 TEST_F(FusionCli, UnknownVariantIsAnErrorListingTheValidNames) {

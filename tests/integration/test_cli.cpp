@@ -185,6 +185,22 @@ TEST_F(Cli, RunSetChangesVariablesAndParameters) {
   ExpectToneCsv(dir_ / "param/frames.csv", {0, 16, 32});
 }
 
+TEST_F(Cli, RunSeedOffsetIsAddedToEverySeed) {
+  // The noise variant's source has seed 1 (its default): --seed-offset 4 must draw what seed 5 draws.
+  auto run = [&](const std::string& extra, const std::string& out) {
+    const Result r = Percept("run '" + kToneDemo + "' --quiet --variant noise " + extra + " --out '" + (dir_ / out).string() + "'");
+    EXPECT_EQ(r.code, 0) << Show(r);
+    return Slurp(dir_ / out / "frames.csv");
+  };
+  const std::string plain = run("", "plain"), offset = run("--seed-offset 4", "offset"), seed5 = run("--set tone.seed=5", "seed5");
+  EXPECT_EQ(Lines(plain).size(), 13u);
+  EXPECT_TRUE(offset == seed5) << "--seed-offset 4:\n" << offset << "seed 5:\n" << seed5;
+  EXPECT_FALSE(offset == plain);
+  EXPECT_THAT(Slurp(dir_ / "offset/summary.json"), HasSubstr(R"("seed_offset": 4,)"));
+  const Result negative = Percept("run '" + kToneDemo + "' --seed-offset -1");
+  EXPECT_EQ(negative.code, 2) << Show(negative);
+}
+
 TEST_F(Cli, RunVariantEveryFrameWritesAllFrames) {
   // No throttle: all 47 frames; the last, at 2.944 s, holds the 48000 - 46 x 1024 = 896 remaining
   // samples.
