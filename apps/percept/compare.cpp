@@ -212,20 +212,11 @@ int compare_variants(const CompareArgs& args) {
       Job& job = jobs[i];
       std::filesystem::create_directories(job.out);
       const bool reused = args.resume && completed_run(job.out / "summary.json", job.variant, job.seed_offset);
-      std::vector<std::string> argv{"percept",
-                                    "run",
-                                    args.pipeline.path,
-                                    "--variant",
-                                    job.variant,
-                                    "--out",
-                                    job.out.string(),
-                                    "--quiet",
-                                    "--threads",
-                                    "1",
-                                    "--seed-offset",
-                                    std::to_string(job.seed_offset),
-                                    "--set",
-                                    "input=" + job.recording.string()};
+      std::vector<std::string> argv{
+          "percept",        "run",     args.pipeline.path, "--variant", job.variant, "--out",
+          job.out.string(), "--quiet", "--threads",        "1",         "--set",     "input=" + job.recording.string()};
+      // The --set values follow "--set input=…", which takes all that come after it.
+      argv.insert(argv.begin() + 2, {"--seed-offset", std::to_string(job.seed_offset)});
       for (const auto& s : args.pipeline.sets) argv.push_back(s);
       job.code = reused ? 0 : spawn_and_wait(argv, job.out / "run.log");
       if (job.code == 0) {
@@ -293,9 +284,10 @@ int compare_variants(const CompareArgs& args) {
       (std::filesystem::path(args.dataset) / args.split).string(),
       several_draws ? fmt::format(", each run with {} seed offsets and the runs of a recording pooled", offsets.size()) : std::string());
   // A table of one number per variant and seed offset, over all recordings: how much a result hangs on the draw.
-  auto per_draw_table = [&](const std::string& title, auto&& value_of) {
+  // compare.csv gets the same numbers as condition "all@seed+<offset>".
+  auto per_draw_table = [&](const std::string& metric, const std::string& title, auto&& value_of) {
     if (!several_draws) return std::string();
-    std::string t = fmt::format("\n**{}, over all recordings, per seed offset**\n\n| variant |", title);
+    std::string t = fmt::format("\n**{}, over all recordings, per seed offset** (spread in percentage points)\n\n| variant |", title);
     for (const std::int64_t o : offsets) t += fmt::format(" +{} |", o);
     t += " spread |\n|---|";
     for (std::size_t s = 0; s <= offsets.size(); ++s) t += "---:|";
@@ -307,6 +299,7 @@ int compare_variants(const CompareArgs& args) {
         const double x = value_of(v, s);
         lo = std::min(lo, x), hi = std::max(hi, x);
         t += " " + percent(x) + " |";
+        csv += fmt::format("{},{},all@seed+{},{},,{:.6f},,,\n", metric, variants[v], offsets[s], recordings->size(), x);
       }
       t += fmt::format(" {:.1f} |\n", 100 * (hi - lo));
     }
@@ -322,7 +315,7 @@ int compare_variants(const CompareArgs& args) {
     std::vector<std::vector<std::size_t>> column_members;
     for (const auto& c : conditions) columns.push_back(column(c)), column_members.push_back(members[c]);
     md += tracks_markdown(variants, columns, column_members, totals, args.resamples, args.seed, csv);
-    md += per_draw_table("MOTA", [&](std::size_t v, std::size_t s) {
+    md += per_draw_table("mota", "MOTA", [&](std::size_t v, std::size_t s) {
       ClearMotTotals t;
       for (std::size_t r = 0; r < recordings->size(); ++r) t.add(*jobs[job_index(r, v, s)].tracks);
       return t.mota();
@@ -420,7 +413,7 @@ int compare_variants(const CompareArgs& args) {
     }
     html_tables += "</table>\n";
   }
-  md += per_draw_table(kMetrics[0].title, [&](std::size_t v, std::size_t s) {
+  md += per_draw_table(kMetrics[0].name, kMetrics[0].title, [&](std::size_t v, std::size_t s) {
     Metrics m;
     for (std::size_t r = 0; r < recordings->size(); ++r) m.add(summarize(jobs[job_index(r, v, s)].periods));
     return (m.*kMetrics[0].value)();

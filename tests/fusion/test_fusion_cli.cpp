@@ -133,7 +133,8 @@ TEST_F(FusionCli, TrainThenCompareVariantsOnTheTestSplit) {
 TEST_F(FusionCli, SeedOffsetsRunEveryVariantOncePerOffsetAndPoolThem) {
   // No node of this pipeline draws random numbers, so both draws give the same estimates: the pooled
   // accuracy stays 100% and the spread between the draws is 0.
-  const Result cmp = cli("compare pipeline.yaml --variants base,weighted --dataset data --seed-offsets 0,10 --out out/seeds");
+  const Result cmp =
+      cli("compare pipeline.yaml --variants base,weighted --dataset data --seed-offsets 0,10 --set gate.margin_db=10 --out out/seeds");
   ASSERT_EQ(cmp.code, 0) << cmp.err;
   for (const char* run : {"runs/base/seed+0/a045", "runs/weighted/seed+10/b135"})
     EXPECT_TRUE(fs::exists(*dir_ / "out/seeds" / run / "estimates.csv")) << run;
