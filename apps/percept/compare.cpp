@@ -336,11 +336,13 @@ int compare_variants(const CompareArgs& args) {
       "over its seconds when it has one){}.\n",
       variants[0], args.resamples, scored == ScoredSeconds::kPresent ? "" : "; " + scored_seconds_note(scored));
 
-  // metrics[v][r]: variant v on recording r.
+  // per_draw[job_index(r, v, s)]: one run scored once; per_recording[v][r]: its draws pooled.
+  std::vector<Metrics> per_draw(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) per_draw[i] = summarize(jobs[i].periods);
   std::vector<std::vector<Metrics>> per_recording(variants.size(), std::vector<Metrics>(recordings->size()));
   for (std::size_t r = 0; r < recordings->size(); ++r)
     for (std::size_t v = 0; v < variants.size(); ++v)
-      for (std::size_t s = 0; s < offsets.size(); ++s) per_recording[v][r].add(summarize(jobs[job_index(r, v, s)].periods));
+      for (std::size_t s = 0; s < offsets.size(); ++s) per_recording[v][r].add(per_draw[job_index(r, v, s)]);
   // The periods of a recording over every draw, in the same order for every variant (the pairs of a one-recording condition).
   auto periods_of = [&](std::size_t r, std::size_t v) {
     std::vector<ScoredPeriod> all;
@@ -415,7 +417,7 @@ int compare_variants(const CompareArgs& args) {
   }
   md += per_draw_table(kMetrics[0].name, kMetrics[0].title, [&](std::size_t v, std::size_t s) {
     Metrics m;
-    for (std::size_t r = 0; r < recordings->size(); ++r) m.add(summarize(jobs[job_index(r, v, s)].periods));
+    for (std::size_t r = 0; r < recordings->size(); ++r) m.add(per_draw[job_index(r, v, s)]);
     return (m.*kMetrics[0].value)();
   });
   // Variants with a face detector (a detections.csv in their runs) are also scored box by box.
