@@ -1,8 +1,10 @@
 #include "face_detection.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <tuple>
 
 namespace percept::vision {
 
@@ -40,6 +42,12 @@ std::vector<Face> FaceDetection::detect(cv::InputArray image) {
   for (std::size_t i = 0; i < boxes.size(); ++i)
     faces.push_back({cv::Rect2d(boxes[i].x * scale, boxes[i].y * scale, boxes[i].width * scale, boxes[i].height * scale),
                      i < neighbours.size() ? neighbours[i] : 0});
+  // detectMultiScale collects its candidates from OpenCV's own thread pool, so faces come out in
+  // arrival order; left to right (then top to bottom) keeps every run's output byte-identical.
+  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) {
+    return std::tie(a.box.x, a.box.y, a.box.width, a.box.height, a.neighbours) <
+           std::tie(b.box.x, b.box.y, b.box.width, b.box.height, b.neighbours);
+  });
   return faces;
 }
 

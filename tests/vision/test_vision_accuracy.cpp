@@ -2,6 +2,7 @@
 // the two Debian photos with one face each, labelled in tests/vision/data): the face detector's recall
 // and precision at IoU ≥ 0.5, the skin model under four lightings, and how often the strongest
 // proto-object lies on a labelled face. Skips with a message when the photos are absent.
+#include "face_detection.hpp"
 #include "saliency.hpp"
 #include "skin_model.hpp"
 #include "vision_test_support.hpp"
@@ -60,6 +61,25 @@ TEST_F(VisionAccuracy, FaceDetectorRecallAndPrecisionAtIoU50) {
   // Measured: recall 0.700 (14/20), precision 0.824 (14/17); plugins/vision/README.md.
   EXPECT_GE(recall, 0.70);
   EXPECT_GE(precision, 0.82);
+}
+
+// detectMultiScale gathers candidates on OpenCV's thread pool; the node's faces must not depend on
+// which thread finished first. The group photos have six and seven faces.
+TEST_F(VisionAccuracy, FacesComeOutLeftToRightWhateverOpenCVsThreads) {
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(4);
+  vision::FaceDetection detector("/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml", {});
+  for (const LabelledImage& image : images_) {
+    const auto first = detector.detect(image.bgr);
+    for (std::size_t k = 1; k < first.size(); ++k)
+      EXPECT_LE(std::tie(first[k - 1].box.x, first[k - 1].box.y), std::tie(first[k].box.x, first[k].box.y)) << image.name;
+    for (int run = 0; run < 4; ++run) {
+      const auto again = detector.detect(image.bgr);
+      ASSERT_EQ(again.size(), first.size()) << image.name;
+      for (std::size_t k = 0; k < first.size(); ++k) EXPECT_EQ(again[k].box, first[k].box) << image.name << " face " << k;
+    }
+  }
+  cv::setNumThreads(threads);
 }
 
 // The skin model's recall on the inner part of each face box (the middle half of its width, from a
