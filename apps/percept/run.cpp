@@ -1,11 +1,13 @@
 // `percept run`: loads, validates and runs a pipeline; progress on stderr, a per-node table at the
 // end and summary.json in the output folder. SIGINT/SIGTERM stop the sources and let the graph drain
-// so every sink closes its files; a second signal aborts at once.
+// so every sink closes its files (exit 0, summary.json says "interrupted": true: a graceful stop is how
+// a live pipeline ends); a second signal more than a second later aborts at once (exit 130).
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <csignal>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 
@@ -18,11 +20,23 @@ namespace percept::cli {
 namespace {
 
 Executor* g_executor = nullptr;
-volatile std::sig_atomic_t g_signals = 0;
+volatile std::sig_atomic_t g_stopping = 0;
+timespec g_first_signal{};
 
+// One Ctrl-C often arrives twice: `timeout`, a shell or a launcher signals both the process and its
+// group. A repeat within a second is that same request; a later one is the user insisting, and
+// aborts without waiting for the graph to drain (outputs may then end mid-line).
 void on_signal(int) {
-  if (g_signals != 0) _exit(130);
-  g_signals = 1;
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+  if (g_stopping != 0) {
+    const double since =
+        static_cast<double>(now.tv_sec - g_first_signal.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec - g_first_signal.tv_nsec);
+    if (since > 1.0) _exit(130);
+    return;
+  }
+  g_first_signal = now;
+  g_stopping = 1;
   if (g_executor != nullptr) g_executor->request_stop();
 }
 
