@@ -29,6 +29,7 @@ function(percept_test name label)
 endfunction()
 
 percept_test(test_sdk unit
+  unit/test_output_file.cpp
   unit/test_parameters.cpp
   unit/test_messages.cpp
   unit/test_sync_policies.cpp)

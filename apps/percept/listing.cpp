@@ -35,8 +35,9 @@ int inspect_node(const std::string& type) {
   const RegisteredNode* n = registry.find(type);
   if (n == nullptr) {
     std::string hint = did_you_mean(type, registry.node_types());
-    fmt::print(stderr, "error: unknown node type '{}'{}\n  fix: `percept plugins` lists the node types found on the plugin path\n", type,
-               hint.empty() ? "" : "; " + hint);
+    for (const auto& p : registry.problems())
+      fmt::print(stderr, "warning: plugin library {} was not loaded: {}\n", p.path.string(), p.reason);
+    fmt::print(stderr, "error: unknown node type '{}'{}\n  fix: {}\n", type, hint.empty() ? "" : "; " + hint, registry.unknown_type_fix());
     return kExitInvalid;
   }
   const NodeContract& c = n->factory->contract;

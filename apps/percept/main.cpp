@@ -63,7 +63,9 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("run_dir", eval.run_dir, "the run folder (estimates.csv)")->required();
   eval_cmd->add_option("--truth", eval.truth, "the recording folder (truth.csv, conditions.json) or a truth.csv")->required();
   eval_cmd->add_option("--out", eval.out, "where to write metrics and plots (default <run_dir>/eval)");
-  eval_cmd->add_option("--period", eval.period, "the estimates' period in seconds")->capture_default_str();
+  eval_cmd->add_option("--period", eval.period, "the estimates' period in seconds")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 3600.0));
   eval_cmd
       ->add_option("--seconds", eval.seconds,
                    "the seconds scored: present (speaking or in view), in_view (a visual branch's measure), speaking (an audio branch's)")
@@ -94,7 +96,9 @@ int main(int argc, char** argv) {
   compare_cmd->add_flag("--resume", compare.resume, "keep the runs an earlier compare into the same --out completed, run the rest");
   compare_cmd->add_option("--by", compare.by, "conditions.json keys whose values make the columns, comma-separated; * for every key")
       ->capture_default_str();
-  compare_cmd->add_option("--period", compare.period, "the estimates' period in seconds")->capture_default_str();
+  compare_cmd->add_option("--period", compare.period, "the estimates' period in seconds")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 3600.0));
   compare_cmd
       ->add_option("--seconds", compare.seconds,
                    "the seconds scored: present (speaking or in view), in_view (a visual branch's measure), speaking (an audio branch's)")

@@ -5,21 +5,34 @@
 
 namespace percept::cli {
 
-bool prepare(const PipelineArgs& args, PreparedPipeline& out, int& exit_code) {
-  PipelineRequest request;
+namespace {
+
+// The load request of `args` (variables and node.param overrides from --set); false after printing
+// an error when a --set is malformed.
+bool request_of(const PipelineArgs& args, PipelineRequest& request) {
   request.path = args.path;
   request.variant = args.variant;
   for (const auto& s : args.sets) {
     auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0) {
       fmt::print(stderr, "error: --set '{}' is not of the form name=value or node.param=value\n", s);
-      exit_code = kExitInvalid;
       return false;
     }
     std::string key = s.substr(0, eq), value = s.substr(eq + 1);
     (key.find('.') == std::string::npos ? request.variables : request.overrides)[key] = value;
   }
   if (!args.out.empty()) request.variables["out"] = args.out;
+  return true;
+}
+
+}  // namespace
+
+bool prepare(const PipelineArgs& args, PreparedPipeline& out, int& exit_code) {
+  PipelineRequest request;
+  if (!request_of(args, request)) {
+    exit_code = kExitInvalid;
+    return false;
+  }
   Diagnostics diag;
   out.loaded = load_pipeline(request, diag);
   if (args.amend) args.amend(out.loaded);
@@ -47,7 +60,32 @@ int validate_pipeline(const PipelineArgs& args) {
   PreparedPipeline p;
   int code = kExitOk;
   if (!prepare(args, p, code)) return code;
-  fmt::print("{}: valid ({} nodes{})\n", args.path, p.graph.nodes.size(), args.variant.empty() ? "" : ", variant " + args.variant);
+  if (!args.variant.empty()) {
+    fmt::print("{}: valid ({} nodes, variant {})\n", args.path, p.graph.nodes.size(), args.variant);
+    return kExitOk;
+  }
+  // Without --variant every variant is checked too: a patch naming a node or parameter that is not
+  // there should not wait until someone runs that variant.
+  std::size_t broken = 0;
+  for (const auto& variant : p.loaded.file.variants) {
+    PipelineArgs one = args;
+    one.variant = variant.name;
+    PipelineRequest request;
+    request_of(one, request);
+    Diagnostics diag;
+    LoadedPipeline loaded = load_pipeline(request, diag);
+    if (diag.empty()) build_graph(loaded.file.name, loaded.nodes, Registry::global(), diag);
+    if (!diag.empty()) {
+      ++broken;
+      fmt::print(stderr, "variant '{}':\n{}", variant.name, diag.format());
+    }
+  }
+  if (broken > 0) {
+    fmt::print(stderr, "{} of {} variants are invalid (the base pipeline is valid)\n", broken, p.loaded.file.variants.size());
+    return kExitInvalid;
+  }
+  fmt::print("{}: valid ({} nodes; {} variant{} checked)\n", args.path, p.graph.nodes.size(), p.loaded.file.variants.size(),
+             p.loaded.file.variants.size() == 1 ? "" : "s");
   return kExitOk;
 }
 

@@ -57,7 +57,7 @@ void resolve_params(const NodeSpec& spec, GraphNode& node, Diagnostics& diag) {
     ParamValue value = std::get<ParamValue>(parsed);
     if (auto problem = check_param(*ps, value)) {
       diag.error(p.where, fmt::format("parameter '{}' of node {}: {}", p.name, describe_node(node), *problem),
-                 ps->doc.empty() ? std::string{} : fmt::format("{}: {}", p.name, ps->doc));
+                 fmt::format("give {} {}{}", p.name, ps->expectation(), ps->doc.empty() ? "" : " (" + p.name + ": " + ps->doc + ")"));
       continue;
     }
     node.params.set(p.name, std::move(value));
@@ -99,7 +99,7 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
       std::string hint = did_you_mean(spec.type, registry.node_types());
       diag.error(spec.type_where,
                  fmt::format("unknown node type '{}' for node '{}'{}", spec.type, spec.name, hint.empty() ? "" : "; " + hint),
-                 "`percept plugins` lists the node types found on the plugin path");
+                 registry.unknown_type_fix());
       continue;
     }
     GraphNode node;

@@ -5,32 +5,68 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
+#include <set>
 #include <utility>
 
 #include "percept/node.hpp"
 
 namespace percept {
 
+namespace {
+
+std::mutex g_open_mutex;
+std::set<std::string>& open_paths() {
+  static std::set<std::string> paths;
+  return paths;
+}
+
+}  // namespace
+
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   const std::filesystem::path p(path_);
   std::error_code ec;
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
   if (ec) throw NodeError(fmt::format("cannot create the folder of '{}': {}", path_, ec.message()));
+  std::string key = std::filesystem::weakly_canonical(std::filesystem::absolute(p), ec).string();
+  if (ec) key = std::filesystem::absolute(p).lexically_normal().string();
+  {
+    std::lock_guard lock(g_open_mutex);
+    if (!open_paths().insert(key).second)
+      throw NodeError(fmt::format("'{}' is already being written by another output of this run: give each sink its own path", path_));
+  }
+  claimed_ = key;
   file_ = std::fopen(path_.c_str(), "w");
-  if (file_ == nullptr) throw NodeError(fmt::format("cannot write '{}': {}", path_, std::strerror(errno)));
+  if (file_ == nullptr) {
+    const int error = errno;
+    release();
+    throw NodeError(fmt::format("cannot write '{}': {}", path_, std::strerror(error)));
+  }
 }
 
-OutputFile::~OutputFile() { close(); }
+OutputFile::~OutputFile() { release(); }
 
-OutputFile::OutputFile(OutputFile&& other) noexcept : file_(std::exchange(other.file_, nullptr)), path_(std::move(other.path_)) {}
+OutputFile::OutputFile(OutputFile&& other) noexcept
+    : file_(std::exchange(other.file_, nullptr)), path_(std::move(other.path_)), claimed_(std::exchange(other.claimed_, {})) {}
 
 OutputFile& OutputFile::operator=(OutputFile&& other) noexcept {
   if (this != &other) {
-    close();
+    release();
     file_ = std::exchange(other.file_, nullptr);
     path_ = std::move(other.path_);
+    claimed_ = std::exchange(other.claimed_, {});
   }
   return *this;
+}
+
+void OutputFile::release() noexcept {
+  if (file_ != nullptr) std::fclose(file_);
+  file_ = nullptr;
+  if (!claimed_.empty()) {
+    std::lock_guard lock(g_open_mutex);
+    open_paths().erase(claimed_);
+    claimed_.clear();
+  }
 }
 
 void OutputFile::write(std::string_view text) {
@@ -40,8 +76,14 @@ void OutputFile::write(std::string_view text) {
 }
 
 void OutputFile::close() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (file_ == nullptr) return release();
+  // fwrite only fills a buffer: a full disk shows at the flush.
+  const bool flushed = std::fflush(file_) == 0;
+  const int error = errno;
+  const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
+  release();
+  if (!flushed || !closed) throw NodeError(fmt::format("cannot write '{}': {}", path_, std::strerror(flushed ? errno : error)));
 }
 
 void write_text_file(const std::string& path, std::string_view content) {

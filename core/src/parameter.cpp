@@ -1,5 +1,7 @@
 #include "percept/parameter.hpp"
 
+#include "percept/time.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -209,6 +211,20 @@ std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& 
   auto out_of_range = [&](const std::string& shown) {
     return fmt::format("value {} is out of range: expected {}", shown, spec.expectation());
   };
+  // Infinity and NaN reach no node sensibly (a sine at .inf Hz is NaN samples); and a time in seconds
+  // becomes int64 nanoseconds, which end near 292 years.
+  auto unusable = [&](double v) -> std::optional<std::string> {
+    if (!std::isfinite(v)) return fmt::format("value {} is not a finite number: expected {}", format_double(v), spec.expectation());
+    if (spec.unit == "s" && std::abs(v) > kLargestSeconds)
+      return fmt::format("value {} s is beyond the largest time Percept can represent ({:.3g} s, int64 nanoseconds)", format_double(v),
+                         kLargestSeconds);
+    return std::nullopt;
+  };
+  if (const auto* d = std::get_if<double>(&value))
+    if (auto why = unusable(*d)) return why;
+  if (const auto* list = std::get_if<std::vector<double>>(&value))
+    for (double v : *list)
+      if (auto why = unusable(v)) return why;
   if (const auto* d = std::get_if<double>(&value); d && !in_range(*d)) return out_of_range(format_double(*d));
   if (const auto* i = std::get_if<std::int64_t>(&value); i && !in_range(static_cast<double>(*i))) return out_of_range(std::to_string(*i));
   if (const auto* list = std::get_if<std::vector<double>>(&value))

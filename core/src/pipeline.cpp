@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include "percept/runtime/yaml_reader.hpp"
 
@@ -193,10 +195,15 @@ class Parser : public YamlReader {
       for (auto it = d.begin(); it != d.end(); ++it)
         if (auto v = scalar(it->second, "defaults." + it->first.Scalar(), "a default")) out.file.defaults.emplace(it->first.Scalar(), *v);
     if (Yaml pp = root["plugin_path"]) {
-      if (pp.IsScalar())
+      if (pp.IsScalar()) {
         out.file.plugin_path.push_back(pp.Scalar());
-      else if (pp.IsSequence())
-        for (const auto& item : pp) out.file.plugin_path.push_back(item.Scalar());
+        out.file.plugin_path_where.push_back(at(pp, "plugin_path"));
+      } else if (pp.IsSequence()) {
+        for (const auto& item : pp) {
+          out.file.plugin_path.push_back(item.Scalar());
+          out.file.plugin_path_where.push_back(at(item, "plugin_path"));
+        }
+      }
     }
     Yaml nodes = root["nodes"];
     if (!nodes)
@@ -377,6 +384,26 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
   // Variables: --set wins over defaults; ${out} defaults to out/<pipeline name>.
   out.variables = parsed.file.defaults;
   for (const auto& [k, v] : request.variables) out.variables[k] = v;
+  // A --set of a variable that the file never mentions (in any node, variant or default) is a typo,
+  // not a setting: say so rather than run without it.
+  std::set<std::string> mentioned{"out"};
+  for (const auto& [k, v] : parsed.file.defaults) mentioned.insert(k);
+  {
+    std::ifstream in(request.path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string all = text.str();
+    for (std::size_t open = all.find("${"); open != std::string::npos; open = all.find("${", open + 2))
+      if (auto close = all.find('}', open); close != std::string::npos) mentioned.insert(all.substr(open + 2, close - open - 2));
+  }
+  for (const auto& [k, v] : request.variables)
+    if (!mentioned.count(k)) {
+      std::vector<std::string> names(mentioned.begin(), mentioned.end());
+      const std::string hint = did_you_mean(k, names);
+      diag.error(
+          SourceLocation{"--set " + k, 0, 0, ""}, fmt::format("the pipeline uses no variable '{}'{}", k, hint.empty() ? "" : "; " + hint),
+          fmt::format("its variables: {} (or set a node's parameter with --set <node>.<parameter>=<value>)", fmt::join(names, ", ")));
+    }
   if (!out.variables.count("out")) out.variables["out"] = "out/" + parsed.file.name;
 
   for (const auto& [key, value] : request.overrides) {
@@ -385,7 +412,10 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
     auto it = std::find_if(out.nodes.begin(), out.nodes.end(), [&](const NodeSpec& n) { return n.name == node; });
     SourceLocation where{"--set " + key, 0, 0, ""};
     if (it == out.nodes.end()) {
-      diag.error(where, fmt::format("--set {}: the pipeline has no node '{}'", key, node),
+      std::vector<std::string> names;
+      for (const auto& n : out.nodes) names.push_back(n.name);
+      const std::string hint = did_you_mean(node, names);
+      diag.error(where, fmt::format("the pipeline has no node '{}'{}", node, hint.empty() ? "" : "; " + hint),
                  "use --set <node>.<parameter>=<value> with a node of this pipeline");
       continue;
     }
@@ -409,8 +439,21 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
         p.items[i] = substitute(p.items[i], out.variables, i < p.item_where.size() ? p.item_where[i] : p.where, diag);
       p.unresolved = diag.size() != before;
     }
-  for (auto& dir : out.file.plugin_path)
-    dir = substitute(dir, out.variables, SourceLocation{request.path.string(), 0, 0, "plugin_path"}, diag);
+  for (std::size_t i = 0; i < out.file.plugin_path.size(); ++i) {
+    std::string& dir = out.file.plugin_path[i];
+    const SourceLocation where =
+        i < out.file.plugin_path_where.size() ? out.file.plugin_path_where[i] : SourceLocation{request.path.string(), 0, 0, "plugin_path"};
+    const std::size_t before = diag.size();
+    dir = substitute(dir, out.variables, where, diag);
+    if (diag.size() != before) continue;
+    std::filesystem::path folder(dir);
+    if (folder.is_relative()) folder = request.path.parent_path() / folder;
+    std::error_code ec;
+    if (!std::filesystem::exists(folder, ec))
+      diag.error(where, fmt::format("plugin_path '{}' does not exist{}", dir, folder.string() == dir ? "" : " ('" + folder.string() + "')"),
+                 "give folders (or library files) that hold plugins; relative ones are taken from the pipeline file's folder");
+    dir = folder.lexically_normal().string();
+  }
   return out;
 }
 

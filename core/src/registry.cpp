@@ -51,6 +51,7 @@ std::vector<fs::path> Registry::default_search_path() {
 
 void Registry::load_from(const std::vector<fs::path>& dirs) {
   for (const auto& dir : dirs) {
+    if (std::find(searched_.begin(), searched_.end(), dir) == searched_.end()) searched_.push_back(dir);
     std::error_code ec;
     if (fs::is_regular_file(dir, ec)) {
       load_library(dir);
@@ -63,6 +64,15 @@ void Registry::load_from(const std::vector<fs::path>& dirs) {
     std::sort(files.begin(), files.end());  // load order decides which duplicate is refused
     for (const auto& f : files) load_library(f);
   }
+}
+
+std::string Registry::unknown_type_fix() const {
+  std::string where;
+  for (const auto& d : searched_) where += (where.empty() ? "" : ", ") + d.string();
+  std::string fix = fmt::format("`percept plugins` lists the node types found; searched: {}", where.empty() ? "(nothing)" : where);
+  if (!problems_.empty())
+    fix += fmt::format("; {} librar{} could not be loaded (warnings above)", problems_.size(), problems_.size() == 1 ? "y" : "ies");
+  return fix + "; a plugin built elsewhere: add its folder to PERCEPT_PLUGIN_PATH or to the pipeline's plugin_path:";
 }
 
 bool Registry::load_library(const fs::path& file) {

@@ -3,10 +3,16 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 
 namespace percept {
 
 std::optional<YAML::Node> YamlReader::load(const std::string& what) const {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file_, ec)) {
+    diag_.error(SourceLocation{file_, 0, 0, ""}, fmt::format("this is a folder, not a {}", what), "give the path of a YAML file");
+    return std::nullopt;
+  }
   try {
     return YAML::LoadFile(file_);
   } catch (const YAML::BadFile&) {
@@ -14,6 +20,8 @@ std::optional<YAML::Node> YamlReader::load(const std::string& what) const {
                 "check the path (run from the project root, or give an absolute path)");
   } catch (const YAML::ParserException& e) {
     diag_.error(at(e.mark, ""), fmt::format("YAML syntax error: {}", e.msg), "fix the YAML syntax at this position");
+  } catch (const std::exception& e) {  // a device or special file that cannot be read as text
+    diag_.error(SourceLocation{file_, 0, 0, ""}, fmt::format("cannot read the {}: {}", what, e.what()), "give the path of a YAML file");
   }
   return std::nullopt;
 }

@@ -237,7 +237,34 @@ nodes:
 
   Result ok = Percept("validate '" + kToneDemo + "'");
   EXPECT_EQ(ok.code, 0) << Show(ok);
-  EXPECT_THAT(ok.out, HasSubstr("valid (5 nodes)"));
+  EXPECT_THAT(ok.out, HasSubstr("valid (5 nodes; 3 variants checked)"));
+}
+
+TEST_F(Cli, AFolderGivenAsThePipelineIsAnErrorNamingIt) {
+  Result r = Percept("validate '" + dir_.string() + "'");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr(dir_.string() + ": error: this is a folder, not a pipeline file")) << Show(r);
+}
+
+TEST_F(Cli, ValidateChecksEveryVariantWhenNoneIsChosen) {
+  // Line 9: the variant's patch misspells the parameter, column 25 (`signall`).
+  const fs::path p = Write("bad_variant.yaml", R"yaml(pipeline: bad_variant
+nodes:
+  tone:
+    type: synthetic_source
+    params: {duration: 0.5}
+variants:
+  noise:
+    nodes:
+      tone: {params: {signall: noise}}
+)yaml");
+  Result r = Percept("validate '" + p.string() + "'");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("variant 'noise':")) << Show(r);
+  EXPECT_THAT(r.err,
+              HasSubstr(p.string() + ":9:23: error: unknown parameter 'signall' of node 'tone' (synthetic_source); did you mean 'signal'?"))
+      << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("1 of 1 variants are invalid")) << Show(r);
 }
 
 TEST_F(Cli, RunThatFailsExitsOneNamesTheNodeAndKeepsCompleteRows) {
@@ -330,7 +357,8 @@ TEST_F(Cli, InspectUnknownTypeExitsTwoWithSuggestion) {
   Result r = Percept("inspect nosuch");
   EXPECT_EQ(r.code, 2) << Show(r);
   EXPECT_THAT(r.err, HasSubstr("error: unknown node type 'nosuch'"));
-  EXPECT_THAT(r.err, HasSubstr("fix: `percept plugins` lists the node types"));
+  EXPECT_THAT(r.err, HasSubstr("fix: `percept plugins` lists the node types found; searched: "));
+  EXPECT_THAT(r.err, HasSubstr("add its folder to PERCEPT_PLUGIN_PATH or to the pipeline's plugin_path:"));
   r = Percept("inspect throtle");
   EXPECT_EQ(r.code, 2) << Show(r);
   EXPECT_THAT(r.err, HasSubstr("unknown node type 'throtle'; did you mean 'throttle'?"));

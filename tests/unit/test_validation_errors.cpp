@@ -234,7 +234,47 @@ nodes:
     params: {period: 0}
 )yaml");
   ExpectOnly(diag, 9, 22, {"parameter 'period' of node 'thin' (throttle)", "value 0 is out of range: expected a number > 0 (s)"},
-             {"period: minimum time between packets let through"});
+             {"give period a number > 0 (s) (period: minimum time between packets let through)"});
+}
+
+// `.inf` passes a bound of "> 0", but no node can use it: a sine at infinite frequency is NaN samples.
+TEST_F(Validation, InfiniteValueIsNotANumberANodeCanUse) {
+  // Line 4: `    params: {frequency: .inf}`; `.inf` is column 25.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: synthetic_source
+    params: {frequency: .inf}
+)yaml");
+  ExpectOnly(diag, 5, 25, {"parameter 'frequency' of node 'src' (synthetic_source)", "value inf is not a finite number"});
+}
+
+// Times are int64 nanoseconds: 1e12 s would overflow where a node converts it.
+TEST_F(Validation, TimeBeyondTheTimestampRangeIsReported) {
+  // Line 9: `    params: {period: 1e12}`; `1e12` is column 22.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {period: 1e12}
+)yaml");
+  ExpectOnly(diag, 9, 22, {"parameter 'period' of node 'thin' (throttle)", "beyond the largest time Percept can represent"});
+}
+
+TEST_F(Validation, PluginPathThatDoesNotExistIsReported) {
+  // Line 2: `plugin_path: [no/such/folder]`; the item is column 15.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+plugin_path: [no/such/folder]
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1]}
+)yaml");
+  ExpectOnly(diag, 2, 15, {"plugin_path 'no/such/folder' does not exist"}, {"relative ones are taken from the pipeline file's folder"});
 }
 
 TEST_F(Validation, ValueNotAmongChoicesListsTheChoices) {

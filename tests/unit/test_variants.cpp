@@ -256,7 +256,8 @@ TEST(Variants, SetOverrideOfAnUnknownNodeIsAnError) {
   r.overrides["scaler.factor"] = "5";
   Loaded l = Load(r);
   ASSERT_EQ(l.diag.size(), 1u) << l.diag.format();
-  EXPECT_THAT(l.diag.items().front().message, HasSubstr("--set scaler.factor: the pipeline has no node 'scaler'"));
+  EXPECT_THAT(l.diag.items().front().message, HasSubstr("the pipeline has no node 'scaler'"));
+  EXPECT_EQ(l.diag.items().front().where.file, "--set scaler.factor");
 }
 
 TEST(Variants, RequestVariablesWinOverDefaults) {
@@ -272,9 +273,16 @@ TEST(Variants, RequestVariablesWinOverDefaults) {
   EXPECT_EQ(l.pipeline.variables.at("period"), "0.125");
   EXPECT_EQ(l.pipeline.variables.at("factor"), "2");  // from defaults, untouched
   EXPECT_EQ(Params(Node(l.pipeline, "scale")).at("period"), "0.125");
-  // A variable the file does not declare is still available.
-  r.variables["extra_var"] = "x";
-  EXPECT_EQ(Load(r).pipeline.variables.at("extra_var"), "x");
+}
+
+// A --set of a variable the file never mentions is a typo: the run would silently go without it.
+TEST(Variants, SetOfAVariableTheFileNeverMentionsIsAnError) {
+  PipelineRequest r = Request("throttled");
+  r.variables["perod"] = "0.125";
+  Loaded l = Load(r);
+  ASSERT_EQ(l.diag.size(), 1u) << l.diag.format();
+  EXPECT_EQ(l.diag.items().front().where.file, "--set perod");
+  EXPECT_THAT(l.diag.items().front().message, HasSubstr("the pipeline uses no variable 'perod'; did you mean 'period'?"));
 }
 
 TEST(Variants, OutDefaultsToOutSlashPipelineName) {

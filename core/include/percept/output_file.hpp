@@ -1,5 +1,7 @@
 // A file a sink writes. Its folder is created, every failure names the path, and the destructor
 // closes it, so a run that fails still leaves complete lines behind (write whole lines at a time).
+// close() reports what buffered writes could not store (a full disk); two OutputFiles open on one
+// path at once (two sinks of a pipeline given the same file) are an error at the second open.
 #pragma once
 
 #include <cstdio>
@@ -11,7 +13,8 @@ namespace percept {
 class OutputFile {
  public:
   OutputFile() = default;
-  // Opens `path` for writing (truncating it); throws NodeError naming the path on failure.
+  // Opens `path` for writing (truncating it); throws NodeError naming the path on failure or when
+  // another OutputFile of this process has it open.
   explicit OutputFile(std::string path);
   ~OutputFile();
   OutputFile(OutputFile&& other) noexcept;
@@ -20,13 +23,16 @@ class OutputFile {
   OutputFile& operator=(const OutputFile&) = delete;
 
   void write(std::string_view text);
+  // Flushes and closes; throws NodeError naming the path when the data could not all be stored.
   void close();
   bool is_open() const { return file_ != nullptr; }
   const std::string& path() const { return path_; }
 
  private:
+  void release() noexcept;  // closes without reporting, for the destructor
+
   std::FILE* file_ = nullptr;
-  std::string path_;
+  std::string path_, claimed_;  // claimed_: the absolute path held in the process-wide set of open files
 };
 
 // Writes `content` as the whole of `path` (folder created); throws NodeError naming the path.

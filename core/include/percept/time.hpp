@@ -15,6 +15,10 @@ inline constexpr Timestamp kNanosPerSecond = 1'000'000'000;
 inline constexpr Timestamp kTimestampMax = std::numeric_limits<Timestamp>::max();
 inline constexpr Timestamp kTimestampMin = std::numeric_limits<Timestamp>::min();
 
+// The largest magnitude of seconds that converts to a Timestamp without overflow (parameters in
+// seconds are checked against it; parameter.cpp).
+inline constexpr double kLargestSeconds = 9.2e9;
+
 constexpr Timestamp seconds_to_ns(double s) { return static_cast<Timestamp>(s * 1e9 + (s >= 0 ? 0.5 : -0.5)); }
 constexpr double ns_to_seconds(Timestamp t) { return static_cast<double>(t) * 1e-9; }
 

@@ -54,7 +54,10 @@ struct PipelineFile {
   std::filesystem::path path;
   std::string name;
   std::string doc;
+  // Folders searched for plugin libraries (relative ones from the pipeline file's folder), and where
+  // each is written.
   std::vector<std::string> plugin_path;
+  std::vector<SourceLocation> plugin_path_where;
   std::map<std::string, std::string> defaults;
   std::vector<VariantSpec> variants;
 };

@@ -52,6 +52,10 @@ class Registry {
   std::vector<std::string> node_types() const;
   const std::vector<std::unique_ptr<LibraryInfo>>& libraries() const { return libraries_; }
   const std::vector<LoadProblem>& problems() const { return problems_; }
+  // Every folder or file load_from() was given, in order (for "unknown node type" messages).
+  const std::vector<std::filesystem::path>& searched() const { return searched_; }
+  // The fix of an "unknown node type" message: where the registry looked and how to add a folder.
+  std::string unknown_type_fix() const;
 
   // The registry of the process, loaded from default_search_path() on first use.
   static Registry& global();
@@ -61,6 +65,7 @@ class Registry {
   std::unique_ptr<Impl> impl_;
   std::vector<std::unique_ptr<LibraryInfo>> libraries_;
   std::vector<LoadProblem> problems_;
+  std::vector<std::filesystem::path> searched_;
   std::map<std::string, RegisteredNode> nodes_;
   std::vector<std::unique_ptr<NodeFactory>> owned_factories_;
 };
