@@ -6,6 +6,8 @@
 #include <sndfile.h>
 
 #include <cmath>
+#include <regex>
+#include <string>
 #include <vector>
 
 #include "percept/node.hpp"
@@ -40,6 +42,7 @@ class WavSource final : public Node {
     rate_ = info.samplerate;
     file_channels_ = info.channels;
     total_ = info.frames;
+    warn_if_cut_short(ctx);
     const int expect_channels = ctx.param<int>("expect_channels"), expect_rate = ctx.param<int>("expect_rate");
     if (expect_channels != 0 && expect_channels != file_channels_)
       ctx.fail(fmt::format("'{}' has {} channels, the pipeline expects {}", path_, file_channels_, expect_channels));
@@ -112,6 +115,20 @@ class WavSource final : public Node {
     return "ch" + std::to_string(c);
   }
   std::size_t buffered() const { return planar_.front().size() - start_; }
+
+  // libsndfile reads a file cut inside its data (an interrupted copy or recording) up to where it
+  // ends and says so only in its log ("data : 12000 (should be 8000)"): pass that on.
+  void warn_if_cut_short(Context& ctx) {
+    std::string log(4096, '\0');
+    sf_command(file_, SFC_GET_LOG_INFO, log.data(), static_cast<int>(log.size()));
+    static const std::regex kCut(R"(data\s*:\s*(\d+)\s*\(should be (\d+)\))");
+    std::smatch m;
+    const std::string text(log.c_str());
+    if (std::regex_search(text, m, kCut) && std::stoll(m[1]) > std::stoll(m[2]))
+      ctx.warn(fmt::format("'{}' is cut short: its header declares {} bytes of samples, the file holds {}; reading the {} samples per "
+                           "channel that are there",
+                           path_, m[1].str(), m[2].str(), total_));
+  }
 
   // Up to `want` frames appended to every planar buffer; the count read (0 at the end, < 0 on error).
   sf_count_t read_chunk(Context& ctx, sf_count_t want) {

@@ -110,9 +110,16 @@ TEST_F(BadAudioInput, AFileCutInsideItsDataGivesTheWholeWindowsItHolds) {
   const std::size_t header = bytes.size() - 3000 * 4;
   std::ofstream(dir / "cut.wav", std::ios::binary) << bytes.substr(0, header + 2000 * 4 + 3);  // 2000 frames and 3 bytes
   NodeHarness h("wav_source", {{"path", (dir / "cut.wav").string()}});
+  ::testing::internal::CaptureStderr();
   h.run();
+  const std::string warnings = ::testing::internal::GetCapturedStderr();
+  EXPECT_THAT(warnings, HasSubstr("is cut short: its header declares 12000 bytes of samples, the file holds 8003"));
   const auto frames = h.values<AudioFrame>("frames");
   ASSERT_EQ(frames.size(), 2u);  // windows at 0 and 512 end by 2000; the one at 1024 does not
+  NodeHarness whole("wav_source", {{"path", (dir / "full.wav").string()}});
+  ::testing::internal::CaptureStderr();
+  whole.run();
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << "an intact file is not cut short";
   EXPECT_EQ(frames[1].channel(0)[1023], 1535.0f / 32768.0f);
   EXPECT_EQ(frames[1].channel(1)[1023], -1535.0f / 32768.0f);
 }
