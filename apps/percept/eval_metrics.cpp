@@ -57,6 +57,7 @@ std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path) {
     if (!ns) throw fail(number, t.second, fmt::format("t must be a time in seconds, got '{}'", t.first));
     if (last && *ns < *last)
       throw fail(number, t.second, fmt::format("times must not decrease, but t = {} s follows {} s", t.first, format_seconds(*last)));
+    if (last && *ns == *last) throw fail(number, t.second, fmt::format("two estimates at t = {} s: a run writes one per period", t.first));
     last = ns;
     const auto& az = cells[col.at("azimuth_head_deg")];
     const std::string evidence = cells[col.at("evidence")].first;
@@ -71,6 +72,9 @@ std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path) {
     EstimateRow r;
     r.t = *ns;
     r.azimuth_head_deg = number_of(az, "azimuth_head_deg");
+    if (r.azimuth_head_deg < 0 || r.azimuth_head_deg > 180)
+      throw fail(number, az.second,
+                 fmt::format("azimuth_head_deg must lie in the head frame's 0-180 deg (conventions.md), got {}", az.first));
     r.evidence = evidence;
     if (col.count("confidence") && !cells[col.at("confidence")].first.empty())
       r.confidence = number_of(cells[col.at("confidence")], "confidence");
@@ -105,7 +109,14 @@ std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, c
                                     ScoredSeconds scored) {
   const std::vector<scene::TruthSample> truth = scene::read_truth_csv(truth_csv);
   std::vector<ScoredPeriod> out;
-  if (truth.empty()) return out;
+  if (truth.empty())
+    throw std::runtime_error(fmt::format("{}: the truth has a header and no rows; there is nothing to score against", truth_csv.string()));
+  const auto beyond =
+      std::count_if(estimates.begin(), estimates.end(), [&](const EstimateRow& e) { return e.t > truth.back().t + period; });
+  if (beyond > 0)
+    fmt::print(stderr,
+               "warning: {} estimate(s) come after the truth's last row (t = {} s) and are not scored: is {} this run's recording?\n",
+               beyond, format_seconds(truth.back().t), truth_csv.string());
   std::size_t next_truth = 0, next_estimate = 0;
   for (Timestamp end = period; end - period <= truth.back().t; end += period) {
     std::vector<TruthRow> rows;

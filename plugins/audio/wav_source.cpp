@@ -125,9 +125,10 @@ class WavSource final : public Node {
     std::smatch m;
     const std::string text(log.c_str());
     if (std::regex_search(text, m, kCut) && std::stoll(m[1]) > std::stoll(m[2]))
-      ctx.warn(fmt::format("'{}' is cut short: its header declares {} bytes of samples, the file holds {}; reading the {} samples per "
-                           "channel that are there",
-                           path_, m[1].str(), m[2].str(), total_));
+      ctx.warn(
+          fmt::format("'{}' is cut short: its header declares {} bytes of samples, the file holds {}; reading the {} samples per "
+                      "channel that are there",
+                      path_, m[1].str(), m[2].str(), total_));
   }
 
   // Up to `want` frames appended to every planar buffer; the count read (0 at the end, < 0 on error).

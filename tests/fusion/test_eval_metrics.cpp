@@ -97,6 +97,25 @@ TEST_F(EvalMetrics, TruthWithMissingColumnsOrTimesOutOfOrderIsAClearError) {
   }
 }
 
+TEST_F(EvalMetrics, TruthWithoutRowsTwoEstimatesAtOneTimeAndAzimuthsOutsideTheHeadFrameAreErrors) {
+  auto error_of = [&] {
+    try {
+      score_run(read_estimates_csv(dir_ / "estimates.csv"), dir_ / "truth.csv");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  write_estimates("1,47,,0.9,audio\n");
+  std::ofstream(dir_ / "truth.csv") << kTruthHeader;
+  EXPECT_THAT(error_of(), HasSubstr("truth.csv: the truth has a header and no rows"));
+  std::ofstream(dir_ / "truth.csv") << kTruthHeader << "0.5,45,0,45,1,,0\n";
+  write_estimates("1,47,,0.9,audio\n1,48,,0.9,audio\n");
+  EXPECT_THAT(error_of(), HasSubstr("estimates.csv:3:1: two estimates at t = 1 s"));
+  write_estimates("1,99999,,0.9,audio\n");
+  EXPECT_THAT(error_of(), HasSubstr("estimates.csv:2:3: azimuth_head_deg must lie in the head frame's 0-180 deg"));
+}
+
 TEST_F(EvalMetrics, EstimatesWithoutRequiredColumnsOrWithBadCellsAreErrors) {
   std::ofstream(dir_ / "estimates.csv") << "t,azimuth\n1,40\n";
   EXPECT_THROW(

@@ -134,6 +134,7 @@ TEST_F(SimNodes, TruthSourceRefusesMalformedFilesNamingLineAndColumn) {
        ":4:1: times must increase, but t = 0.25 s follows 0.5 s"},
       {"cell", header + "0,90,0,90,1,,0\n0.1,ninety,0,90,1,,0\n",
        ":3:5: speaker_azimuth_head_deg must be a number of degrees or empty, got 'ninety'"},
+      {"angle", header + "0,1000000,0,90,1,,0\n", ":2:3: speaker_azimuth_head_deg must be an angle within ±360 degrees, got 1000000"},
       {"flag", header + "0,90,0,90,yes,,0\n", ":2:11: speaking must be 0, 1 or empty, got 'yes'"},
       {"cells", header + "0,90,0,90,1,0\n", ":2:1: the row has 6 cells, the header 7"},
   };

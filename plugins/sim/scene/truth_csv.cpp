@@ -115,6 +115,8 @@ std::vector<TruthSample> read_truth_csv(const std::filesystem::path& path) {
       const double v = std::strtod(text.c_str(), &end);
       if (end != text.c_str() + text.size() || errno != 0 || !std::isfinite(v))
         throw fail(number, column, fmt::format("{} must be a number of degrees or empty, got '{}'", name, text));
+      if (std::abs(v) > 360)  // every angle here is a direction; beyond a turn it is a unit or column mix-up
+        throw fail(number, column, fmt::format("{} must be an angle within ±360 degrees, got {}", name, text));
       return v;
     };
     auto flag_cell = [&](const char* name) -> std::optional<bool> {
