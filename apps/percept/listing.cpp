@@ -1,6 +1,8 @@
 // `percept plugins`, `percept inspect`, `percept docs`: all printed from the nodes' own declarations.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "commands.hpp"
 #include "percept/runtime/registry.hpp"
 
@@ -21,9 +23,14 @@ std::string range_text(const ParamSpec& p) {
 
 int list_plugins() {
   Registry& registry = Registry::global();
+  std::size_t type_width = 4, library_width = 7;
+  for (const auto& type : registry.node_types()) {
+    type_width = std::max(type_width, type.size());
+    library_width = std::max(library_width, registry.find(type)->library->name.size());
+  }
   for (const auto& type : registry.node_types()) {
     const RegisteredNode* n = registry.find(type);
-    fmt::print("{:<24} {:<16} {}\n", type, n->library->name, n->factory->contract.doc());
+    fmt::print("{:<{}} {:<{}} {}\n", type, type_width, n->library->name, library_width, n->factory->contract.doc());
   }
   for (const auto& p : registry.problems())
     fmt::print(stderr, "warning: plugin library {} was not loaded: {}\n", p.path.string(), p.reason);
