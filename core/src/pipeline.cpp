@@ -353,6 +353,10 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
   out.nodes = parsed.nodes;
 
   if (!request.variant.empty() && request.variant != "base") {
+    if (request.variant.back() == '+')
+      diag.error(SourceLocation{"--variant " + request.variant, 0, 0, ""}, fmt::format("'{}' ends with '+'", request.variant),
+                 "join variant names with single '+' signs, e.g. a+b");
+    std::set<std::string> applied;
     std::string_view rest = request.variant;
     while (!rest.empty()) {
       auto plus = rest.find('+');
@@ -373,6 +377,9 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
         diag.error(where, fmt::format("unknown variant '{}'{}", name, hint.empty() ? "" : "; " + hint),
                    names.empty() ? "this pipeline defines no variants"
                                  : fmt::format("variants of this pipeline: base, {}", fmt::join(names, ", ")));
+      } else if (!applied.insert(name).second) {
+        diag.error(SourceLocation{"--variant " + request.variant, 0, 0, ""}, fmt::format("variant '{}' is named twice", name),
+                   "name each variant once");
       } else {
         apply_variant(*v, out.nodes, diag);
       }

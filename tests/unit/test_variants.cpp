@@ -322,5 +322,11 @@ TEST(Variants, EmptyNameInACombinationIsReported) {
   EXPECT_THAT(l.diag.format(), ::testing::HasSubstr("'fast++slow' names an empty variant"));
 }
 
+TEST(Variants, ATrailingPlusOrAVariantNamedTwiceIsReported) {
+  EXPECT_THAT(Load(Request("triple+")).diag.format(), ::testing::HasSubstr("'triple+' ends with '+'"));
+  EXPECT_THAT(Load(Request("triple+triple")).diag.format(), ::testing::HasSubstr("variant 'triple' is named twice"));
+  EXPECT_TRUE(Load(Request("triple+throttled")).diag.empty()) << Load(Request("triple+throttled")).diag.format();
+}
+
 }  // namespace
 }  // namespace percept

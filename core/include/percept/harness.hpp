@@ -7,7 +7,9 @@
 //   EXPECT_EQ(h.outputs("out").size(), 2u);
 //
 // Parameters are given as YAML scalar texts (a list as "[1, 2]") and validated exactly as in a
-// pipeline file.
+// pipeline file, when run() builds the graph: a bad value throws InvalidPipeline from run() (with the
+// message `percept validate` would print), a failure inside the node RunError.
+//   EXPECT_THROW(NodeHarness("throttle", {{"period", "0"}}).run(), InvalidPipeline);
 #pragma once
 
 #include <map>

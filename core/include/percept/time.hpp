@@ -1,5 +1,5 @@
 // Time in Percept: int64 nanoseconds from the start of a recording (files) or from a monotonic
-// clock (devices). See ../shared/design/conventions.md, "Time".
+// clock (devices). See docs/conventions.md, "Time".
 #pragma once
 
 #include <cstdint>
