@@ -1,9 +1,14 @@
 #include <fmt/format.h>
 
+#include <fmt/ranges.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <thread>
+#include <vector>
 
 #include "commands.hpp"
+#include "percept/runtime/diagnostics.hpp"
 #include "recording.hpp"
 #include "simulate.hpp"
 
@@ -108,6 +113,17 @@ int main(int argc, char** argv) {
   SimulateCommand simulate(app);
   RecordingCommands recording(app, add_pipeline_options, run.threads);
 
+  // CLI11 reads a misspelled command as a stray argument and asks for "a subcommand": name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+    if (std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+      const std::string hint = percept::did_you_mean(argv[1], commands);
+      fmt::print(stderr, "error: unknown command '{}'{}\n  fix: the commands are {} (`percept --help`)\n", argv[1],
+                 hint.empty() ? "" : "; " + hint, fmt::join(commands, ", "));
+      return kExitInvalid;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -12,6 +12,10 @@ void Diagnostics::error(SourceLocation where, std::string message, std::string f
 }
 
 std::string Diagnostics::format() const {
+  return format_problems() + fmt::format("{} error{}; nothing was run.\n", items_.size(), items_.size() == 1 ? "" : "s");
+}
+
+std::string Diagnostics::format_problems() const {
   std::vector<Diagnostic> sorted = items_;
   std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic& a, const Diagnostic& b) {
     return std::tie(a.where.file, a.where.line, a.where.column) < std::tie(b.where.file, b.where.line, b.where.column);
@@ -28,7 +32,6 @@ std::string Diagnostics::format() const {
     out += "\n";
     if (!d.fix.empty()) out += "  fix: " + d.fix + "\n";
   }
-  out += fmt::format("{} error{}; nothing was run.\n", sorted.size(), sorted.size() == 1 ? "" : "s");
   return out;
 }
 

@@ -109,9 +109,8 @@ LikelihoodTables load_likelihood_tables(const std::filesystem::path& path) {
     }
   }
   if (!diag.empty()) {
-    std::string text = diag.format();  // "... N errors; nothing was run." (the pipeline wording)
-    if (const auto cut = text.rfind("; nothing was run."); cut != std::string::npos) text.replace(cut, 18, " in the likelihood tables.");
-    throw std::runtime_error(text);
+    throw std::runtime_error(diag.format_problems() +
+                             fmt::format("{} error{} in the likelihood tables.\n", diag.size(), diag.size() == 1 ? "" : "s"));
   }
   return t;
 }

@@ -240,6 +240,12 @@ nodes:
   EXPECT_THAT(ok.out, HasSubstr("valid (5 nodes; 3 variants checked)"));
 }
 
+TEST_F(Cli, AMisspelledCommandIsNamedWithTheNearestOne) {
+  Result r = Percept("runn pipelines/tone_demo.yaml");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("error: unknown command 'runn'; did you mean 'run'?")) << Show(r);
+}
+
 TEST_F(Cli, AFolderGivenAsThePipelineIsAnErrorNamingIt) {
   Result r = Percept("validate '" + dir_.string() + "'");
   EXPECT_EQ(r.code, 2) << Show(r);

@@ -229,7 +229,7 @@ PixelPoint CameraModel::pixel_of_floor(FloorPoint f, double plane_height_m) cons
 CameraModel CameraModel::load(const std::filesystem::path& yaml_file) {
   Diagnostics diag;
   YamlReader r(yaml_file.string(), diag);
-  const auto fail = [&]() -> CameraModelError { return CameraModelError(diag.format()); };
+  const auto fail = [&]() -> CameraModelError { return CameraModelError(diag.format_problems()); };
   const auto root = r.load("camera calibration file");
   if (!root) throw fail();
   if (!r.check_map(*root, "", {"camera", "image_size", "intrinsics", "horizontal_fov_deg", "distortion", "mounting"},

@@ -28,6 +28,8 @@ class Diagnostics {
   const std::vector<Diagnostic>& items() const { return items_; }
   // Every problem as `file:line:column: error: …`, in file order, then a count line.
   std::string format() const;
+  // The same without the count line ("N errors; nothing was run."), for a file read inside a node.
+  std::string format_problems() const;
 
  private:
   std::vector<Diagnostic> items_;
