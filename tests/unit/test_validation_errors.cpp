@@ -222,8 +222,9 @@ nodes:
 }
 
 TEST_F(Validation, ValueOutOfRangeNamesTheRange) {
-  // Line 9: `    params: {period: 0}`; `0` is column 22 (the lower bound 0 is exclusive).
-  Diagnostics diag = Check(R"yaml(pipeline: p
+  // Line 9: `    params: {period: <value>}`; the value is column 22 (the lower bound 0 is exclusive).
+  auto with_period = [&](const std::string& value) {
+    return Check(R"yaml(pipeline: p
 nodes:
   src:
     type: number_source
@@ -231,15 +232,18 @@ nodes:
   thin:
     type: throttle
     inputs: {in: src.out}
-    params: {period: 0}
-)yaml");
-  ExpectOnly(diag, 9, 22, {"parameter 'period' of node 'thin' (throttle)", "value 0 is out of range: expected a number > 0 (s)"},
+    params: {period: )yaml" +
+                 value + "}\n");
+  };
+  ExpectOnly(with_period("0"), 9, 22,
+             {"parameter 'period' of node 'thin' (throttle)", "value 0 is out of range: expected a number > 0 (s)"},
              {"give period a number > 0 (s) (period: minimum time between packets let through)"});
+  // Times are int64 nanoseconds: 1e12 s would overflow where a node converts it.
+  ExpectOnly(with_period("1e12"), 9, 22, {"parameter 'period' of node 'thin' (throttle)", "beyond the largest time Percept can represent"});
 }
 
-// `.inf` passes a bound of "> 0", but no node can use it: a sine at infinite frequency is NaN samples.
 TEST_F(Validation, InfiniteValueIsNotANumberANodeCanUse) {
-  // Line 4: `    params: {frequency: .inf}`; `.inf` is column 25.
+  // Line 5: `    params: {frequency: .inf}`; `.inf` is column 25.
   Diagnostics diag = Check(R"yaml(pipeline: p
 nodes:
   src:
@@ -247,22 +251,6 @@ nodes:
     params: {frequency: .inf}
 )yaml");
   ExpectOnly(diag, 5, 25, {"parameter 'frequency' of node 'src' (synthetic_source)", "value inf is not a finite number"});
-}
-
-// Times are int64 nanoseconds: 1e12 s would overflow where a node converts it.
-TEST_F(Validation, TimeBeyondTheTimestampRangeIsReported) {
-  // Line 9: `    params: {period: 1e12}`; `1e12` is column 22.
-  Diagnostics diag = Check(R"yaml(pipeline: p
-nodes:
-  src:
-    type: number_source
-    params: {times: [0.1, 0.2]}
-  thin:
-    type: throttle
-    inputs: {in: src.out}
-    params: {period: 1e12}
-)yaml");
-  ExpectOnly(diag, 9, 22, {"parameter 'period' of node 'thin' (throttle)", "beyond the largest time Percept can represent"});
 }
 
 TEST_F(Validation, PluginPathThatDoesNotExistIsReported) {
