@@ -73,7 +73,16 @@ double latency_mean_ms(const NodeStats& n) {
 
 std::string json_string(const std::string& s) {
   std::string out = "\"";
-  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  for (char c : s) {
+    if (c == '"' || c == '\\')
+      out += std::string("\\") + c;
+    else if (c == '\n')
+      out += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += fmt::format("\\u{:04x}", static_cast<unsigned>(static_cast<unsigned char>(c)));
+    else
+      out += c;
+  }
   return out + "\"";
 }
 
@@ -108,6 +117,16 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
   out << "\n  ]\n}\n";
 }
 
+// A failed run's summary says what failed, and has no "interrupted" key, so `compare --resume` never
+// takes it for a finished run.
+void write_failure_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args,
+                           const std::string& error) {
+  std::ofstream out(file);
+  out << "{\n  \"pipeline\": " << json_string(p.loaded.file.name) << ",\n  \"file\": " << json_string(p.loaded.file.path.string())
+      << ",\n  \"variant\": " << json_string(args.variant.empty() ? "base" : args.variant) << ",\n  \"seed_offset\": " << args.seed_offset
+      << ",\n  \"revision\": " << json_string(code_revision()) << ",\n  \"failed\": true,\n  \"error\": " << json_string(error) << "\n}\n";
+}
+
 }  // namespace
 
 int run_pipeline(const RunArgs& args) {
@@ -121,6 +140,8 @@ int run_pipeline(const RunArgs& args) {
     fmt::print(stderr, "error: cannot create the output folder '{}': {}\n", out_dir.string(), ec.message());
     return kExitInvalid;
   }
+
+  std::filesystem::remove(out_dir / "summary.json", ec);  // an earlier run's summary must not outlive this run
 
   Progress progress(args.quiet);
   ExecutorOptions options;
@@ -140,6 +161,7 @@ int run_pipeline(const RunArgs& args) {
     g_executor = nullptr;
     fmt::print(stderr, "error: {}\nThe run stopped; every node was closed, so outputs written so far in {} are complete.\n", e.what(),
                out_dir.string());
+    write_failure_summary(out_dir / "summary.json", p, args.pipeline, e.what());
     return kExitFailure;
   }
   g_executor = nullptr;

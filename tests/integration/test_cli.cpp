@@ -19,6 +19,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::EndsWith;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
@@ -295,7 +296,12 @@ nodes:
   EXPECT_EQ(r.code, 1) << Show(r);
   EXPECT_THAT(r.err, HasSubstr("node 'gate' (fail_at) failed in process(): packet 4 is poisoned")) << Show(r);
   EXPECT_EQ(Slurp(dir_ / "out/numbers.csv"), "t,value\n0.1,1\n0.2,2\n0.3,3\n");
-  EXPECT_FALSE(fs::exists(dir_ / "out/summary.json")) << "a failed run wrote a summary";
+  // The summary says why, and has no "interrupted" key, so `compare --resume` does not take it for a finished run.
+  const std::string summary = Slurp(dir_ / "out/summary.json");
+  EXPECT_THAT(summary, HasSubstr(R"("failed": true)"));
+  EXPECT_THAT(summary, HasSubstr(R"(failed in process(): packet 4 is poisoned)"));
+  EXPECT_THAT(summary, Not(HasSubstr("interrupted")));
+  EXPECT_THAT(summary, EndsWith("\"\n}\n"));
 
   // With several threads the sink may be behind when the run stops; what it wrote is still a
   // prefix of those rows, each complete.
