@@ -42,7 +42,7 @@ bool YamlReader::check_map(const YAML::Node& node, const std::string& path, cons
   for (auto it = node.begin(); it != node.end(); ++it) {
     // A copy: the iterator's proxy dies at the end of this expression (an ASan finding).
     const YAML::Node key = it->first;
-    const std::string name = key.Scalar();
+    const std::string& name = key.Scalar();
     const std::string key_path = join(path, name);
     if (!seen.insert(name).second)
       diag_.error(at(key, key_path), fmt::format("duplicate key '{}' in {}", name, what),

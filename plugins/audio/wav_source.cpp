@@ -123,7 +123,7 @@ class WavSource final : public Node {
     sf_command(file_, SFC_GET_LOG_INFO, log.data(), static_cast<int>(log.size()));
     static const std::regex kCut(R"(data\s*:\s*(\d+)\s*\(should be (\d+)\))");
     std::smatch m;
-    const std::string text(log.c_str());
+    const std::string text = log.substr(0, log.find('\0'));
     if (std::regex_search(text, m, kCut) && std::stoll(m[1]) > std::stoll(m[2]))
       ctx.warn(
           fmt::format("'{}' is cut short: its header declares {} bytes of samples, the file holds {}; reading the {} samples per "

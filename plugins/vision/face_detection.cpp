@@ -1,6 +1,7 @@
 #include "face_detection.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -31,7 +32,7 @@ std::vector<Face> FaceDetection::detect(cv::InputArray image) {
   double scale = 1.0;
   if (params_.detect_width > 0 && grey.cols > params_.detect_width) {
     scale = static_cast<double>(grey.cols) / params_.detect_width;
-    cv::resize(grey, grey, cv::Size(params_.detect_width, static_cast<int>(grey.rows / scale + 0.5)), 0, 0, cv::INTER_AREA);
+    cv::resize(grey, grey, cv::Size(params_.detect_width, static_cast<int>(std::lround(grey.rows / scale))), 0, 0, cv::INTER_AREA);
   }
   cv::equalizeHist(grey, grey);
   std::vector<cv::Rect> boxes;

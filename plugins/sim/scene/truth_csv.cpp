@@ -86,7 +86,7 @@ std::vector<TruthSample> read_truth_csv(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < header.size(); ++i) index.emplace(header[i].first, i);
   std::vector<std::string> missing;
   for (const char* c : kTruthColumns)
-    if (!index.count(c)) missing.push_back(c);
+    if (!index.count(c)) missing.emplace_back(c);
   if (!missing.empty())
     throw fail(1, 1,
                fmt::format("the truth file lacks the column{} {} (conventions.md: {})", missing.size() > 1 ? "s" : "",
@@ -131,7 +131,7 @@ std::vector<TruthSample> read_truth_csv(const std::filesystem::path& path) {
     s.row.speaking = flag_cell("speaking");
     s.row.in_view = flag_cell("in_view");
     s.row.head_pan_deg = number_cell("head_pan_deg");
-    rows.push_back(std::move(s));
+    rows.push_back(s);
   }
   return rows;
 }
