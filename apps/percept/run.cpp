@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "percept/runtime/executor.hpp"
 #include "revision.hpp"
+#include "scene/json_writer.hpp"
 
 namespace percept::cli {
 
@@ -71,20 +72,7 @@ double latency_mean_ms(const NodeStats& n) {
   return n.latency_samples ? 1e3 * n.latency_total_seconds / static_cast<double>(n.latency_samples) : 0.0;
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      out += std::string("\\") + c;
-    else if (c == '\n')
-      out += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20)
-      out += fmt::format("\\u{:04x}", static_cast<unsigned>(static_cast<unsigned char>(c)));
-    else
-      out += c;
-  }
-  return out + "\"";
-}
+std::string json_string(const std::string& s) { return scene::JsonWriter::quote(s); }
 
 void write_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args, const RunSummary& s) {
   const std::string& variant = args.variant;
