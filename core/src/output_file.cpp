@@ -28,14 +28,16 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   std::error_code ec;
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
   if (ec) throw NodeError(fmt::format("cannot create the folder of '{}': {}", path_, ec.message()));
-  std::string key = std::filesystem::weakly_canonical(std::filesystem::absolute(p), ec).string();
-  if (ec) key = std::filesystem::absolute(p).lexically_normal().string();
-  {
+  // Devices (/dev/null for outputs nobody wants) may be shared; files may not.
+  const auto status = std::filesystem::status(p, ec);
+  if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) {
+    std::string key = std::filesystem::weakly_canonical(std::filesystem::absolute(p), ec).string();
+    if (ec) key = std::filesystem::absolute(p).lexically_normal().string();
     std::lock_guard lock(g_open_mutex);
     if (!open_paths().insert(key).second)
       throw NodeError(fmt::format("'{}' is already being written by another output of this run: give each sink its own path", path_));
+    claimed_ = key;
   }
-  claimed_ = key;
   file_ = std::fopen(path_.c_str(), "w");
   if (file_ == nullptr) {
     const int error = errno;

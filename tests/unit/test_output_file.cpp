@@ -71,6 +71,9 @@ TEST(OutputFile, TwoOpenOnOnePathAreRefusedAndThePathIsFreeAgainAfterClose) {
   EXPECT_EQ(slurp(path), "from the first\nstill the first\n");
   OutputFile again(path);  // closed by the destructor: free again
   again.close();
+  OutputFile discard_a("/dev/null"), discard_b("/dev/null");  // a device is no file two sinks could garble
+  discard_a.close();
+  discard_b.close();
   std::filesystem::remove_all(dir);
 }
 
