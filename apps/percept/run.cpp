@@ -74,12 +74,16 @@ double latency_mean_ms(const NodeStats& n) {
 
 std::string json_string(const std::string& s) { return scene::JsonWriter::quote(s); }
 
+// What every summary.json opens with: which pipeline, variant, draw and code ran.
+std::string summary_head(const PreparedPipeline& p, const PipelineArgs& args) {
+  return "{\n  \"pipeline\": " + json_string(p.loaded.file.name) + ",\n  \"file\": " + json_string(p.loaded.file.path.string()) +
+         ",\n  \"variant\": " + json_string(args.variant.empty() ? "base" : args.variant) +
+         ",\n  \"seed_offset\": " + std::to_string(args.seed_offset) + ",\n  \"revision\": " + json_string(code_revision());
+}
+
 void write_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args, const RunSummary& s) {
-  const std::string& variant = args.variant;
   std::ofstream out(file);
-  out << "{\n  \"pipeline\": " << json_string(p.loaded.file.name) << ",\n  \"file\": " << json_string(p.loaded.file.path.string())
-      << ",\n  \"variant\": " << json_string(variant.empty() ? "base" : variant) << ",\n  \"seed_offset\": " << args.seed_offset
-      << ",\n  \"revision\": " << json_string(code_revision()) << ",\n  \"interrupted\": " << (s.interrupted ? "true" : "false")
+  out << summary_head(p, args) << ",\n  \"interrupted\": " << (s.interrupted ? "true" : "false")
       << ",\n  \"wall_seconds\": " << fmt::format("{:.6f}", s.wall_seconds) << ",\n  \"variables\": {";
   bool first = true;
   for (const auto& [k, v] : p.loaded.variables) {
@@ -110,9 +114,7 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
 void write_failure_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args,
                            const std::string& error) {
   std::ofstream out(file);
-  out << "{\n  \"pipeline\": " << json_string(p.loaded.file.name) << ",\n  \"file\": " << json_string(p.loaded.file.path.string())
-      << ",\n  \"variant\": " << json_string(args.variant.empty() ? "base" : args.variant) << ",\n  \"seed_offset\": " << args.seed_offset
-      << ",\n  \"revision\": " << json_string(code_revision()) << ",\n  \"failed\": true,\n  \"error\": " << json_string(error) << "\n}\n";
+  out << summary_head(p, args) << ",\n  \"failed\": true,\n  \"error\": " << json_string(error) << "\n}\n";
 }
 
 }  // namespace
