@@ -28,6 +28,9 @@ struct PipelineArgs {
   std::int64_t seed_offset = 0;
   // A last change to the loaded pipeline before it is validated (`percept record` attaches a recorder).
   std::function<void(LoadedPipeline&)> amend;
+  // Files the nodes read must exist (an error before anything runs); `validate` and `graph` only warn,
+  // since a pipeline is valid before its recording exists.
+  bool inputs_must_exist = true;
 };
 
 struct RunArgs {

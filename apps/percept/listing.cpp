@@ -10,6 +10,9 @@ namespace percept::cli {
 
 namespace {
 
+// "path" for a file the node writes, "input path" for one it reads (`percept run` checks it exists).
+std::string type_text(const ParamSpec& p) { return p.must_exist ? "input path" : std::string(to_string(p.type)); }
+
 std::string default_text(const ParamSpec& p) { return p.default_value ? format_value(*p.default_value) : "(required)"; }
 
 std::string range_text(const ParamSpec& p) {
@@ -59,7 +62,7 @@ int inspect_node(const std::string& type) {
   fmt::print("\nParameters:\n");
   if (c.params().empty()) fmt::print("  none\n");
   for (const auto& p : c.params()) {
-    fmt::print("  {:<16} {:<15} default {}\n", p.name, to_string(p.type), default_text(p));
+    fmt::print("  {:<16} {:<15} default {}\n", p.name, type_text(p), default_text(p));
     std::string range = range_text(p);
     if (!range.empty()) fmt::print("  {:<16} range {}\n", "", range);
     if (!p.unit.empty()) fmt::print("  {:<16} unit {}\n", "", p.unit);
@@ -84,7 +87,7 @@ int print_node_docs() {
     if (!c.params().empty()) {
       fmt::print("| parameter | type | default | range | unit | doc |\n|---|---|---|---|---|---|\n");
       for (const auto& p : c.params())
-        fmt::print("| `{}` | {} | {} | {} | {} | {} |\n", p.name, to_string(p.type), default_text(p), range_text(p), p.unit, p.doc);
+        fmt::print("| `{}` | {} | {} | {} | {} | {} |\n", p.name, type_text(p), default_text(p), range_text(p), p.unit, p.doc);
     }
   }
   return kExitOk;

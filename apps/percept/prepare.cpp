@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "commands.hpp"
 #include "percept/runtime/registry.hpp"
 
@@ -25,6 +27,28 @@ bool request_of(const PipelineArgs& args, PipelineRequest& request) {
   return true;
 }
 
+// The files the nodes will read (parameters declared with ParamSpec::existing_path) that are not
+// there, each at the YAML position of its value (of its node when the value is the default).
+Diagnostics missing_inputs(const PreparedPipeline& p) {
+  Diagnostics missing;
+  for (const GraphNode& node : p.graph.nodes)
+    for (const ParamSpec& spec : node.contract().params()) {
+      if (!spec.must_exist) continue;
+      const auto* path = std::get_if<std::string>(&node.params.value(spec.name));
+      std::error_code ec;
+      if (path == nullptr || path->empty() || std::filesystem::exists(*path, ec)) continue;
+      SourceLocation where = node.where;
+      for (const NodeSpec& n : p.loaded.nodes)
+        if (n.name == node.name)
+          for (const ParamText& t : n.params)
+            if (t.name == spec.name) where = t.where;
+      missing.error(
+          where, fmt::format("parameter '{}' of node '{}' ({}): '{}' does not exist", spec.name, node.name, node.contract().type(), *path),
+          fmt::format("{}: {} (relative paths are taken from the folder percept runs in)", spec.name, spec.doc));
+    }
+  return missing;
+}
+
 }  // namespace
 
 bool prepare(const PipelineArgs& args, PreparedPipeline& out, int& exit_code) {
@@ -47,6 +71,16 @@ bool prepare(const PipelineArgs& args, PreparedPipeline& out, int& exit_code) {
     exit_code = kExitInvalid;
     return false;
   }
+  if (Diagnostics missing = missing_inputs(out); !missing.empty()) {
+    if (args.inputs_must_exist) {
+      fmt::print(stderr, "{}", missing.format());
+      exit_code = kExitInvalid;
+      return false;
+    }
+    std::string text = missing.format_problems();
+    for (std::size_t at = text.find("error: "); at != std::string::npos; at = text.find("error: ", at)) text.replace(at, 7, "warning: ");
+    fmt::print(stderr, "{}", text);
+  }
   if (args.seed_offset != 0)
     for (GraphNode& node : out.graph.nodes) {
       if (!node.params.has("seed")) continue;
@@ -56,7 +90,9 @@ bool prepare(const PipelineArgs& args, PreparedPipeline& out, int& exit_code) {
   return true;
 }
 
-int validate_pipeline(const PipelineArgs& args) {
+int validate_pipeline(const PipelineArgs& given) {
+  PipelineArgs args = given;
+  args.inputs_must_exist = false;
   PreparedPipeline p;
   int code = kExitOk;
   if (!prepare(args, p, code)) return code;
@@ -89,7 +125,9 @@ int validate_pipeline(const PipelineArgs& args) {
   return kExitOk;
 }
 
-int print_graph(const PipelineArgs& args) {
+int print_graph(const PipelineArgs& given) {
+  PipelineArgs args = given;
+  args.inputs_must_exist = false;
   PreparedPipeline p;
   int code = kExitOk;
   if (!prepare(args, p, code)) return code;

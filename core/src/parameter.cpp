@@ -115,7 +115,7 @@ std::string ParamSpec::expectation() const {
     case ParamType::kString:
       return "a string";
     case ParamType::kPath:
-      return "a file or folder path";
+      return must_exist ? "an existing file or folder" : "a file or folder path";
     case ParamType::kStringList:
       return "a list of strings";
     case ParamType::kInt:

@@ -34,10 +34,11 @@ inline NodeContract& declare_gcc_params(NodeContract& c) {
               .defaults_to(16)
               .range(1, 64))
       .param(ParamSpec::real("mic_distance", "distance between microphones 0 and 1").defaults_to(0.135).greater_than(0).in_unit("m"))
-      .param(ParamSpec::path("geometry",
-                             "microphone positions (a recording's microphones.yaml or config/arrays/*.yaml): when set, the distance "
-                             "between microphones 0 and 1 comes from it and mic_distance is ignored")
-                 .defaults_to(std::string()))
+      .param(
+          ParamSpec::existing_path("geometry",
+                                   "microphone positions (a recording's microphones.yaml or config/arrays/*.yaml): when set, the distance "
+                                   "between microphones 0 and 1 comes from it and mic_distance is ignored")
+              .defaults_to(std::string()))
       .param(ParamSpec::real("speed_of_sound", "speed of sound").defaults_to(343.0).range(300, 400).in_unit("m/s"))
       .param(
           ParamSpec::real("max_lag", "largest |lag| searched; 0: the physical limit d/c").defaults_to(0.0).at_least(0).in_unit("samples"));

@@ -21,7 +21,7 @@ class WavSource final : public Node {
   static NodeContract contract() {
     return NodeContract("wav_source", "reads an audio file (libsndfile) as overlapping windows")
         .output(kFrames)
-        .param(ParamSpec::path("path", "the audio file (WAV, FLAC, ...)"))
+        .param(ParamSpec::existing_path("path", "the audio file (WAV, FLAC, ...)"))
         .param(ParamSpec::integer("window", "samples per frame").defaults_to(1024).range(1, 1 << 22))
         .param(ParamSpec::integer("hop", "samples between frame starts; 0: the window").defaults_to(512).range(0, 1 << 22))
         .param(ParamSpec::integer_list("channels", "file channels to emit, in order (e.g. [1, 0] swaps); empty: all")

@@ -15,7 +15,7 @@ class TruthSource final : public Node {
   static NodeContract contract() {
     return NodeContract("truth_source", "streams a recording's truth.csv (speaker azimuth, speaking, ...) as packets at their times")
         .output(kRows)
-        .param(ParamSpec::path("path", "truth.csv, or a recording folder holding it"));
+        .param(ParamSpec::existing_path("path", "truth.csv, or a recording folder holding it"));
   }
 
   void open(Context& ctx) override {

@@ -20,7 +20,7 @@ class ShapeNnCue final : public Node, CuePorts {
             .input(kImage)
             .input(kParticles)
             .output(kScores)
-            .param(ParamSpec::path("model", "the trained network (shape_nn_trainer; config/ksera/README.md)"))
+            .param(ParamSpec::existing_path("model", "the trained network (shape_nn_trainer; config/ksera/README.md)"))
             .param(ParamSpec::integer("patch", "side of the square patch at a particle").defaults_to(32).range(1, 4096).in_unit("px"))
             .param(
                 ParamSpec::integer("side", "the network's input is side x side pixels (as it was trained)").defaults_to(12).range(2, 64)),

@@ -21,8 +21,8 @@ class HistogramNode : public Node {
   static NodeContract with_common(NodeContract c) {
     return c.optional_input(kHeadPan)
         .output(kHistogram)
-        .param(
-            ParamSpec::path("camera", "the camera calibration (percept::CameraModel YAML)").defaults_to("config/cameras/head_camera.yaml"))
+        .param(ParamSpec::existing_path("camera", "the camera calibration (percept::CameraModel YAML)")
+                   .defaults_to("config/cameras/head_camera.yaml"))
         .param(ParamSpec::real("period", "length of one histogram").defaults_to(1.0).greater_than(0).in_unit("s"))
         .param(ParamSpec::choice("frame", {"head", "body"}, "head: the head frame at the period's end; body: head azimuth + pan")
                    .defaults_to("head"))

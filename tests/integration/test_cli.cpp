@@ -247,6 +247,31 @@ TEST_F(Cli, AMisspelledCommandIsNamedWithTheNearestOne) {
   EXPECT_THAT(r.err, HasSubstr("error: unknown command 'runn'; did you mean 'run'?")) << Show(r);
 }
 
+TEST_F(Cli, AnInputFileThatDoesNotExistStopsRunBeforeAnythingRunsAndIsAWarningInValidate) {
+  // Line 5: `    params: {path: "${input}/audio.wav"}`; the quoted value starts at column 20.
+  const fs::path p = Write("reads.yaml", R"yaml(pipeline: reads
+nodes:
+  mic:
+    type: wav_source
+    params: {path: "${input}/audio.wav"}
+  csv:
+    type: csv_sink
+    inputs: {in: mic.frames}
+    params: {path: "${out}/frames.csv"}
+)yaml");
+  const std::string missing = (dir_ / "no_recording").string();
+  Result r = Percept("run '" + p.string() + "' --quiet --set input='" + missing + "' --out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr(p.string() + ":5:20: error: parameter 'path' of node 'mic' (wav_source): '" + missing +
+                               "/audio.wav' does not exist"))
+      << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("nothing was run")) << Show(r);
+  EXPECT_FALSE(fs::exists(dir_ / "out/frames.csv")) << "a sink opened before the check";
+  Result v = Percept("validate '" + p.string() + "' --set input='" + missing + "'");
+  EXPECT_EQ(v.code, 0) << Show(v);
+  EXPECT_THAT(v.err, HasSubstr(":5:20: warning: parameter 'path' of node 'mic' (wav_source)")) << Show(v);
+}
+
 TEST_F(Cli, AFolderGivenAsThePipelineIsAnErrorNamingIt) {
   Result r = Percept("validate '" + dir_.string() + "'");
   EXPECT_EQ(r.code, 2) << Show(r);

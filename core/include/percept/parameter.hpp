@@ -30,12 +30,19 @@ struct ParamSpec {
   bool min_exclusive = false;
   std::vector<std::string> choices;  // for kChoice
   std::string unit;
+  bool must_exist = false;  // a kPath the node reads: `percept run` checks it exists before anything runs
 
   static ParamSpec boolean(std::string name, std::string doc) { return make(std::move(name), ParamType::kBool, std::move(doc)); }
   static ParamSpec integer(std::string name, std::string doc) { return make(std::move(name), ParamType::kInt, std::move(doc)); }
   static ParamSpec real(std::string name, std::string doc) { return make(std::move(name), ParamType::kDouble, std::move(doc)); }
   static ParamSpec text(std::string name, std::string doc) { return make(std::move(name), ParamType::kString, std::move(doc)); }
   static ParamSpec path(std::string name, std::string doc) { return make(std::move(name), ParamType::kPath, std::move(doc)); }
+  // A file or folder the node reads (empty, when that is the default, means none).
+  static ParamSpec existing_path(std::string name, std::string doc) {
+    ParamSpec s = make(std::move(name), ParamType::kPath, std::move(doc));
+    s.must_exist = true;
+    return s;
+  }
   static ParamSpec real_list(std::string name, std::string doc) { return make(std::move(name), ParamType::kDoubleList, std::move(doc)); }
   static ParamSpec integer_list(std::string name, std::string doc) { return make(std::move(name), ParamType::kIntList, std::move(doc)); }
   static ParamSpec text_list(std::string name, std::string doc) { return make(std::move(name), ParamType::kStringList, std::move(doc)); }
