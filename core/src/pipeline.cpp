@@ -3,10 +3,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "percept/runtime/yaml_reader.hpp"
 
@@ -391,18 +389,24 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
   // Variables: --set wins over defaults; ${out} defaults to out/<pipeline name>.
   out.variables = parsed.file.defaults;
   for (const auto& [k, v] : request.variables) out.variables[k] = v;
-  // A --set of a variable that the file never mentions (in any node, variant or default) is a typo,
-  // not a setting: say so rather than run without it.
+  // A --set of a variable that the file never mentions (in any node, variant, default or plugin_path)
+  // is a typo, not a setting: say so rather than run without it.
   std::set<std::string> mentioned{"out"};
-  for (const auto& [k, v] : parsed.file.defaults) mentioned.insert(k);
-  {
-    std::ifstream in(request.path);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string all = text.str();
-    for (std::size_t open = all.find("${"); open != std::string::npos; open = all.find("${", open + 2))
-      if (auto close = all.find('}', open); close != std::string::npos) mentioned.insert(all.substr(open + 2, close - open - 2));
-  }
+  auto mentions_in = [&](const std::string& text) {
+    for (std::size_t open = text.find("${"); open != std::string::npos; open = text.find("${", open + 2))
+      if (auto close = text.find('}', open); close != std::string::npos) mentioned.insert(text.substr(open + 2, close - open - 2));
+  };
+  auto mentions_of = [&](const NodeSpec& node) {
+    for (const ParamText& p : node.params) {
+      mentions_in(p.text);
+      for (const auto& item : p.items) mentions_in(item);
+    }
+  };
+  for (const auto& [k, v] : parsed.file.defaults) mentioned.insert(k), mentions_in(v);
+  for (const auto& dir : parsed.file.plugin_path) mentions_in(dir);
+  for (const NodeSpec& node : parsed.nodes) mentions_of(node);
+  for (const ParsedVariant& v : parsed.variants)
+    for (const NodePatch& patch : v.patches) mentions_of(patch.spec);
   for (const auto& [k, v] : request.variables)
     if (!mentioned.count(k)) {
       std::vector<std::string> names(mentioned.begin(), mentioned.end());
