@@ -86,6 +86,7 @@ void BM_KseraLocalization(benchmark::State& state) {
                   {"model", (dir / "shape_nn.yml").string()},
                   {"particles", particles},
                   {"patch", std::to_string(width / 8)},
+                  {"nn_patch", std::to_string(width / 8)},  // as trained above: 80 px at 640x480, as shipped
                   {"box", std::to_string(width / 8)},
                   {"match_rule", "iou"}},  // the synthetic gt.txt has no floor points
                  {{"person_floor.camera", (dir / "ceiling_camera.yaml").string()}});

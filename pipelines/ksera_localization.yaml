@@ -35,6 +35,7 @@ defaults:
   patch: 40
   box: 40
   model: config/ksera/shape_nn.yml
+  nn_patch: 80
   camera: "${input}/ceiling_camera.yaml"
   match_rule: floor_distance
 nodes:
@@ -76,7 +77,8 @@ nodes:
   person_nn:
     type: shape_nn
     inputs: {image: video.image, particles: person_predict.particles}
-    params: {patch: "${patch}", model: "${model}"}
+    # The network was trained on 80-px patches (config/ksera/README.md), about a person's length here.
+    params: {patch: "${nn_patch}", model: "${model}", camera: "${camera}"}
   person_weights:
     type: sigma_pi
     inputs: {color: person_color.scores, shape: person_shape.scores, motion: person_motion.scores, nn: person_nn.scores}

@@ -4,7 +4,7 @@ pipeline: train_shape_nn
 doc: trains the KSERA fixed-shape cue (shape_nn) on patches at a recording's ground truth
 defaults:
   fps: 15
-  patch: 40
+  patch: 80
   accumulate: "false"
   model: config/ksera/shape_nn.yml
   samples: "${out}/shape_nn_samples.yml"
@@ -18,4 +18,4 @@ nodes:
   trainer:
     type: shape_nn_trainer
     inputs: {image: video.image, truth: truth.tracks}
-    params: {path: "${model}", patch: "${patch}", samples: "${samples}", accumulate: "${accumulate}", every: 5, negatives: 6}
+    params: {path: "${model}", patch: "${patch}", camera: "${input}/ceiling_camera.yaml", samples: "${samples}", accumulate: "${accumulate}", every: 5, negatives: 6}

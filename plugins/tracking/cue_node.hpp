@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "cue_common.hpp"
+#include "percept/camera/camera_model.hpp"
 #include "percept/messages/image.hpp"
 #include "percept/messages/pose.hpp"
 #include "percept/messages/tracks.hpp"
@@ -72,6 +73,25 @@ inline cv::Mat bgr_of(const Context& ctx, const Input<Image>& port) {
     ctx.fail(fmt::format("input '{}' must carry 8-bit BGR images, got {} channel(s) of type {}", port.name, image.pixels.channels(),
                          image.pixels.type()));
   return image.pixels.input().getMat();
+}
+
+// The shape network's `camera` parameter: a ceiling calibration, whose lens's nadir patches are
+// turned about; empty: the image centre (what nadir_or_centre then gives).
+inline ParamSpec nadir_camera_param() {
+  return ParamSpec::existing_path("camera", "ceiling camera calibration, for the nadir patches are turned about; empty: the image centre")
+      .defaults_to("");
+}
+inline std::optional<cv::Point2d> nadir_of_camera(const Context& ctx) {
+  const std::string file = ctx.param<std::string>("camera");
+  if (file.empty()) return std::nullopt;
+  const CameraModel model = CameraModel::load(file);
+  if (model.mounting() != CameraMounting::kCeiling)
+    ctx.fail(fmt::format("parameter 'camera': '{}' is not a ceiling camera (mounting: ceiling with a height)", file));
+  const PixelPoint nadir = model.pixel_of_floor(model.below_lens(), 0.0);
+  return cv::Point2d(nadir.u, nadir.v);
+}
+inline cv::Point2d nadir_or_centre(const std::optional<cv::Point2d>& nadir, const cv::Mat& frame) {
+  return nadir.value_or(cv::Point2d((frame.cols - 1) / 2.0, (frame.rows - 1) / 2.0));
 }
 
 // patch_at, failing with the node's parameter named when the image is smaller than the patch.

@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 
+#include <fmt/format.h>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
@@ -268,38 +269,57 @@ TEST_F(ShapeNetwork, TrainedOnBlobsItScoresABlobAboveTheFloor) {
   SyntheticCeiling scene;
   scene.with_robot = false;
   const cv::Mat floor = scene.floor();
-  std::vector<cv::Rect> patches;
   std::vector<float> labels;
   cv::Mat features;
+  const cv::Point2d nadir(160, 120);
   for (int k = 0; k < 60; k += 2) {
     const cv::Mat frame = scene.render(k, floor, {});
     const auto p = scene.person_at(k / scene.fps);
-    const std::vector<cv::Rect> rects{patch_at(p.u, p.v, 32, frame.size()), patch_at(p.u + 60, p.v + 40, 32, frame.size()),
-                                      patch_at(p.u - 70, p.v - 30, 32, frame.size())};
-    features.push_back(shrunk_patch_features(shrink_for_patches(frame, 32, 12), shrunk_corners(rects, 32, 12), 12));
+    const std::vector<cv::Point2d> centres{{p.u, p.v}, {p.u + 60, p.v + 40}, {p.u - 70, p.v - 30}};
+    features.push_back(shape_features(prepare_for_shapes(frame, 32), centres, 32, nadir));
     labels.insert(labels.end(), {1.0f, 0.0f, 0.0f});
   }
-  const auto net = train_shape_network(features, labels, {12, 16}, 200);
+  const auto net = train_shape_network(features, labels, 16, 200);
   const cv::Mat test_frame = scene.render(75, floor, {});  // a frame not trained on
   const auto p = scene.person_at(75 / scene.fps);
-  const std::vector<cv::Rect> rects{patch_at(p.u, p.v, 32, test_frame.size()), patch_at(40, 200, 32, test_frame.size())};
-  const auto s = score_patches(*net, shrunk_patch_features(shrink_for_patches(test_frame, 32, 12), shrunk_corners(rects, 32, 12), 12));
+  const std::vector<cv::Point2d> centres{{p.u, p.v}, {40, 200}};
+  const auto s = score_patches(*net, shape_features(prepare_for_shapes(test_frame, 32), centres, 32, nadir));
   EXPECT_GT(s[0], 0.7) << "the person";
   EXPECT_LT(s[1], 0.3) << "the floor";
+}
+
+// Through a fish-eye a person lies along the line from the nadir, so the features turn each patch
+// until that line points up: the same figure seen on the other side of the nadir, turned by half a
+// circle, gives the same values, and an unturned copy would not.
+TEST(ShapeFeatures, APatchIsTurnedSoThatTheDirectionAwayFromTheNadirPointsUp) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+  const cv::Point2d nadir(160, 120), right(240, 120), left(80, 120);
+  // A wedge pointing away from the nadir on the right, and its half-turn image on the left.
+  const std::vector<cv::Point> wedge{{222, 108}, {262, 120}, {222, 132}};
+  std::vector<cv::Point> mirrored;
+  for (const auto& q : wedge) mirrored.emplace_back(static_cast<int>(2 * nadir.x) - q.x, static_cast<int>(2 * nadir.y) - q.y);
+  cv::fillConvexPoly(image, wedge, cv::Scalar(230, 230, 230));
+  cv::fillConvexPoly(image, mirrored, cv::Scalar(230, 230, 230));
+  const cv::Mat prepared = prepare_for_shapes(image, 48);
+  const cv::Mat turned = shape_features(prepared, {right, left}, 48, nadir);
+  ASSERT_EQ(turned.cols, shape_feature_count());
+  EXPECT_LT(cv::norm(turned.row(0), turned.row(1), cv::NORM_L2), 0.05 * cv::norm(turned.row(0), cv::NORM_L2));
+  const cv::Mat unturned = shape_features(prepared, {right, left}, 48, cv::Point2d(160, -1e6));  // nadir far above: both turned alike
+  EXPECT_GT(cv::norm(unturned.row(0), unturned.row(1), cv::NORM_L2), 0.3 * cv::norm(unturned.row(0), cv::NORM_L2));
 }
 
 TEST_F(ShapeNetwork, ModelFileThatDoesNotMatchTheNetworkIsAnErrorNamingBothLayouts) {
   cv::Mat features(4, 64, CV_32F);
   cv::randu(features, 0, 1);
-  const auto net = train_shape_network(features, {1, 0, 1, 0}, {8, 4}, 5);  // side 8: 64 inputs
-  const auto file = dir_ / "side8.yml";
+  const auto net = train_shape_network(features, {1, 0, 1, 0}, 4, 5);
+  const auto file = dir_ / "inputs64.yml";
   net->save(file.string());
-  NodeHarness h("shape_nn", {{"model", file.string()}, {"side", "12"}});
+  NodeHarness h("shape_nn", {{"model", file.string()}});
   try {
     h.run();
-    FAIL() << "a 64-input network was accepted for 12x12 patches";
+    FAIL() << "a 64-input network was accepted";
   } catch (const std::exception& e) {
-    EXPECT_THAT(e.what(), HasSubstr("has 64 inputs and 1 outputs, but patches of side 12 need 144 inputs"));
+    EXPECT_THAT(e.what(), HasSubstr(fmt::format("has 64 inputs and 1 outputs, but shape_nn gives it {}", shape_feature_count())));
   }
   std::ofstream(dir_ / "garbage.yml") << "%YAML:1.0\nnot_a_network: 3\n";
   NodeHarness g("shape_nn", {{"model", (dir_ / "garbage.yml").string()}});

@@ -5,6 +5,7 @@
 // shape_nn_trainer on a different synthetic recording (another floor, start and phase).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "pipeline_runner.hpp"
 #include "synthetic_ceiling.hpp"
 #include "tracking/mot_file.hpp"
+#include "tracking/shape_network.hpp"
 
 namespace percept::testing {
 namespace {
@@ -53,7 +55,7 @@ class KseraLocalization : public ::testing::Test {
   static void TearDownTestSuite() { std::filesystem::remove_all(root_); }
 
   static std::filesystem::path run(const std::string& variant) {
-    const auto out = root_ / ("out_" + (variant.empty() ? std::string("base") : variant));
+    auto out = root_ / ("out_" + (variant.empty() ? std::string("base") : variant));
     std::filesystem::create_directories(out);
     Graph g = graph_of_file(std::filesystem::path(PERCEPT_SOURCE_DIR) / "pipelines" / "ksera_localization.yaml",
                             {{"input", (root_ / "test").string()},
@@ -61,6 +63,7 @@ class KseraLocalization : public ::testing::Test {
                              {"camera", ""},  // the synthetic robot's speed is in pixels per second
                              {"model", (root_ / "shape_nn.yml").string()},
                              {"patch", "32"},
+                             {"nn_patch", "32"},  // as trained above
                              {"box", "32"},
                              {"match_rule", "iou"}},  // no camera: the tracks have no floor points
                             variant);
@@ -150,6 +153,31 @@ TEST_F(KseraLocalization, RobotFilterRecoversItsHeadingFromCommandedMotion) {
     ++checked;
   }
   EXPECT_GT(checked, 30);
+}
+
+// shape_nn_trainer takes negatives beside each person, so its network's score peaks on the person,
+// not somewhere near them; on frames of the test recording (another floor, start and phase), the
+// person's centre outscores points a patch away (the 32-px patch holds half the person there) and
+// reaches the cue's detect_threshold of 0.5.
+TEST_F(KseraLocalization, TrainedShapeNetworkScoresThePersonAboveTheFloorBesideThem) {
+  const auto network = tracking::load_shape_network(root_ / "shape_nn.yml");
+  const cv::Mat floor = scene_.floor();
+  const auto robot = scene_.robot_path();
+  const cv::Point2d nadir((scene_.width - 1) / 2.0, (scene_.height - 1) / 2.0);
+  int frames = 0, peaked = 0, detected = 0;
+  for (int k = 0; k < scene_.frames; k += 3) {
+    const cv::Mat frame = scene_.render(k, floor, robot);
+    const auto p = scene_.person_at(k / scene_.fps);
+    std::vector<cv::Point2d> centres{{p.u, p.v}};
+    for (int a = 0; a < 8; ++a)
+      centres.emplace_back(p.u + 32 * std::cos(a * std::numbers::pi / 4), p.v + 32 * std::sin(a * std::numbers::pi / 4));
+    const auto s = tracking::score_patches(*network, tracking::shape_features(tracking::prepare_for_shapes(frame, 32), centres, 32, nadir));
+    ++frames;
+    peaked += *std::max_element(s.begin() + 1, s.end()) < s[0];
+    detected += s[0] >= 0.5;
+  }
+  EXPECT_GT(peaked, frames * 8 / 10) << peaked << " of " << frames << " frames";
+  EXPECT_GT(detected, frames * 8 / 10) << detected << " of " << frames << " frames";
 }
 
 }  // namespace
