@@ -156,7 +156,7 @@ variants:
     nodes:
       person_weights: {params: {combination: sigma_pi}}
   sigma_pi_no_nn:
-    doc: "Sigma-Pi over colour, shape and motion, the shape network left out (on the val split it took MOTA from -39.1% to +14.8%: the network fires off the person, nn_only -80%)"
+    doc: "Sigma-Pi over colour, shape and motion, the shape network left out (with session 10's network, on val/ it took MOTA from -39.1% to +14.8%; session 13's network: docs/results.md)"
     nodes:
       person_weights: {inputs: {color: person_color.scores, shape: person_shape.scores, motion: person_motion.scores, nn: null}}
   sigma_pi_gated:

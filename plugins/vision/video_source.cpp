@@ -76,6 +76,11 @@ class VideoSource final : public Node {
       if (live_) ctx.fail(fmt::format("the camera '{}' stopped delivering frames after {} frames (disconnected?)", source_, frames_));
       if (frames_ == 0)
         ctx.fail(fmt::format("'{}' opened, but not one frame could be decoded (unsupported codec or empty video)", source_));
+      // A container's count can be an estimate from its duration, off by a frame or so; a file cut
+      // short (an interrupted copy or recording) keeps the count of the whole.
+      if (frame_count_ > 0 && static_cast<double>(frames_) + 1 + 0.01 * frame_count_ < frame_count_)
+        ctx.warn(fmt::format("'{}' ended after {} of the {} frames its container announces: the file may be cut short", source_, frames_,
+                             frame_count_));
       return ctx.stop();
     }
     if (frame.empty() || frame.cols == 0 || frame.rows == 0)

@@ -1,6 +1,10 @@
 // Bad input across the vision nodes: a missing file, an unreadable codec, zero-size frames, a
 // grey-scale video where colour is needed, a camera index that does not exist, a missing or invalid
 // cascade. Each is a clear error naming the parameter or input; none crashes.
+#include <fmt/format.h>
+
+#include <opencv2/videoio.hpp>
+
 #include "vision_test_support.hpp"
 
 namespace percept {
@@ -31,6 +35,31 @@ TEST_F(BadVisionInput, AFileThatIsNoVideoCannotBeOpened) {
     }
     EXPECT_TRUE(h.outputs("image").empty());
   }
+}
+
+// A video cut short (an interrupted copy or recording) keeps its container's frame count: the frames
+// that are there come out, with a warning that says how many were announced.
+TEST_F(BadVisionInput, AVideoCutShortGivesTheFramesItHoldsAndSaysSo) {
+  const auto dir = testing::fresh_temp_dir("cut_video");
+  {
+    cv::VideoWriter w((dir / "full.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15, cv::Size(64, 48));
+    for (int k = 0; k < 40; ++k) w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(5 * k, 100, 200 - 4 * k)));
+  }
+  const std::string bytes = testing::read_file(dir / "full.avi");
+  std::ofstream(dir / "cut.avi", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  NodeHarness cut("video_source", {{"source", (dir / "cut.avi").string()}});
+  ::testing::internal::CaptureStderr();
+  cut.run();
+  const std::string warnings = ::testing::internal::GetCapturedStderr();
+  const std::size_t frames = cut.outputs("image").size();
+  EXPECT_GT(frames, 5u);
+  EXPECT_LT(frames, 40u);
+  EXPECT_THAT(warnings, ::testing::HasSubstr(fmt::format("ended after {} of the 40 frames its container announces", frames)));
+  NodeHarness whole("video_source", {{"source", (dir / "full.avi").string()}});
+  ::testing::internal::CaptureStderr();
+  whole.run();
+  EXPECT_THAT(::testing::internal::GetCapturedStderr(), ::testing::Not(::testing::HasSubstr("cut short")));
+  EXPECT_EQ(whole.outputs("image").size(), 40u);
 }
 
 TEST_F(BadVisionInput, ACameraIndexThatDoesNotExist) {
