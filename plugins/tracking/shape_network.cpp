@@ -24,7 +24,7 @@ cv::Mat prepare_for_shapes(const cv::Mat& bgr, int patch) {
   cv::Mat gray;
   cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
   // Smoothing of 2 px for an 80-px patch: on val/ the strongest-scoring patch of a dense grid lay on
-  // a person in 3% of the night frames without it and 31% with it (docs/results.md, session 13).
+  // a person in 3% of the night frames without it and 31% with it (config/ksera/README.md).
   cv::GaussianBlur(gray, gray, cv::Size(0, 0), std::max(0.5, patch / 40.0));
   return gray;
 }

@@ -1,10 +1,11 @@
 // Trains shape_nn's network (seed 001, B2 cue 4: "a neural network trained offline to recognize a
 // person's shape") on patches cut from labelled ceiling recordings: positives at every person's
 // ground-truth centre (MOTChallenge ids below 100); negatives at random places away from every
-// person, beside each person (so that the score peaks on them, not somewhere near them), and the robot
-// (id 100), so that the fixed shape cue does not also score the robot. The network is trained and saved when the stream ends (never after a
-// cut-short run). Several recordings: each run stores its patches in `samples`; with `accumulate` a run adds to the stored ones and trains
-// on all of them (config/ksera/README.md runs it over a data set's train/).
+// person, beside each person (so that the score peaks on them, not somewhere near them), and at the
+// robot (id 100), so that the fixed shape cue does not also score the robot. The network is trained
+// and saved when the stream ends (never after a cut-short run). Several recordings: each run stores
+// its patches in `samples`; with `accumulate` a run adds to the stored ones and trains on all of them
+// (config/ksera/README.md runs it over a data set's train/).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -60,13 +61,9 @@ class ShapeNnTrainer final : public Node {
       centres.push_back(c);
       labels_.push_back(t.id < 100 ? 1.0f : 0.0f);
     }
-    const auto away_from_people = [&](cv::Point2d c) {
-      for (const auto& p : people)
-        if (std::hypot(p.x - c.x, p.y - c.y) < patch_ / 2.0) return false;
-      return true;
-    };
     const auto negative = [&](cv::Point2d c) {
-      if (!away_from_people(c)) return;
+      for (const auto& p : people)
+        if (std::hypot(p.x - c.x, p.y - c.y) < patch_ / 2.0) return;  // that patch shows a person
       centres.push_back(c);
       labels_.push_back(0.0f);
     };
