@@ -10,8 +10,12 @@ namespace percept::cli {
 
 namespace {
 
-// "path" for a file the node writes, "input path" for one it reads (`percept run` checks it exists).
-std::string type_text(const ParamSpec& p) { return p.must_exist ? "input path" : std::string(to_string(p.type)); }
+// "path" for a file the node writes, "input path" for one it reads (`percept run` checks it exists),
+// "input source" for a file or device it reads.
+std::string type_text(const ParamSpec& p) {
+  if (p.must_exist) return p.names_a_file ? "input source" : "input path";
+  return std::string(to_string(p.type));
+}
 
 std::string default_text(const ParamSpec& p) { return p.default_value ? format_value(*p.default_value) : "(required)"; }
 

@@ -27,8 +27,8 @@ bool request_of(const PipelineArgs& args, PipelineRequest& request) {
   return true;
 }
 
-// The files the nodes will read (parameters declared with ParamSpec::existing_path) that are not
-// there, each at the YAML position of its value (of its node when the value is the default).
+// The files the nodes will read (parameters declared with ParamSpec::existing_path, and sources
+// whose value names a file) that are not there, each at the YAML position of its value (of its node when the value is the default).
 Diagnostics missing_inputs(const PreparedPipeline& p) {
   Diagnostics missing;
   for (const GraphNode& node : p.graph.nodes)
@@ -36,7 +36,8 @@ Diagnostics missing_inputs(const PreparedPipeline& p) {
       if (!spec.must_exist) continue;
       const auto* path = std::get_if<std::string>(&node.params.value(spec.name));
       std::error_code ec;
-      if (path == nullptr || path->empty() || std::filesystem::exists(*path, ec)) continue;
+      if (path == nullptr || path->empty() || (spec.names_a_file && !spec.names_a_file(*path)) || std::filesystem::exists(*path, ec))
+        continue;
       SourceLocation where = node.where;
       for (const NodeSpec& n : p.loaded.nodes)
         if (n.name == node.name)

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -18,13 +19,24 @@
 
 namespace percept::vision {
 
+namespace {
+
+// A camera index ("0") or a GStreamer pipeline ("… ! …") is not a file; anything else, devices
+// included, is, and must exist.
+bool is_camera_index(const std::string& source) { return !source.empty() && source.find_first_not_of("0123456789") == std::string::npos; }
+bool is_gstreamer_pipeline(const std::string& source) { return source.find(" ! ") != std::string::npos; }
+bool names_a_video_file(const std::string& source) { return !is_camera_index(source) && !is_gstreamer_pipeline(source); }
+
+}  // namespace
+
 class VideoSource final : public Node {
  public:
   static constexpr Output<Image> kImage{"image", "decoded frames"};
   static NodeContract contract() {
     return NodeContract("video_source", "reads video from a file, a camera or a GStreamer pipeline (OpenCV VideoCapture)")
         .output(kImage)
-        .param(ParamSpec::text("source", "a video file, a camera index (0), a device (/dev/video0) or a GStreamer pipeline"))
+        .param(ParamSpec::source("source", "a video file, a camera index (0), a device (/dev/video0) or a GStreamer pipeline",
+                                 names_a_video_file))
         .param(ParamSpec::choice("backend", {"auto", "ffmpeg", "gstreamer", "v4l2"}, "OpenCV's capture backend").defaults_to("auto"))
         .param(ParamSpec::choice("live", {"auto", "yes", "no"}, "live: stamped at capture, running dry is an error; auto: cameras")
                    .defaults_to("auto"))
@@ -41,8 +53,8 @@ class VideoSource final : public Node {
 
   void open(Context& ctx) override {
     source_ = ctx.param<std::string>("source");
-    const bool pipeline = source_.find(" ! ") != std::string::npos;
-    const bool index = !source_.empty() && source_.find_first_not_of("0123456789") == std::string::npos;
+    const bool pipeline = is_gstreamer_pipeline(source_);
+    const bool index = is_camera_index(source_);
     const bool device = source_.rfind("/dev/", 0) == 0;
     const std::string live = ctx.param<std::string>("live");
     live_ = live == "yes" || (live == "auto" && (index || device));
@@ -113,7 +125,7 @@ class VideoSource final : public Node {
         t = seconds_to_ns((ms - origin_ms_) / 1000.0);
       } else {
         if (fps_ <= 0) ctx.fail(fmt::format("'{}' carries neither timestamps nor a frame rate: set fps", source_));
-        t = static_cast<Timestamp>(static_cast<double>(frames_) * 1e9 / fps_ + 0.5);
+        t = std::llround(static_cast<double>(frames_) * 1e9 / fps_);
       }
     }
     if (frames_ > 0 && t <= last_) {
@@ -124,7 +136,7 @@ class VideoSource final : public Node {
         ctx.warn(fmt::format("frame {} of '{}' is stamped {} s, not after the previous frame: frames are stamped frame / fps from here on",
                              frames_, source_, format_seconds(t)));
         by_fps_ = true;
-        t = static_cast<Timestamp>(static_cast<double>(frames_) * 1e9 / fps_ + 0.5);
+        t = std::llround(static_cast<double>(frames_) * 1e9 / fps_);
       }
       t = std::max(t, last_ + 1);  // two captures within one clock tick
     }

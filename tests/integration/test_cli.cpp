@@ -272,6 +272,31 @@ nodes:
   EXPECT_THAT(v.err, HasSubstr(":5:20: warning: parameter 'path' of node 'mic' (wav_source)")) << Show(v);
 }
 
+// A video source is a file, a camera index or a GStreamer pipeline: only a file is checked before
+// the run.
+TEST_F(Cli, AMissingVideoFileStopsRunBeforeAnythingRunsButACameraIndexIsNotAFile) {
+  // Line 5: `    params: {source: "${source}", max_frames: 1}`; the quoted value starts at column 22.
+  const fs::path p = Write("video.yaml", R"yaml(pipeline: video
+nodes:
+  camera:
+    type: video_source
+    params: {source: "${source}", max_frames: 1}
+)yaml");
+  const std::string missing = (dir_ / "no_recording" / "video.avi").string();
+  Result r = Percept("run '" + p.string() + "' --quiet --set source='" + missing + "' --out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err,
+              HasSubstr(p.string() + ":5:22: error: parameter 'source' of node 'camera' (video_source): '" + missing + "' does not exist"))
+      << Show(r);
+  for (const std::string not_a_file : {"57", "videotestsrc num-buffers=1 ! appsink"}) {
+    Result v = Percept("validate '" + p.string() + "' --set source='" + not_a_file + "'");
+    EXPECT_EQ(v.code, 0) << Show(v);
+    EXPECT_THAT(v.err, Not(HasSubstr("does not exist"))) << Show(v);
+  }
+  Result listing = Percept("inspect video_source");
+  EXPECT_THAT(listing.out, HasSubstr("input source")) << Show(listing);
+}
+
 TEST_F(Cli, AFolderGivenAsThePipelineIsAnErrorNamingIt) {
   Result r = Percept("validate '" + dir_.string() + "'");
   EXPECT_EQ(r.code, 2) << Show(r);

@@ -31,6 +31,9 @@ struct ParamSpec {
   std::vector<std::string> choices;  // for kChoice
   std::string unit;
   bool must_exist = false;  // a kPath the node reads: `percept run` checks it exists before anything runs
+  // A source (ParamSpec::source) may name a file or something else the node opens: a camera index,
+  // a GStreamer pipeline. This tells which values are files, the ones `percept run` checks.
+  bool (*names_a_file)(const std::string& value) = nullptr;
 
   static ParamSpec boolean(std::string name, std::string doc) { return make(std::move(name), ParamType::kBool, std::move(doc)); }
   static ParamSpec integer(std::string name, std::string doc) { return make(std::move(name), ParamType::kInt, std::move(doc)); }
@@ -41,6 +44,14 @@ struct ParamSpec {
   static ParamSpec existing_path(std::string name, std::string doc) {
     ParamSpec s = make(std::move(name), ParamType::kPath, std::move(doc));
     s.must_exist = true;
+    return s;
+  }
+  // What a source node reads: a file (checked like an existing_path) or, where `names_a_file` says
+  // the value is not one, a device or pipeline the node opens itself.
+  static ParamSpec source(std::string name, std::string doc, bool (*names_a_file)(const std::string&)) {
+    ParamSpec s = make(std::move(name), ParamType::kString, std::move(doc));
+    s.must_exist = true;
+    s.names_a_file = names_a_file;
     return s;
   }
   static ParamSpec real_list(std::string name, std::string doc) { return make(std::move(name), ParamType::kDoubleList, std::move(doc)); }
