@@ -95,10 +95,13 @@ inline cv::Point2d nadir_or_centre(const std::optional<cv::Point2d>& nadir, cons
 }
 
 // patch_at, failing with the node's parameter named when the image is smaller than the patch.
-inline cv::Rect checked_patch(const Context& ctx, cv::Point2d at, int patch, cv::Size image) {
+inline void check_patch_fits(const Context& ctx, int patch, cv::Size image) {
   if (image.width < patch || image.height < patch)
     ctx.fail(fmt::format("the image is {}x{}, smaller than parameter 'patch' = {} px: set 'patch' to at most {}", image.width, image.height,
                          patch, std::min(image.width, image.height)));
+}
+inline cv::Rect checked_patch(const Context& ctx, cv::Point2d at, int patch, cv::Size image) {
+  check_patch_fits(ctx, patch, image);
   return patch_at(at.x, at.y, patch, image);
 }
 

@@ -40,7 +40,7 @@ class ShapeNnCue final : public Node, CuePorts {
   }
   void process(Context& ctx) override {
     const cv::Mat frame = bgr_of(ctx, kImage);
-    (void)checked_patch(ctx, {0, 0}, patch_, frame.size());  // a patch larger than the frame is a mistake, not a border
+    check_patch_fits(ctx, patch_, frame.size());  // a patch larger than the frame is a mistake, not a border
     ParticleSet scores = *ctx.get(kParticles);
     std::vector<cv::Point2d> centres;
     centres.reserve(scores.particles.size());

@@ -53,7 +53,7 @@ class ShapeNnTrainer final : public Node {
     const Tracks* truth = ctx.get(kTruth);
     if (!truth || !ctx.get(kImage) || frame_++ % ctx.param<std::int64_t>("every") != 0) return;
     const cv::Mat frame = bgr_of(ctx, kImage);
-    (void)checked_patch(ctx, {0, 0}, patch_, frame.size());
+    check_patch_fits(ctx, patch_, frame.size());  // a patch larger than the frame is a mistake, not a border
     std::vector<cv::Point2d> centres, people;
     for (const Track& t : truth->items) {
       const cv::Point2d c(t.box.x + t.box.width / 2, t.box.y + t.box.height / 2);

@@ -86,11 +86,21 @@ class Cli : public ::testing::Test {
     std::ofstream(p, std::ios::binary) << text;
     return p;
   }
+  // `percept run` of `pipeline` with one variable set, which must stop before anything runs.
+  Result RunThatStopsBeforeStarting(const fs::path& pipeline, const std::string& variable, const std::string& value);
 
   fs::path dir_;
 };
 
 std::string Show(const Result& r) { return "exit " + std::to_string(r.code) + "\n--- stdout:\n" + r.out + "--- stderr:\n" + r.err; }
+
+Result Cli::RunThatStopsBeforeStarting(const fs::path& pipeline, const std::string& variable, const std::string& value) {
+  Result r =
+      Percept("run '" + pipeline.string() + "' --quiet --set " + variable + "='" + value + "' --out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("nothing was run")) << Show(r);
+  return r;
+}
 
 // The tone demo writes the frames the throttle lets through. Frames are 1024 samples at 16 kHz,
 // i.e. 64 ms: frame k starts at t = 0.064 k s (sample 1024 k). `duration` s give
@@ -260,12 +270,10 @@ nodes:
     params: {path: "${out}/frames.csv"}
 )yaml");
   const std::string missing = (dir_ / "no_recording").string();
-  Result r = Percept("run '" + p.string() + "' --quiet --set input='" + missing + "' --out '" + (dir_ / "out").string() + "'");
-  EXPECT_EQ(r.code, 2) << Show(r);
+  Result r = RunThatStopsBeforeStarting(p, "input", missing);
   EXPECT_THAT(r.err, HasSubstr(p.string() + ":5:20: error: parameter 'path' of node 'mic' (wav_source): '" + missing +
                                "/audio.wav' does not exist"))
       << Show(r);
-  EXPECT_THAT(r.err, HasSubstr("nothing was run")) << Show(r);
   EXPECT_FALSE(fs::exists(dir_ / "out/frames.csv")) << "a sink opened before the check";
   Result v = Percept("validate '" + p.string() + "' --set input='" + missing + "'");
   EXPECT_EQ(v.code, 0) << Show(v);
@@ -283,8 +291,7 @@ nodes:
     params: {source: "${source}", max_frames: 1}
 )yaml");
   const std::string missing = (dir_ / "no_recording" / "video.avi").string();
-  Result r = Percept("run '" + p.string() + "' --quiet --set source='" + missing + "' --out '" + (dir_ / "out").string() + "'");
-  EXPECT_EQ(r.code, 2) << Show(r);
+  Result r = RunThatStopsBeforeStarting(p, "source", missing);
   EXPECT_THAT(r.err,
               HasSubstr(p.string() + ":5:22: error: parameter 'source' of node 'camera' (video_source): '" + missing + "' does not exist"))
       << Show(r);
