@@ -33,6 +33,7 @@ defaults:
   mic_distance: 0.135
   margin_db: 10
   period: 1.0
+  objects_weight: 0.5
 nodes:
   mic:
     type: wav_source
@@ -125,10 +126,10 @@ variants:
   face_baseline:
     doc: the seed's baseline, OpenCV's face detector alone (its detections' histogram)
     nodes:
-      faces:
+      faces: &faces
         type: face_detector
         inputs: {image: video.image}
-      face_hist:
+      face_hist: &face_hist
         type: detections_to_histogram
         inputs: {detections: faces.faces}
         params: {camera: "${input}/head_camera.yaml", period: "${period}", bins: 18}
@@ -137,6 +138,16 @@ variants:
         type: csv_sink
         inputs: {in: faces.faces}
         params: {path: "${out}/detections.csv"}
+  with_faces:
+    doc: "both visual cues: the proto-object and the face-detector histograms mixed (objects_weight) on the fusion rule's vision port"
+    nodes:
+      faces: *faces
+      face_hist: *face_hist
+      vision_mix:
+        type: histogram_mix
+        inputs: {a: visual_hist.histogram, b: face_hist.histogram}
+        params: {weight_a: "${objects_weight}"}
+      fusion: {inputs: {vision: vision_mix.histogram}}
   audio_count:
     doc: the audio histogram as the seed's §A3 counts it, every gated window once (the base weighs each by its GCC confidence)
     nodes:

@@ -13,5 +13,5 @@ set_target_properties(percept_fusion_math PROPERTIES POSITION_INDEPENDENT_CODE O
 percept_add_plugin(percept_fusion
   SOURCES library.cpp fusion_node.cpp trained_tables.cpp
           bayes_av.cpp product_av.cpp product.cpp weighted_sum.cpp max_rule.cpp audio_only.cpp vision_only.cpp bayes_filter.cpp
-          likelihood_trainer.cpp split_estimate.cpp
+          likelihood_trainer.cpp split_estimate.cpp histogram_mix.cpp
   LIBRARIES percept_fusion_math)

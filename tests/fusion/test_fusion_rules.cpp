@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "fusion_test_support.hpp"
 
 namespace {
@@ -150,6 +152,63 @@ TEST_F(FusionRules, AFusionRuleWithoutAnyHistogramInputIsAnError) {
   NodeHarness h("max");
   h.feed("voice", 0, Flag{true});
   EXPECT_THROW(h.run(), std::exception);
+}
+
+// `histogram_mix` over hand-made pairs stamped at 1, 2, ... s (a nullopt: nothing fed at that stamp).
+std::vector<AngleHistogram> mix(double weight_a,
+                                const std::vector<std::pair<std::optional<AngleHistogram>, std::optional<AngleHistogram>>>& seconds) {
+  NodeHarness h("histogram_mix", {{"weight_a", fmt::format("{}", weight_a)}});
+  for (std::size_t i = 0; i < seconds.size(); ++i) {
+    const Timestamp t = static_cast<Timestamp>(i + 1) * kNanosPerSecond;
+    if (seconds[i].first) h.feed("a", t, *seconds[i].first);
+    if (seconds[i].second) h.feed("b", t, *seconds[i].second);
+  }
+  h.run();
+  return h.values<AngleHistogram>("histogram");
+}
+
+TEST_F(FusionRules, HistogramMixIsTheWeightedMeanOfTwoCuesOfOneCamera) {
+  // Both cues see bins 6–11. a: 0.8 in bin 7, 0.2 in bin 10; b: all in bin 10. With w = 0.25:
+  // bin 7 = 0.25·0.8 = 0.2, bin 10 = 0.25·0.2 + 0.75 = 0.8; unobserved bins stay 0.
+  const std::string mask = "000000111111000000";
+  std::vector<double> a(18, 0.0), b(18, 0.0);
+  a[7] = 0.8, a[10] = 0.2;
+  b[10] = 1.0;
+  const auto out = mix(0.25, {{histogram(a, mask), histogram(b, mask)}});
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(out[0].has_evidence);
+  EXPECT_NEAR(out[0].probability[7], 0.2, 1e-12);
+  EXPECT_NEAR(out[0].probability[10], 0.8, 1e-12);
+  EXPECT_EQ(out[0].probability[2], 0.0);
+  EXPECT_EQ(out[0].observed, histogram(a, mask).observed);
+}
+
+TEST_F(FusionRules, HistogramMixPassesOneCueThroughWhenTheOtherHasNoEvidence) {
+  // Second 1: b has no evidence (no face); second 2: nothing arrives on b; second 3: neither has any.
+  const auto out = mix(0.0, {{one_hot(4), no_evidence()}, {one_hot(5), std::nullopt}, {no_evidence(), no_evidence()}});
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_DOUBLE_EQ(out[0].probability[4], 1.0);
+  EXPECT_DOUBLE_EQ(out[1].probability[5], 1.0);
+  EXPECT_TRUE(out[0].has_evidence && out[1].has_evidence);
+  EXPECT_FALSE(out[2].has_evidence);
+}
+
+TEST_F(FusionRules, HistogramMixWithWeightZeroTakesTheSecondCueWhereItHasEvidence) {
+  const auto out = mix(0.0, {{one_hot(4), one_hot(12)}});
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_DOUBLE_EQ(out[0].probability[12], 1.0);
+  EXPECT_EQ(out[0].probability[4], 0.0);
+}
+
+TEST_F(FusionRules, HistogramMixOfDifferentBinsStopsTheRunNamingBoth) {
+  try {
+    mix(0.5, {{one_hot(3), histogram(std::vector<double>(36, 1.0 / 36))}});
+    FAIL() << "histograms with 18 and 36 bins were mixed";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("t = 1"));
+    EXPECT_THAT(e.what(), HasSubstr("histogram on `a` has bin edges [0, 10, 20"));
+    EXPECT_THAT(e.what(), HasSubstr("histogram on `b` has [0, 5, 10"));
+  }
 }
 
 }  // namespace
