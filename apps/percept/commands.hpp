@@ -91,6 +91,11 @@ struct CompareArgs {
 };
 int compare_variants(const CompareArgs& args);
 
+// What a run was asked to do, as its summary.json records it (`"request": …`): the --set values in
+// order and a fingerprint (FNV-1a) of the pipeline file's text. `compare --resume` keeps an earlier
+// run only when its request is the one it would make now.
+std::string run_request_json(const std::vector<std::string>& sets, const std::filesystem::path& pipeline);
+
 // The recording folders of a data set split (sub-folders holding truth.csv), sorted by name;
 // prints the problem and returns nullopt when there are none.
 std::optional<std::vector<std::filesystem::path>> dataset_recordings(const std::string& dataset, const std::string& split);

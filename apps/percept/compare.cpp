@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <csignal>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -43,6 +44,11 @@ namespace percept::cli {
 
 namespace {
 
+// Ctrl-C reaches the runs too (one process group): each ends as an interrupted run; compare starts
+// no new one and says how to go on.
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_interrupt(int) { g_interrupted = 1; }
+
 struct Job {
   std::string variant;
   std::int64_t seed_offset = 0;
@@ -53,16 +59,16 @@ struct Job {
   std::string error;
 };
 
-// With --resume: a run folder whose summary.json says the variant ran to its end (not interrupted;
-// a failed run writes no summary) is kept instead of run again.
-bool completed_run(const std::filesystem::path& summary, const std::string& variant, std::int64_t seed_offset) {
+// With --resume: a run folder whose summary.json says the variant ran to its end (not interrupted,
+// not failed) with the same seed offset, the same --set values (the recording among them) and the
+// same pipeline file is kept instead of run again; any other is run again.
+bool completed_run(const std::filesystem::path& summary, const std::string& variant, std::int64_t seed_offset, const std::string& request) {
   std::ifstream in(summary);
   if (!in) return false;
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   auto has = [&](const std::string& s) { return text.find(s) != std::string::npos; };
-  // Summaries written before --seed-offset existed name no offset: theirs was 0.
-  const bool offset_matches = has(fmt::format("\"seed_offset\": {},", seed_offset)) || (seed_offset == 0 && !has("\"seed_offset\""));
-  return has("\"interrupted\": false") && has(fmt::format("\"variant\": \"{}\"", variant)) && offset_matches;
+  return has("\"interrupted\": false") && has(fmt::format("\"variant\": \"{}\"", variant)) &&
+         has(fmt::format("\"seed_offset\": {},", seed_offset)) && has(fmt::format("\"request\": {},", request));
 }
 
 int spawn_and_wait(const std::vector<std::string>& argv, const std::filesystem::path& log) {
@@ -153,6 +159,10 @@ int compare_variants(const CompareArgs& args) {
     fmt::print(stderr, "error: --variants names no variant; give a comma-separated list, e.g. --variants bayes_av,audio_only\n");
     return kExitInvalid;
   }
+  if (std::set<std::string>(variants.begin(), variants.end()).size() != variants.size()) {
+    fmt::print(stderr, "error: --variants {} names a variant twice (its runs would share one folder); give each once\n", args.variants);
+    return kExitInvalid;
+  }
   std::set<std::string> defined{"base"};
   std::string pipeline_name;
   try {
@@ -207,19 +217,32 @@ int compare_variants(const CompareArgs& args) {
   std::atomic<std::size_t> next{0};
   std::mutex print;
   std::size_t done = 0;
+  g_interrupted = 0;
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   auto worker = [&] {
-    for (std::size_t i; (i = next++) < jobs.size();) {
+    for (std::size_t i; !g_interrupted && (i = next++) < jobs.size();) {
       Job& job = jobs[i];
       std::filesystem::create_directories(job.out);
-      const bool reused = args.resume && completed_run(job.out / "summary.json", job.variant, job.seed_offset);
-      std::vector<std::string> argv{
-          "percept",        "run",     args.pipeline.path, "--variant", job.variant, "--out",
-          job.out.string(), "--quiet", "--threads",        "1",         "--set",     "input=" + job.recording.string()};
-      // The --set values follow "--set input=…", which takes all that come after it.
-      argv.insert(argv.begin() + 2, {"--seed-offset", std::to_string(job.seed_offset)});
-      for (const auto& s : args.pipeline.sets) argv.push_back(s);
-      job.code = reused ? 0 : spawn_and_wait(argv, job.out / "run.log");
-      if (job.code == 0) {
+      std::vector<std::string> sets{"input=" + job.recording.string()};
+      sets.insert(sets.end(), args.pipeline.sets.begin(), args.pipeline.sets.end());
+      std::vector<std::string> argv{"percept",
+                                    "run",
+                                    args.pipeline.path,
+                                    "--seed-offset",
+                                    std::to_string(job.seed_offset),
+                                    "--variant",
+                                    job.variant,
+                                    "--out",
+                                    job.out.string(),
+                                    "--quiet",
+                                    "--threads",
+                                    "1",
+                                    "--set"};
+      // The --set values follow one "--set", which takes all that come after it.
+      argv.insert(argv.end(), sets.begin(), sets.end());
+      auto score = [&] {
+        job.error.clear();
         try {
           if (!std::filesystem::exists(job.out / "estimates.csv") && std::filesystem::exists(job.out / "clear_mot.json"))
             job.tracks = read_clear_mot_json(job.out / "clear_mot.json");
@@ -229,6 +252,16 @@ int compare_variants(const CompareArgs& args) {
         } catch (const std::exception& e) {
           job.error = e.what();
         }
+      };
+      bool reused =
+          args.resume && completed_run(job.out / "summary.json", job.variant, job.seed_offset, run_request_json(sets, args.pipeline.path));
+      if (reused) score();
+      if (reused && !job.error.empty()) reused = false;  // its outputs were damaged since: run it again
+      if (!reused) {
+        job.code = spawn_and_wait(argv, job.out / "run.log");
+        if (job.code == 0) score();
+      } else {
+        job.code = 0;
       }
       std::lock_guard lock(print);
       ++done;
@@ -242,6 +275,13 @@ int compare_variants(const CompareArgs& args) {
   std::vector<std::thread> threads;
   for (int j = 0; j < std::max(1, args.jobs); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (g_interrupted) {
+    fmt::print(stderr, "interrupted after {} of {} runs; nothing was compared. To go on, run the same command with --resume{}\n", done,
+               jobs.size(), args.pipeline.out.empty() ? fmt::format(" (the runs are in {})", out.string()) : "");
+    return 130;
+  }
   for (const auto& job : jobs)
     if (job.code != 0 || !job.error.empty()) {
       fmt::print(stderr, "error: {} run(s) failed; nothing was compared\n",
@@ -256,6 +296,7 @@ int compare_variants(const CompareArgs& args) {
   auto grouped_by = [&](const std::string& label) { return keys.count("*") || keys.count(label.substr(0, label.find('='))); };
   std::vector<std::string> conditions;
   std::map<std::string, std::vector<std::size_t>> members;  // condition -> recording indices
+  std::set<std::string> available;                          // the keys the recordings' conditions.json have
   for (std::size_t r = 0; r < recordings->size(); ++r) {
     std::vector<std::string> labels;
     try {
@@ -265,10 +306,23 @@ int compare_variants(const CompareArgs& args) {
       return kExitInvalid;
     }
     for (const auto& l : labels) {
+      if (l != "all") available.insert(l.substr(0, l.find('=')));
       if (l != "all" && !grouped_by(l)) continue;
       if (!members.count(l)) conditions.push_back(l);
       members[l].push_back(r);
     }
+  }
+  for (const auto& k : keys) {
+    if (k == "*" || available.count(k)) continue;
+    const std::string listed = available.empty() ? "none" : fmt::format("{}", fmt::join(available, ", "));
+    if (args.by != "condition") {
+      fmt::print(stderr, "error: --by {}: no recording's conditions.json has the key '{}'\n  fix: keys there: {} (or * for all)\n", args.by,
+                 k, listed);
+      return kExitInvalid;
+    }
+    fmt::print(stderr,
+               "note: the recordings' conditions.json have no key 'condition', so only 'all' is a column; --by KEY groups by one of: {}\n",
+               listed);
   }
   std::string command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
                                     args.split == "test" ? "" : " --split " + args.split);
@@ -280,7 +334,7 @@ int compare_variants(const CompareArgs& args) {
   auto column = [&](const std::string& c) { return keys.size() == 1 && !keys.count("*") && c != "all" ? c.substr(c.find('=') + 1) : c; };
   std::string csv = "metric,variant,condition,recordings,periods,value,difference,lo95,hi95\n";
   std::string md = fmt::format(
-      "```sh\n{}\n```\n\n{} recordings of `{}`{}.\n", command, recordings->size(),
+      "```sh\n{}\n```\n\n{} recording{} of `{}`{}.\n", command, recordings->size(), recordings->size() == 1 ? "" : "s",
       (std::filesystem::path(args.dataset) / args.split).string(),
       several_draws ? fmt::format(", each run with {} seed offsets and the runs of a recording pooled", offsets.size()) : std::string());
   // A table of one number per variant and seed offset, over all recordings: how much a result hangs on the draw.
@@ -343,14 +397,11 @@ int compare_variants(const CompareArgs& args) {
   for (std::size_t r = 0; r < recordings->size(); ++r)
     for (std::size_t v = 0; v < variants.size(); ++v)
       for (std::size_t s = 0; s < offsets.size(); ++s) per_recording[v][r].add(per_draw[job_index(r, v, s)]);
-  // The periods of a recording over every draw, in the same order for every variant (the pairs of a one-recording condition).
+  // The units of a one-recording condition: its periods, each over every draw.
   auto periods_of = [&](std::size_t r, std::size_t v) {
-    std::vector<ScoredPeriod> all;
-    for (std::size_t s = 0; s < offsets.size(); ++s) {
-      const auto& p = jobs[job_index(r, v, s)].periods;
-      all.insert(all.end(), p.begin(), p.end());
-    }
-    return all;
+    std::vector<const std::vector<ScoredPeriod>*> draws;
+    for (std::size_t s = 0; s < offsets.size(); ++s) draws.push_back(&jobs[job_index(r, v, s)].periods);
+    return periods_over_draws(draws);
   };
   auto pooled = [&](std::size_t v, const std::string& c) {
     Metrics m;
@@ -365,12 +416,7 @@ int compare_variants(const CompareArgs& args) {
     } else {
       const auto a = periods_of(recs[0], 0);
       const auto b = periods_of(recs[0], v);
-      for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
-        Metrics ma, mb;
-        ma.add(a[k]);
-        mb.add(b[k]);
-        units.push_back(def.unit(ma, mb));
-      }
+      for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) units.push_back(def.unit(a[k], b[k]));
     }
     return paired_bootstrap(units, args.resamples, args.seed);
   };

@@ -117,7 +117,7 @@ std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, c
     fmt::print(stderr,
                "warning: {} estimate(s) come after the truth's last row (t = {} s) and are not scored: is {} this run's recording?\n",
                beyond, format_seconds(truth.back().t), truth_csv.string());
-  std::size_t next_truth = 0, next_estimate = 0;
+  std::size_t next_truth = 0, next_estimate = 0, shadowed = 0;
   for (Timestamp end = period; end - period <= truth.back().t; end += period) {
     std::vector<TruthRow> rows;
     while (next_truth < truth.size() && truth[next_truth].t < end) rows.push_back(truth[next_truth++].row);
@@ -130,13 +130,21 @@ std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, c
     if (p.truth_deg) p.truth_bin = head_bins().bin_of(*p.truth_deg);
     while (next_estimate < estimates.size() && estimates[next_estimate].t <= end - period) ++next_estimate;
     const EstimateRow* chosen = nullptr;
-    while (next_estimate < estimates.size() && estimates[next_estimate].t <= end) chosen = &estimates[next_estimate++];
+    while (next_estimate < estimates.size() && estimates[next_estimate].t <= end) {
+      shadowed += chosen ? 1 : 0;
+      chosen = &estimates[next_estimate++];
+    }
     if (chosen) {
       p.estimate_deg = chosen->azimuth_head_deg;
       p.estimate_bin = chosen->bin.value_or(head_bins().bin_of(chosen->azimuth_head_deg));
     }
     out.push_back(p);
   }
+  if (shadowed > 0)
+    fmt::print(stderr,
+               "warning: {} estimate(s) are not scored: a later one falls in the same {} s period (each period scores its last "
+               "estimate); is the run's period {} s?\n",
+               shadowed, format_seconds(period), format_seconds(period));
   return out;
 }
 
@@ -175,6 +183,16 @@ Metrics summarize(const std::vector<ScoredPeriod>& periods) {
   Metrics m;
   for (const auto& p : periods) m.add(p);
   return m;
+}
+
+std::vector<Metrics> periods_over_draws(const std::vector<const std::vector<ScoredPeriod>*>& draws) {
+  std::vector<Metrics> units;
+  for (std::size_t s = 0; s < draws.size(); ++s) {
+    if (s == 0) units.resize(draws[s]->size());
+    units.resize(std::min(units.size(), draws[s]->size()));
+    for (std::size_t k = 0; k < units.size(); ++k) units[k].add((*draws[s])[k]);
+  }
+  return units;
 }
 
 std::vector<std::string> condition_labels(const std::filesystem::path& recording) {

@@ -73,6 +73,11 @@ struct Metrics {
 };
 Metrics summarize(const std::vector<ScoredPeriod>& periods);
 
+// The bootstrap units of one recording run several times (seed offsets): its k-th period summed over
+// the draws (as far as the shortest draw goes). The draws of one second are not independent seconds
+// (with a deterministic pipeline they are copies), so they are resampled together.
+std::vector<Metrics> periods_over_draws(const std::vector<const std::vector<ScoredPeriod>*>& draws);
+
 // The labels a recording is grouped by: "all", then "key=value" for each entry of the `conditions`
 // object of its conditions.json except `split` (none when the file is absent). Throws on a malformed
 // file.

@@ -12,6 +12,24 @@
 #include "recording.hpp"
 #include "simulate.hpp"
 
+namespace {
+
+// CLI11's NonNegativeNumber names the range up to DBL_MAX in 309 digits; this says what is wanted.
+const CLI::Validator kWholeNumberAtLeastZero(
+    [](std::string& text) {
+      std::size_t used = 0;
+      long long value = -1;
+      try {
+        value = std::stoll(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      return used == text.size() && value >= 0 ? std::string() : "'" + text + "' is not a whole number of 0 or more";
+    },
+    "INT>=0");
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace percept::cli;
   CLI::App app{"percept: run and inspect perception pipelines of plugins"};
@@ -23,7 +41,7 @@ int main(int argc, char** argv) {
     sub->add_option("--variant", a.variant, "a variant of the pipeline, several joined with + (a+b), or base");
     sub->add_option("--out", a.out, "the output folder (default out/<pipeline name>), the ${out} variable");
     sub->add_option("--seed-offset", a.seed_offset, "added to every node's `seed` of 0 or more: the same pipeline with other random draws")
-        ->check(CLI::NonNegativeNumber)
+        ->check(kWholeNumberAtLeastZero)
         ->capture_default_str();
   };
 
@@ -96,7 +114,7 @@ int main(int argc, char** argv) {
       ->add_option("--seed-offsets", compare.seed_offsets,
                    "run every variant once per offset (percept run --seed-offset), pooling the runs of each recording, e.g. 0,10,20")
       ->delimiter(',')
-      ->check(CLI::NonNegativeNumber)
+      ->check(kWholeNumberAtLeastZero)
       ->capture_default_str();
   compare_cmd->add_flag("--resume", compare.resume, "keep the runs an earlier compare into the same --out completed, run the rest");
   compare_cmd->add_option("--by", compare.by, "conditions.json keys whose values make the columns, comma-separated; * for every key")

@@ -74,11 +74,12 @@ double latency_mean_ms(const NodeStats& n) {
 
 std::string json_string(const std::string& s) { return scene::JsonWriter::quote(s); }
 
-// What every summary.json opens with: which pipeline, variant, draw and code ran.
+// What every summary.json opens with: which pipeline, variant, draw, request and code ran.
 std::string summary_head(const PreparedPipeline& p, const PipelineArgs& args) {
   return "{\n  \"pipeline\": " + json_string(p.loaded.file.name) + ",\n  \"file\": " + json_string(p.loaded.file.path.string()) +
          ",\n  \"variant\": " + json_string(args.variant.empty() ? "base" : args.variant) +
-         ",\n  \"seed_offset\": " + std::to_string(args.seed_offset) + ",\n  \"revision\": " + json_string(code_revision());
+         ",\n  \"seed_offset\": " + std::to_string(args.seed_offset) + ",\n  \"request\": " + run_request_json(args.sets, args.path) +
+         ",\n  \"revision\": " + json_string(code_revision());
 }
 
 void write_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args, const RunSummary& s) {
@@ -118,6 +119,15 @@ void write_failure_summary(const std::filesystem::path& file, const PreparedPipe
 }
 
 }  // namespace
+
+std::string run_request_json(const std::vector<std::string>& sets, const std::filesystem::path& pipeline) {
+  std::ifstream in(pipeline, std::ios::binary);
+  std::uint64_t hash = 14695981039346656037ull;
+  for (char c; in.get(c);) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  std::string list;
+  for (const auto& s : sets) list += (list.empty() ? "" : ", ") + json_string(s);
+  return fmt::format("{{\"sets\": [{}], \"pipeline_fnv1a\": \"{:016x}\"}}", list, hash);
+}
 
 int run_pipeline(const RunArgs& args) {
   PreparedPipeline p;

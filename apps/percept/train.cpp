@@ -4,10 +4,12 @@
 // node of the pipeline writes the same table file, starting afresh on the first recording and
 // accumulating on the others, and records the data set, the code revision and this command.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <set>
 
 #include "commands.hpp"
+#include "likelihood_tables.hpp"
 #include "revision.hpp"
 
 namespace percept::cli {
@@ -20,17 +22,47 @@ std::optional<std::vector<std::filesystem::path>> dataset_recordings(const std::
     return std::nullopt;
   }
   std::vector<std::filesystem::path> out;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
+  std::vector<std::filesystem::path> skipped;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (!entry.is_directory()) continue;
     // truth.csv: a speaker recording; gt.txt: a ceiling (tracking) recording (conventions.md).
-    if (entry.is_directory() && (std::filesystem::exists(entry.path() / "truth.csv") || std::filesystem::exists(entry.path() / "gt.txt")))
+    if (std::filesystem::exists(entry.path() / "truth.csv") || std::filesystem::exists(entry.path() / "gt.txt"))
       out.push_back(entry.path());
+    else
+      skipped.push_back(entry.path());
+  }
   std::sort(out.begin(), out.end());
+  std::sort(skipped.begin(), skipped.end());
+  for (const auto& s : skipped)
+    fmt::print(stderr, "warning: skipping '{}': it holds neither truth.csv nor gt.txt, so it is not a recording (conventions.md)\n",
+               s.string());
   if (out.empty()) {
     fmt::print(stderr, "error: '{}' holds no recording folder (a sub-folder with truth.csv or gt.txt)\n", dir.string());
     return std::nullopt;
   }
   return out;
 }
+
+namespace {
+
+// A row without samples is a true bin the training never saw the speaker in: the rules then read it
+// as flat (their smoothing), which is a table of less use than it looks.
+void warn_about_untrained_rows(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) return;
+  const fusion::LikelihoodTables t = fusion::load_likelihood_tables(file);
+  for (const auto& [name, table] : {std::pair{"audio", &t.audio}, {"vision", &t.vision}}) {
+    std::vector<std::string> empty;
+    for (std::size_t k = 0; k < table->samples.size(); ++k)
+      if (table->samples[k] == 0) empty.push_back(fmt::format("{} ({:g}–{:g}°)", k, t.edges_deg[k], t.edges_deg[k + 1]));
+    if (!empty.empty())
+      fmt::print(stderr,
+                 "warning: {}: the {} table has no samples in {} of its {} rows: true bin{} {}; the fusion rules read those rows as "
+                 "flat. Train on recordings with the speaker in every bin (algorithms.md §A6).\n",
+                 file.string(), name, empty.size(), table->samples.size(), empty.size() == 1 ? "" : "s", fmt::join(empty, ", "));
+  }
+}
+
+}  // namespace
 
 int train_pipeline(const TrainArgs& args) {
   const auto recordings = dataset_recordings(args.dataset, args.split);
@@ -86,8 +118,9 @@ int train_pipeline(const TrainArgs& args) {
     fmt::print(stderr, "[{}/{}] {}\n", i + 1, recordings->size(), rec.string());
     if (const int code = run_pipeline(run); code != kExitOk) return code;
   }
-  fmt::print("trained on {} recordings of {}: {} (heat maps next to it)\n", recordings->size(),
+  fmt::print("trained on {} recording{} of {}: {} (heat maps next to it)\n", recordings->size(), recordings->size() == 1 ? "" : "s",
              (std::filesystem::path(args.dataset) / args.split).string(), tables);
+  warn_about_untrained_rows(tables);
   return kExitOk;
 }
 

@@ -4,6 +4,8 @@
 // without hypotheses.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -62,7 +64,14 @@ class ClearMot final : public Node {
     ground_truth_path_ = ctx.param<std::string>("ground_truth");
     fps_ = ctx.param<double>("fps");
     path_ = ctx.param<std::string>("path");
-    truth_ = group_by_frame(read_mot_file(ground_truth_path_));
+    const std::vector<MotRow> rows = read_mot_file(ground_truth_path_);
+    const int target = ctx.param<int>("target_id");
+    if (target != 0 && std::none_of(rows.begin(), rows.end(), [&](const MotRow& r) { return r.id == target; }))
+      ctx.fail(
+          fmt::format("parameter 'ground_truth': '{}' has no row for target id {} ({} rows): there is nothing to score; "
+                      "is it the recording's gt.txt? (target_id: 0 scores every object)",
+                      ground_truth_path_, target, rows.size()));
+    truth_ = group_by_frame(rows);
     next_truth_ = truth_.begin();
     const std::string rule = ctx.param<std::string>("rule");
     MatchRule match;

@@ -149,6 +149,41 @@ TEST_F(EvalMetrics, ConditionLabelsComeFromConditionsJson) {
   EXPECT_THROW(condition_labels(dir_), std::runtime_error);
 }
 
+// A deterministic pipeline run with two seed offsets gives each second twice. Pooled per second,
+// the copies change no ratio, so the paired bootstrap gives the interval of one draw, not a narrower
+// one (pooling the copies as more seconds would shrink it by about √2).
+TEST(PairedBootstrap, CopiesOfOneDrawGiveTheIntervalOfOneDraw) {
+  std::vector<ScoredPeriod> a, b;
+  for (int k = 0; k < 12; ++k) {
+    ScoredPeriod p;
+    p.present = true;
+    p.truth_deg = 90;
+    p.truth_bin = 9;
+    p.estimate_deg = k % 3 ? 90.0 : 130.0;  // a right in 8 of 12
+    p.estimate_bin = k % 3 ? 9 : 13;
+    a.push_back(p);
+    p.estimate_deg = k % 4 ? 90.0 : 130.0;  // b right in 9 of 12
+    p.estimate_bin = k % 4 ? 9 : 13;
+    b.push_back(p);
+  }
+  auto interval = [](const std::vector<Metrics>& ua, const std::vector<Metrics>& ub) {
+    std::vector<PairedUnit> units;
+    for (std::size_t k = 0; k < ua.size(); ++k)
+      units.push_back({double(ua[k].within_10), double(ua[k].periods), double(ub[k].within_10), double(ub[k].periods)});
+    return paired_bootstrap(units, 2000, 5);
+  };
+  const auto one = interval(periods_over_draws({&a}), periods_over_draws({&b}));
+  const auto two_a = periods_over_draws({&a, &a}), two_b = periods_over_draws({&b, &b});
+  ASSERT_EQ(two_a.size(), 12u);
+  EXPECT_EQ(two_a[0].periods, 2);
+  const auto two = interval(two_a, two_b);
+  EXPECT_NEAR(one.difference, 0.75 - 8.0 / 12, 1e-12);
+  EXPECT_DOUBLE_EQ(two.difference, one.difference);
+  EXPECT_DOUBLE_EQ(two.lo, one.lo);
+  EXPECT_DOUBLE_EQ(two.hi, one.hi);
+  EXPECT_LT(one.lo, 0.0);  // 12 seconds do not tell these two apart
+}
+
 TEST(PairedBootstrap, ConstantDifferenceGivesADegenerateInterval) {
   // Every unit: variant a right 1 of 2, variant b right 2 of 2 → difference 0.5 in every resample.
   const std::vector<PairedUnit> units(30, PairedUnit{1, 2, 2, 2});

@@ -90,6 +90,7 @@ TEST_F(FusionCli, TrainThenCompareVariantsOnTheTestSplit) {
   EXPECT_GT(tables.audio.samples[4], 0);   // 45° is bin 4
   EXPECT_GT(tables.audio.samples[13], 0);  // 135° is bin 13
   EXPECT_EQ(tables.audio.samples[9], 0);
+  EXPECT_THAT(train.err, HasSubstr("the audio table has no samples in 16 of its 18 rows: true bins 0 (0–10°), 1 (10–20°)"));
   EXPECT_EQ(tables.provenance.at("dataset"), "data");
   EXPECT_EQ(tables.provenance.at("recordings"), "train/r045,train/r135");
   EXPECT_THAT(tables.provenance.at("command"), HasSubstr("percept train pipeline.yaml --variant train --dataset data"));
@@ -164,6 +165,43 @@ TEST_F(FusionCli, SeedOffsetsRunEveryVariantOncePerOffsetAndPoolThem) {
   const Result twice = cli("compare pipeline.yaml --variants base --dataset data --seed-offsets 0,0");
   EXPECT_EQ(twice.code, 2);
   EXPECT_THAT(twice.err, HasSubstr("names an offset twice"));
+}
+
+TEST_F(FusionCli, ResumeKeepsOnlyRunsMadeWithTheSameRequest) {
+  const std::string base = "compare pipeline.yaml --variants base --dataset data --out out/resume";
+  ASSERT_EQ(cli(base).code, 0);
+  const Result kept = cli(base + " --resume");
+  ASSERT_EQ(kept.code, 0) << kept.err;
+  EXPECT_THAT(kept.err, HasSubstr("[2/2] base on b135: ok (kept from an earlier run)"));
+  // Another --set: every run is made again.
+  const Result changed = cli(base + " --resume --set gate.margin_db=30");
+  ASSERT_EQ(changed.code, 0) << changed.err;
+  EXPECT_THAT(changed.err, Not(HasSubstr("kept")));
+  // A run whose estimates were damaged since is made again; the others are kept.
+  ASSERT_EQ(cli(base + " --resume").code, 0);  // back to the first request
+  std::ofstream(*dir_ / "out/resume/runs/base/a045/estimates.csv") << "t,azimuth_head_deg,azimuth_body_deg,confidence\n1,4";
+  const Result damaged = cli(base + " --resume");
+  ASSERT_EQ(damaged.code, 0) << damaged.err;
+  EXPECT_THAT(damaged.err, HasSubstr("base on a045: ok\n"));
+  EXPECT_THAT(damaged.err, HasSubstr("base on b135: ok (kept from an earlier run)"));
+}
+
+TEST_F(FusionCli, CompareRefusesWhatItCannotGroupOrNamesTwiceAndSaysWhatItSkips) {
+  const Result by = cli("compare pipeline.yaml --variants base --dataset data --by sied");
+  EXPECT_EQ(by.code, 2);
+  EXPECT_THAT(by.err, HasSubstr("no recording's conditions.json has the key 'sied'"));
+  EXPECT_THAT(by.err, HasSubstr("keys there: side"));
+  const Result twice = cli("compare pipeline.yaml --variants base,weighted,base --dataset data");
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_THAT(twice.err, HasSubstr("names a variant twice"));
+  const Result offset = cli("compare pipeline.yaml --variants base --dataset data --seed-offsets -1");
+  EXPECT_EQ(offset.code, 2);
+  EXPECT_THAT(offset.err, HasSubstr("'-1' is not a whole number of 0 or more"));
+  fs::create_directories(*dir_ / "data/test/notes");
+  const Result skipped = cli("compare pipeline.yaml --variants base --dataset data --out out/skipped");
+  fs::remove_all(*dir_ / "data/test/notes");
+  ASSERT_EQ(skipped.code, 0) << skipped.err;
+  EXPECT_THAT(skipped.err, HasSubstr("skipping '" + std::string("data/test/notes") + "': it holds neither truth.csv nor gt.txt"));
 }
 
 TEST_F(FusionCli, UnknownVariantIsAnErrorListingTheValidNames) {

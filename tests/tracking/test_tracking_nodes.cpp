@@ -105,6 +105,20 @@ TEST_F(TrackingNodes, EmptyGroundTruthAndNoTracksWriteUndefinedMetricsAsNull) {
   EXPECT_EQ(m["num_frames"].as<int>(), 0);
 }
 
+TEST_F(TrackingNodes, GroundTruthWithoutTheTargetIsAnErrorAtOpen) {
+  const auto dir = fresh_temp_dir("clear_mot");
+  std::ofstream(dir / "gt.txt") << "1,2,10,10,20,40,1,-1,-1,-1\n1,100,50,50,40,40,1,-1,-1,-1\n";  // a distracter and the robot
+  NodeHarness h("clear_mot",
+                {{"ground_truth", (dir / "gt.txt").string()}, {"fps", "25"}, {"target_id", "1"}, {"path", (dir / "m.json").string()}});
+  try {
+    h.run();
+    FAIL() << "a ground truth without the target was scored";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("has no row for target id 1 (2 rows)"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.json"));
+}
+
 TEST_F(TrackingNodes, MalformedGroundTruthFailsTheRunNamingFileAndLine) {
   const auto dir = fresh_temp_dir("clear_mot");
   std::ofstream(dir / "gt.txt") << "1,1,10,10,20,40,1,-1,-1,-1\n2,1,ten,10,20,40,1,-1,-1,-1\n";
