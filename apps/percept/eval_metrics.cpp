@@ -36,6 +36,7 @@ std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path) {
   };
   std::string line;
   if (!std::getline(in, line)) throw fail(1, 1, "the estimates file is empty; it needs a header with t, azimuth_head_deg and evidence");
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark, as some editors write
   const auto header = csv_cells(line);
   std::map<std::string, std::size_t> col;
   for (std::size_t i = 0; i < header.size(); ++i) col.emplace(header[i].first, i);
@@ -60,7 +61,11 @@ std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path) {
     if (last && *ns == *last) throw fail(number, t.second, fmt::format("two estimates at t = {} s: a run writes one per period", t.first));
     last = ns;
     const auto& az = cells[col.at("azimuth_head_deg")];
-    const std::string evidence = cells[col.at("evidence")].first;
+    const auto& evidence_cell = cells[col.at("evidence")];
+    const std::string evidence = evidence_cell.first;
+    if (evidence != "audio" && evidence != "vision" && evidence != "both" && evidence != "none")
+      throw fail(number, evidence_cell.second,
+                 fmt::format("evidence must be audio, vision, both or none, got '{}' (a row cut short?)", evidence));
     if (az.first.empty() || evidence == "none") continue;
     auto number_of = [&](const std::pair<std::string, int>& cell, const char* what) {
       char* end = nullptr;
@@ -78,7 +83,14 @@ std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path) {
     r.evidence = evidence;
     if (col.count("confidence") && !cells[col.at("confidence")].first.empty())
       r.confidence = number_of(cells[col.at("confidence")], "confidence");
-    if (col.count("bin") && !cells[col.at("bin")].first.empty()) r.bin = static_cast<int>(number_of(cells[col.at("bin")], "bin"));
+    if (col.count("bin") && !cells[col.at("bin")].first.empty()) {
+      const auto& cell = cells[col.at("bin")];
+      const double bin = number_of(cell, "bin");
+      if (bin != std::floor(bin) || bin < -1 || bin >= head_bins().bins())
+        throw fail(number, cell.second,
+                   fmt::format("bin must be a whole number from -1 to {}, got '{}'", head_bins().bins() - 1, cell.first));
+      r.bin = static_cast<int>(bin);
+    }
     rows.push_back(r);
   }
   return rows;

@@ -110,7 +110,9 @@ std::vector<MotRow> read_mot_file(const std::string& path) {
   if (!in) throw MotFormatError(fmt::format("cannot read the MOTChallenge file '{}'", path));
   std::stringstream text;
   text << in.rdbuf();
-  return parse_mot(text.str(), path);
+  std::string content = text.str();
+  if (content.rfind("\xEF\xBB\xBF", 0) == 0) content.erase(0, 3);  // a UTF-8 byte-order mark, as some editors write
+  return parse_mot(content, path);
 }
 
 std::string format_mot_row(const MotRow& r) {

@@ -141,6 +141,25 @@ TEST_F(EvalMetrics, EstimatesWithoutRequiredColumnsOrWithBadCellsAreErrors) {
       std::runtime_error);
 }
 
+TEST_F(EvalMetrics, ARowCutShortOrABinOutsideTheHistogramIsAnError) {
+  auto error_of = [&](const std::string& header_and_rows) {
+    std::ofstream(dir_ / "estimates.csv") << header_and_rows;
+    try {
+      read_estimates_csv(dir_ / "estimates.csv");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string header = "t,azimuth_head_deg,azimuth_body_deg,confidence,evidence\n";
+  EXPECT_THAT(error_of(header + "1,40,,0.5,audio\n2,41,,0.5,au"),
+              HasSubstr("estimates.csv:3:11: evidence must be audio, vision, both or none, got 'au'"));
+  EXPECT_THAT(error_of("t,azimuth_head_deg,azimuth_body_deg,confidence,evidence,bin\n1,40,,0.5,audio,99\n"),
+              HasSubstr("estimates.csv:2:17: bin must be a whole number from -1 to 17, got '99'"));
+  // A byte-order mark before the header is not part of the first column's name.
+  EXPECT_EQ(error_of("\xEF\xBB\xBF" + header + "1,40,,0.5,audio\n"), "no error");
+}
+
 TEST_F(EvalMetrics, ConditionLabelsComeFromConditionsJson) {
   std::ofstream(dir_ / "conditions.json")
       << R"({"scene": "x", "snr_db": 0, "conditions": {"lighting": "night", "split": "test"}, "noise": []})";

@@ -81,6 +81,7 @@ std::vector<TruthSample> read_truth_csv(const std::filesystem::path& path) {
   if (!std::getline(in, line))
     throw fail(1, 1, "the truth file is empty; it needs the header " + fmt::format("{}", fmt::join(kTruthColumns, ",")));
   if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark, as some editors write
   const auto header = cells(line);
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < header.size(); ++i) index.emplace(header[i].first, i);
