@@ -33,6 +33,7 @@
 #include "commands.hpp"
 #include "compare_bootstrap.hpp"
 #include "compare_tracks.hpp"
+#include "csv_cells.hpp"
 #include "eval_faces.hpp"
 #include "eval_plots.hpp"
 #include "eval_report.hpp"
@@ -123,6 +124,13 @@ const MetricDef kMetrics[] = {
 std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+// A table cell: a `|` in a condition's value would start another column.
+std::string markdown_cell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
   return out;
 }
 
@@ -431,7 +439,7 @@ int compare_variants(const CompareArgs& args) {
     md += fmt::format("\n**{}**{}\n\n| variant |", def.title, def.percent ? " (differences in percentage points)" : "");
     html_tables += fmt::format("<h2>{}</h2>\n<table><tr><th>variant</th>", html_escape(def.title));
     for (const auto& c : conditions) {
-      md += fmt::format(" {} |", column(c));
+      md += fmt::format(" {} |", markdown_cell(column(c)));
       html_tables += fmt::format("<th>{} <small>({} rec.)</small></th>", html_escape(column(c)), members[c].size());
     }
     md += "\n|---|";
@@ -453,7 +461,7 @@ int compare_variants(const CompareArgs& args) {
         md += " " + cell + " |";
         html_tables += fmt::format("<td>{}</td>", html_escape(cell));
         auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.6f}", x) : std::string(); };
-        csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", def.name, variants[v], c, members[c].size(), m.periods, num(value),
+        csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", def.name, variants[v], csv_field(c), members[c].size(), m.periods, num(value),
                            num(d.difference), num(d.lo), num(d.hi));
       }
       md += "\n";

@@ -10,4 +10,7 @@ namespace percept::cli {
 
 std::vector<std::pair<std::string, int>> csv_cells(const std::string& line);
 
+// `text` as one CSV cell: quoted (RFC 4180) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text);
+
 }  // namespace percept::cli

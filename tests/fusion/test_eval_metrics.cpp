@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "compare_bootstrap.hpp"
+#include "csv_cells.hpp"
 #include "eval_metrics.hpp"
 #include "pipeline_runner.hpp"
 
@@ -201,6 +202,14 @@ TEST(PairedBootstrap, CopiesOfOneDrawGiveTheIntervalOfOneDraw) {
   EXPECT_DOUBLE_EQ(two.lo, one.lo);
   EXPECT_DOUBLE_EQ(two.hi, one.hi);
   EXPECT_LT(one.lo, 0.0);  // 12 seconds do not tell these two apart
+}
+
+TEST(CsvField, AConditionValueWithCommasAndQuotesReadsBackAsOneCell) {
+  const std::string value = R"(a,b "q" | pipe)";
+  const auto cells = csv_cells("x," + csv_field(value) + ",1");
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_EQ(cells[1].first, value);
+  EXPECT_EQ(csv_field("day"), "day");
 }
 
 TEST(PairedBootstrap, ConstantDifferenceGivesADegenerateInterval) {

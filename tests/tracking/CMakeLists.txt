@@ -28,6 +28,7 @@ add_dependencies(test_ksera_localization percept_tracking percept_vision)
 percept_test(test_compare_tracks unit
   test_compare_tracks.cpp
   ${PROJECT_SOURCE_DIR}/apps/percept/compare_tracks.cpp
+  ${PROJECT_SOURCE_DIR}/apps/percept/csv_cells.cpp
   ${PROJECT_SOURCE_DIR}/apps/percept/compare_bootstrap.cpp)
 target_include_directories(test_compare_tracks PRIVATE ${PROJECT_SOURCE_DIR}/apps/percept)
 
