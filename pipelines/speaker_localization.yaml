@@ -14,6 +14,11 @@
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA \
 #       --variants weighted_sum,bayes_filter,bayes_av,product_av,product,max,audio_only,vision_only,face_baseline,block,audio_count
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA --seconds in_view --variants vision_only,vision_every_object,face_baseline
+#   percept compare pipelines/speaker_localization.yaml --dataset DATA --variants weighted_sum,with_faces,face_baseline,audio_only,vision_only
+#
+# `with_faces` (beyond the seed) mixes the face detector's histogram into the proto-objects' (histogram_mix,
+# objects_weight 0.5, chosen on val/): the most accurate variant on test/ (docs/results.md), but about
+# 0.3× real time on one core, so not the default.
 #
 # The base (default) rule is `weighted_sum`, chosen on val/ for the best accuracy within ±10° over all
 # conditions (docs/results.md); the seed's own rule is the `bayes_av` variant. The trained rules read
