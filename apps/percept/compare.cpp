@@ -275,9 +275,10 @@ int compare_variants(const CompareArgs& args) {
       ++done;
       fmt::print(stderr, "[{}/{}] {}{} on {}: {}\n", done, jobs.size(), job.variant,
                  several_draws ? fmt::format(" (seed +{})", job.seed_offset) : "", job.recording.filename().string(),
-                 job.code != 0       ? fmt::format("failed (exit {}; see {})", job.code, (job.out / "run.log").string())
-                 : job.error.empty() ? (reused ? "ok (kept from an earlier run)" : "ok")
-                                     : job.error);
+                 job.code == 130 && g_interrupted ? std::string("interrupted")
+                 : job.code != 0                  ? fmt::format("failed (exit {}; see {})", job.code, (job.out / "run.log").string())
+                 : job.error.empty()              ? (reused ? "ok (kept from an earlier run)" : "ok")
+                                                  : job.error);
     }
   };
   std::vector<std::thread> threads;
