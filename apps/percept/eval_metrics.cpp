@@ -9,6 +9,7 @@
 #include <boost/property_tree/ptree.hpp>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <stdexcept>
 
 #include "csv_cells.hpp"
@@ -217,9 +218,20 @@ std::vector<std::string> condition_labels(const std::filesystem::path& recording
   } catch (const boost::property_tree::json_parser_error& e) {
     throw std::runtime_error(fmt::format("{}:{}: {}", file.string(), e.line(), e.message()));
   }
-  if (const auto c = tree.get_child_optional("conditions"))
-    for (const auto& [key, value] : *c)
-      if (value.empty() && key != "split") labels.push_back(key + "=" + value.data());  // the split is the folder
+  const bool top_is_object = std::none_of(tree.begin(), tree.end(), [](const auto& child) { return child.first.empty(); });
+  const auto c = tree.get_child_optional("conditions");
+  if (top_is_object && !c) return labels;  // a scene without conditions: only "all"
+  if (!top_is_object || (c->empty() && !c->data().empty()))
+    throw std::runtime_error(
+        fmt::format("{}: expected an object {{\"conditions\": {{\"key\": \"value\", …}}}} (conventions.md)", file.string()));
+  std::set<std::string> seen;
+  for (const auto& [key, value] : *c) {
+    if (key.empty() || !value.empty())
+      throw std::runtime_error(fmt::format("{}: every condition must be a \"key\": value pair with a single value{}", file.string(),
+                                           key.empty() ? std::string() : ", but '" + key + "' holds a list or an object"));
+    if (!seen.insert(key).second) throw std::runtime_error(fmt::format("{}: the condition '{}' is given twice", file.string(), key));
+    if (key != "split") labels.push_back(key + "=" + value.data());  // the split is the folder
+  }
   return labels;
 }
 

@@ -167,6 +167,21 @@ TEST_F(EvalMetrics, ConditionLabelsComeFromConditionsJson) {
   EXPECT_EQ(condition_labels(dir_), (std::vector<std::string>{"all", "lighting=night"}));  // the split is the folder
   std::ofstream(dir_ / "conditions.json") << "{\"conditions\": ";
   EXPECT_THROW(condition_labels(dir_), std::runtime_error);
+  std::ofstream(dir_ / "conditions.json") << R"({"scene": "x"})";
+  EXPECT_EQ(condition_labels(dir_), std::vector<std::string>{"all"});
+  auto error_of = [&](const std::string& json) {
+    std::ofstream(dir_ / "conditions.json") << json;
+    try {
+      condition_labels(dir_);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error_of("[1, 2, 3]"), HasSubstr("conditions.json: expected an object"));
+  EXPECT_THAT(error_of(R"({"conditions": "day"})"), HasSubstr("conditions.json: expected an object"));
+  EXPECT_THAT(error_of(R"({"conditions": {"lighting": ["day", "night"]}})"), HasSubstr("'lighting' holds a list or an object"));
+  EXPECT_THAT(error_of(R"({"conditions": {"a": "b", "a": "c"}})"), HasSubstr("the condition 'a' is given twice"));
 }
 
 // A deterministic pipeline run with two seed offsets gives each second twice. Pooled per second,
