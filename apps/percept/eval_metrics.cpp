@@ -140,6 +140,7 @@ std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, c
     p.truth_deg = pt.azimuth_head_deg;
     const bool counted = scored == ScoredSeconds::kInView ? pt.in_view : scored == ScoredSeconds::kSpeaking ? pt.speaking : pt.present();
     p.present = counted && pt.azimuth_head_deg.has_value();
+    p.nobody = !pt.present();  // seconds with the speaker but out of the scored ones, or of unknown azimuth, are not scored
     if (p.truth_deg) p.truth_bin = head_bins().bin_of(*p.truth_deg);
     while (next_estimate < estimates.size() && estimates[next_estimate].t <= end - period) ++next_estimate;
     const EstimateRow* chosen = nullptr;
@@ -163,7 +164,7 @@ std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, c
 
 void Metrics::add(const ScoredPeriod& p) {
   if (!p.present) {
-    false_estimates += p.estimate_deg ? 1 : 0;
+    false_estimates += p.nobody && p.estimate_deg ? 1 : 0;
     return;
   }
   ++periods;

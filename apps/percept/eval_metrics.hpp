@@ -44,7 +44,8 @@ std::string scored_seconds_note(ScoredSeconds scored);
 // One period of a run against the truth.
 struct ScoredPeriod {
   Timestamp end = 0;
-  bool present = false;                   // speaker present with a known azimuth
+  bool present = false;                   // a scored second: the speaker counted (--seconds) with a known azimuth
+  bool nobody = false;                    // no speaker at all (an estimate here is a false one)
   std::optional<double> truth_deg;        // median head-frame azimuth
   std::optional<double> estimate_deg;     // the period's estimate, if any
   int truth_bin = -1, estimate_bin = -1;  // bins of 10° over 0–180° (the histograms' bins)

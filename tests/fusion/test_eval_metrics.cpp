@@ -70,10 +70,15 @@ TEST_F(EvalMetrics, TheScoredSecondsCanBeThoseInViewOrThoseSpeaking) {
   EXPECT_EQ(present.periods, 5);
   EXPECT_EQ(in_view.periods, 3);
   EXPECT_DOUBLE_EQ(in_view.one_bin_accuracy(), 1.0 / 3);  // 95 right, 60 three bins off, then none
-  EXPECT_EQ(in_view.false_estimates, 2);                  // the first two seconds are not in view
+  EXPECT_EQ(in_view.false_estimates, 0);  // the first two seconds are not in view, but the speaker talks: not scored, not false
   EXPECT_EQ(speaking.periods, 3);
   EXPECT_DOUBLE_EQ(speaking.accuracy_10(), 1.0);
-  EXPECT_EQ(speaking.false_estimates, 1);
+  EXPECT_EQ(speaking.false_estimates, 0);  // the fourth second's speaker is silent but in view
+  // A second whose azimuth the truth does not know is not scored at all, and its estimate is not false.
+  std::ofstream(dir_ / "truth.csv") << kTruthHeader << "0,,,,1,1,0\n0.5,,,,1,1,0\n";
+  const Metrics unknown = summarize(score_run(read_estimates_csv(write_estimates("1,95,,1,audio\n")), dir_ / "truth.csv"));
+  EXPECT_EQ(unknown.periods, 0);
+  EXPECT_EQ(unknown.false_estimates, 0);
   EXPECT_EQ(parse_scored_seconds("in_view"), ScoredSeconds::kInView);
   EXPECT_THROW(parse_scored_seconds("inview"), std::invalid_argument);
 }
