@@ -383,9 +383,25 @@ int compare_variants(const CompareArgs& args) {
       for (std::size_t r = 0; r < recordings->size(); ++r) t.add(*jobs[job_index(r, v, s)].tracks);
       return t.mota();
     });
+    // MOTA can fall far below 0 (more errors than objects); the chart starts at 0, the tables say the rest.
+    std::vector<std::vector<double>> mota(columns.size(), std::vector<double>(variants.size()));
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        ClearMotTotals t;
+        for (std::size_t r : column_members[c]) t.add(totals[v][r]);
+        mota[c][v] = std::isfinite(t.mota()) ? std::max(0.0, t.mota()) : NAN;
+      }
+    const cv::Mat chart = bar_chart("MOTA (below 0 drawn as 0)", "MOTA", 1.0, columns, variants, mota);
+    write_png(chart, out / "mota.png");
     write_text_file((out / "compare.csv").string(), csv);
     write_text_file((out / "compare.md").string(), md);
-    fmt::print("{}\nwritten to {} (compare.csv, compare.md)\n", md, out.string());
+    write_text_file(
+        (out / "report.html").string(),
+        fmt::format("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>percept compare: {}</title></head><body>\n"
+                    "<h1>{}: {}</h1>\n<p><img alt=\"mota.png\" src=\"data:image/png;base64,{}\"></p>\n<pre>{}</pre>\n</body></html>\n",
+                    html_escape(pipeline_name), html_escape(pipeline_name), html_escape(args.variants), png_base64(chart),
+                    html_escape(md)));
+    fmt::print("{}\nwritten to {} (compare.csv, compare.md, report.html, mota.png)\n", md, out.string());
     return kExitOk;
   }
   if (std::any_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.tracks.has_value(); })) {

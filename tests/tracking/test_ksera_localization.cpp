@@ -130,6 +130,21 @@ TEST_F(KseraLocalization, PersonTrackNeverSitsOnTheMovingRobot) {
   EXPECT_GT(tracked, scene_.frames / 2);
 }
 
+// `percept compare` on a tracking pipeline: CLEAR MOT counts pooled per variant, and a report to open.
+TEST_F(KseraLocalization, CompareOfTrackerVariantsWritesTablesAndAReport) {
+  scene_.write(root_ / "data" / "test" / "r1");
+  const auto out = root_ / "cmp";
+  const std::string command = "cd '" + root_.string() + "' && PERCEPT_PLUGIN_PATH='" + PERCEPT_PLUGIN_DIR + "' '" + PERCEPT_CLI +
+                              "' compare '" + PERCEPT_SOURCE_DIR + "/pipelines/ksera_localization.yaml' --variants motion_only,product" +
+                              " --dataset data --out cmp --set camera= model=shape_nn.yml patch=32 nn_patch=32 box=32 match_rule=iou" +
+                              " > cmp.log 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_file(root_ / "cmp.log");
+  EXPECT_NE(read_file(out / "compare.md").find("| motion_only |"), std::string::npos);
+  EXPECT_NE(read_file(out / "compare.csv").find("mota,product,all,1,"), std::string::npos) << read_file(out / "compare.csv");
+  EXPECT_NE(read_file(out / "report.html").find("data:image/png;base64,"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out / "mota.png"));
+}
+
 TEST_F(KseraLocalization, RobotFilterRecoversItsHeadingFromCommandedMotion) {
   const auto out = run("");
   const auto robot = scene_.robot_path();
