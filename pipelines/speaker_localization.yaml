@@ -17,8 +17,9 @@
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA --variants weighted_sum,with_faces,face_baseline,audio_only,vision_only
 #
 # `with_faces` (beyond the seed) mixes the face detector's histogram into the proto-objects' (histogram_mix,
-# objects_weight 0.5, chosen on val/): the most accurate variant on test/ (docs/results.md), but about
-# 0.3× real time on one core, so not the default.
+# objects_weight 0.5, chosen on val/): the most accurate variant on test/ (docs/results.md), but the
+# face detector is far below real time on one core (0.2×; 0.55× with `+faces_at_10hz`, as accurate on
+# test/), so it is not the default.
 #
 # The base (default) rule is `weighted_sum`, chosen on val/ for the best accuracy within ±10° over all
 # conditions (docs/results.md); the seed's own rule is the `bayes_av` variant. The trained rules read
@@ -153,6 +154,11 @@ variants:
         inputs: {a: visual_hist.histogram, b: face_hist.histogram}
         params: {weight_a: "${objects_weight}"}
       fusion: {inputs: {vision: vision_mix.histogram}}
+  faces_at_10hz:
+    doc: "the face detector on 10 frames a second (throttle), the seed's camera rate and a third of the cost at 30 fps; with face_baseline or with_faces"
+    nodes:
+      face_frames: {type: throttle, inputs: {in: video.image}, params: {period: 0.1}}
+      faces: {type: face_detector, inputs: {image: face_frames.out}}
   audio_count:
     doc: the audio histogram as the seed's §A3 counts it, every gated window once (the base weighs each by its GCC confidence)
     nodes:

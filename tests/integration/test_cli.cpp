@@ -455,6 +455,19 @@ TEST_F(Cli, GraphPrintsDotWithEveryEdge) {
   EXPECT_THAT(r.out, Not(HasSubstr("\"thin\"")));
 }
 
+// Every shipped pipeline, and each of its variants on its own, builds (its recordings need not exist).
+TEST_F(Cli, EveryShippedPipelineAndVariantIsValid) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(PERCEPT_SOURCE_DIR) / "pipelines")) {
+    if (entry.path().extension() != ".yaml") continue;
+    Result r = Percept("validate '" + entry.path().string() + "'");
+    EXPECT_EQ(r.code, 0) << Show(r);
+    EXPECT_THAT(r.out, HasSubstr(": valid (")) << Show(r);
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+}
+
 TEST_F(Cli, VariantsListsBaseAndEveryVariant) {
   Result r = Percept("variants '" + kToneDemo + "'");
   ASSERT_EQ(r.code, 0) << Show(r);
