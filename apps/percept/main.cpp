@@ -116,7 +116,9 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(kWholeNumberAtLeastZero)
       ->capture_default_str();
-  compare_cmd->add_flag("--resume", compare.resume, "keep the runs an earlier compare into the same --out completed, run the rest");
+  compare_cmd->add_flag(
+      "--resume", compare.resume,
+      "keep the runs an earlier compare into the same --out completed with the same --set values and pipeline file, run the rest");
   compare_cmd->add_option("--by", compare.by, "conditions.json keys whose values make the columns, comma-separated; * for every key")
       ->capture_default_str();
   compare_cmd->add_option("--period", compare.period, "the estimates' period in seconds")
