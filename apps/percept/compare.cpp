@@ -127,13 +127,6 @@ std::string html_escape(const std::string& s) {
   return out;
 }
 
-// A table cell: a `|` in a condition's value would start another column.
-std::string markdown_cell(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
 std::vector<std::string> split_names(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;

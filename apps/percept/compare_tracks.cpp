@@ -75,7 +75,7 @@ std::string tracks_markdown(const std::vector<std::string>& variants, const std:
       "\n**MOTA** (CLEAR MOT on the target, rule {}, {}; differences in percentage points to `{}` with paired bootstrap 95% "
       "intervals over the recordings)\n\n| variant |",
       any.rule, any.gate, variants[0]);
-  for (const auto& c : columns) md += fmt::format(" {} |", c);
+  for (const auto& c : columns) md += fmt::format(" {} |", markdown_cell(c));
   md += "\n|---|";
   for (std::size_t c = 0; c < columns.size(); ++c) md += "---:|";
   md += "\n";
@@ -112,8 +112,8 @@ std::string tracks_markdown(const std::vector<std::string>& variants, const std:
         variants[v], any.rule == "iou" ? "1 - IoU" : "m");
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const ClearMotTotals t = pooled(v, c);
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", columns[c], members[c].size(), t.frames, t.misses, t.false_positives,
-                        t.switches, percent(t.mota()), std::isfinite(t.motp()) ? fmt::format("{:.3f}", t.motp()) : "-");
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", markdown_cell(columns[c]), members[c].size(), t.frames, t.misses,
+                        t.false_positives, t.switches, percent(t.mota()), std::isfinite(t.motp()) ? fmt::format("{:.3f}", t.motp()) : "-");
     }
   }
   return md;

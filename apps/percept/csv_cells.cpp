@@ -38,4 +38,10 @@ std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
+std::string markdown_cell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
 }  // namespace percept::cli

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "csv_cells.hpp"
 #include "eval_plots.hpp"
 
 namespace percept::cli {
@@ -17,7 +18,7 @@ std::string metrics_csv_header() {
 
 std::string metrics_csv_row(const std::string& label, const Metrics& m) {
   auto num = [](double v) { return std::isfinite(v) ? fmt::format("{:.6f}", v) : std::string(); };
-  return fmt::format("{},{},{},{},{},{},{},{},{}\n", label, m.periods, m.estimated, num(m.mae_deg()), num(m.accuracy_10()),
+  return fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_field(label), m.periods, m.estimated, num(m.mae_deg()), num(m.accuracy_10()),
                      num(m.bin_accuracy()), num(m.one_bin_accuracy()), num(m.estimated_fraction()), m.false_estimates);
 }
 
@@ -26,8 +27,9 @@ std::string metrics_markdown(const std::vector<std::pair<std::string, Metrics>>&
       "| condition | seconds | MAE (deg) | within ±10° | bin accuracy | within one bin | with an estimate | estimates without a speaker |\n"
       "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [label, m] : rows)
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", label, m.periods, fixed(m.mae_deg()), percent(m.accuracy_10()),
-                      percent(m.bin_accuracy()), percent(m.one_bin_accuracy()), percent(m.estimated_fraction()), m.false_estimates);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", markdown_cell(label), m.periods, fixed(m.mae_deg()),
+                      percent(m.accuracy_10()), percent(m.bin_accuracy()), percent(m.one_bin_accuracy()), percent(m.estimated_fraction()),
+                      m.false_estimates);
   return md;
 }
 

@@ -230,6 +230,7 @@ TEST(CsvField, AConditionValueWithCommasAndQuotesReadsBackAsOneCell) {
   ASSERT_EQ(cells.size(), 3u);
   EXPECT_EQ(cells[1].first, value);
   EXPECT_EQ(csv_field("day"), "day");
+  EXPECT_EQ(markdown_cell(value), R"(a,b "q" \| pipe)");
 }
 
 TEST(PairedBootstrap, ConstantDifferenceGivesADegenerateInterval) {
