@@ -69,11 +69,15 @@ nodes:
     inputs: {image: video.image, particles: person_predict.particles, estimate: {from: person_update.tracks, back_edge: true}}
     params: {patch: "${patch}", target_id: 1, learn_confidence: 0.9}
   # The background is not learnt under the person's track (`hold`), so a person who sits down stays
-  # foreground (val/: motion_only 37.4% -> 44.3% MOTA).
+  # foreground (val/: motion_only 37.4% -> 44.3% MOTA). A region of 2,500 px (a moved armchair is
+  # about 5,000 here) that turns foreground at once is a change of the room, not a mover
+  # (`sudden_area`; a light switch's flood, over 10% of the frame, is left alone). Chosen on val/
+  # (three draws): motion_only 69.0% -> 70.3% (+1.2 [-2.3, +5.4]), the changed room 75.0% -> 82.4%,
+  # the other scenarios within 0.1 point; test/ 65.3% -> 65.5% (docs/results.md).
   person_motion:
     type: motion_cue
     inputs: {image: video.image, particles: person_predict.particles, hold: {from: person_update.tracks, back_edge: true}}
-    params: {patch: "${patch}"}
+    params: {patch: "${patch}", sudden_area: 2500}
   person_nn:
     type: shape_nn
     inputs: {image: video.image, particles: person_predict.particles}
@@ -190,6 +194,10 @@ variants:
     doc: the offline-trained shape network alone weighs the person's particles
     nodes:
       person_update: {inputs: {weights: person_nn.scores}}
+  no_sudden_changes:
+    doc: "ablation: a change of the room that appears all at once (moved furniture, a lamp) stays foreground until MOG2 learns it (until session 15)"
+    nodes:
+      person_motion: {params: {sudden_area: 0}}
   no_hold:
     doc: "ablation: the person's motion cue learns the background everywhere, under the person too"
     nodes:

@@ -3,7 +3,7 @@
 # (particle filters, the four cues, Sigma-Pi) is here too, so that tests and bench/ call it directly.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d ml objdetect video)
 add_library(percept_tracking_algorithms STATIC hungarian.cpp mot_file.cpp match_rules.cpp clear_mot.cpp
-  particle_filter.cpp color_histogram.cpp keypoint_memory.cpp shape_network.cpp sigma_pi.cpp)
+  particle_filter.cpp color_histogram.cpp keypoint_memory.cpp shape_network.cpp sigma_pi.cpp sudden_changes.cpp)
 target_link_libraries(percept_tracking_algorithms PUBLIC percept::core percept::camera opencv_imgproc opencv_features2d opencv_ml opencv_objdetect opencv_video)
 target_include_directories(percept_tracking_algorithms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Linked into a plugin built with hidden visibility: keep these symbols out of its exports too.

@@ -19,6 +19,9 @@
 // foreground's best 40-px patch lay on the target in 71-74% of the frames without either, 91-93% with
 // both. Frames at their normal light are not smoothed: on small objects (the synthetic 320x240 scene
 // of tests/) a blurred mask let the robot's filter start on the walking person.
+//
+// `sudden_area` tells a change of the room (furniture moved at once, a lamp) from a mover by how it
+// appears: sudden_changes.hpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -31,6 +34,7 @@
 #include "percept/messages/flag.hpp"
 #include "percept/messages/pose.hpp"
 #include "percept/plugin.hpp"
+#include "sudden_changes.hpp"
 
 namespace percept::tracking {
 
@@ -72,6 +76,25 @@ class MotionCue final : public Node, CuePorts {
             .param(ParamSpec::real("full_fraction", "foreground share of a patch that scores the full value when no particle has more")
                        .defaults_to(0.3)
                        .range(0.01, 1))
+            .param(ParamSpec::real("sudden_area",
+                                   "a region this large that turns foreground in one frame, farther than `sudden_reach` from the last "
+                                   "frame's foreground, is a change of the room, not a mover: foreground only where the frame then differs "
+                                   "from it (0: off)")
+                       .defaults_to(0.0)
+                       .at_least(0)
+                       .in_unit("px"))
+            .param(ParamSpec::real("sudden_reach", "how far a walker gets from the last frame's foreground in one frame")
+                       .defaults_to(6.0)
+                       .at_least(1)
+                       .in_unit("px"))
+            .param(ParamSpec::real("sudden_difference",
+                                   "how far (any channel) a pixel of a sudden change must get from its picture to be foreground")
+                       .defaults_to(25.0)
+                       .range(1, 255)
+                       .in_unit("grey levels"))
+            .param(ParamSpec::real("sudden_max_fraction", "a sudden change over more of the frame is a light switch, left to MOG2")
+                       .defaults_to(0.1)
+                       .range(0, 1))
             .param(ParamSpec::real("moving_fraction", "expected foreground share under the particles that sets `moving`")
                        .defaults_to(0.1)
                        .range(0, 1)),
@@ -86,9 +109,22 @@ class MotionCue final : public Node, CuePorts {
       ctx.fail(
           "input 'hold' needs this node's own background model, but 'foreground' is connected: hold the boxes on the motion_cue that "
           "subtracts");
-    if (!ctx.connected(kForegroundIn.name))
+    if (ctx.connected(kForegroundIn.name) && ctx.param<double>("sudden_area") > 0)
+      ctx.fail(
+          "parameter 'sudden_area' needs this node's own background model, but 'foreground' is connected: set it on the motion_cue "
+          "that subtracts");
+    if (!ctx.connected(kForegroundIn.name)) {
       subtractor_ = cv::createBackgroundSubtractorMOG2(static_cast<int>(ctx.param<std::int64_t>("history")),
                                                        ctx.param<double>("var_threshold"), false);
+      if (const double area = ctx.param<double>("sudden_area"); area > 0) {
+        const double scale = ctx.param<double>("scale");
+        sudden_.emplace(SuddenChangeOptions{.min_area = area * scale * scale,
+                                            .reach = std::max(1, static_cast<int>(std::lround(ctx.param<double>("sudden_reach") * scale))),
+                                            .difference = ctx.param<double>("sudden_difference"),
+                                            .max_age = ctx.param<std::int64_t>("history"),
+                                            .max_fraction = ctx.param<double>("sudden_max_fraction")});
+      }
+    }
   }
   void process(Context& ctx) override {
     const cv::Mat frame = bgr_of(ctx, kImage);
@@ -147,6 +183,7 @@ class MotionCue final : public Node, CuePorts {
       for (const cv::Rect& r : held) background(r).copyTo(learnt(r));
       subtractor_->apply(learnt, unused, rate);
     }
+    if (sudden_) mask_small = sudden_->filter(small, mask_small);
     cv::resize(mask_small, mask, frame.size(), 0, 0, cv::INTER_NEAREST);
     return mask;
   }
@@ -176,6 +213,7 @@ class MotionCue final : public Node, CuePorts {
   std::optional<double> reference_brightness_;
   std::optional<DetectionLevel> level_;
   cv::Ptr<cv::BackgroundSubtractorMOG2> subtractor_;
+  std::optional<SuddenChanges> sudden_;
 };
 
 PERCEPT_REGISTER_NODE(MotionCue);

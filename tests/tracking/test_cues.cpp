@@ -209,6 +209,46 @@ TEST(MotionCueNode, WithoutHoldAPersonStandingStillFadesIntoTheBackground) {
   EXPECT_LT(scores.back().particles[0].weight, 0.2) << "after twice the history standing still";
 }
 
+// Furniture moved while no one watched: at frame kTableFrom a table (60 x 40 px) appears at once on
+// the person's path, well away from where the person then is; the person walks over it from about
+// frame 80. Returns the scores of a particle on the person and of one on the table's far corner.
+constexpr int kTableFrom = 50, kTableFrames = 110;
+std::vector<ParticleSet> motion_scores_around_a_table_that_appears(const char* sudden_area) {
+  SyntheticCeiling scene;
+  scene.with_robot = false;
+  const cv::Mat floor = scene.floor();
+  cv::Mat furnished = floor.clone();
+  cv::rectangle(furnished, cv::Rect(140, 25, 60, 40), cv::Scalar(65, 105, 150), cv::FILLED);
+  cv::theRNG().state = 8;
+  NodeHarness h("motion_cue", {{"patch", "20"}, {"rise", "1"}, {"sudden_area", sudden_area}});
+  for (int k = 0; k < kTableFrames; ++k) {
+    const Timestamp t = seconds_to_ns(k / scene.fps);
+    const cv::Mat frame = k < 30 ? floor.clone() : scene.render(k, k < kTableFrom ? floor : furnished, {});
+    const auto p = scene.person_at(k / scene.fps);
+    h.feed("image", t, image_of(frame));
+    h.feed("particles", t, particles_at({{p.u, p.v}, {150, 30}}));
+  }
+  h.run();
+  return h.values<ParticleSet>("scores");
+}
+
+// The table is kept out of the foreground from the frame it appears, and the person stays in it,
+// over the table too (the parts of the table they cover differ from its picture).
+TEST(MotionCueNode, FurnitureThatAppearsAtOnceIsNotForegroundButAPersonWalkingOverItIs) {
+  const auto scores = motion_scores_around_a_table_that_appears("1500");
+  ASSERT_EQ(scores.size(), static_cast<std::size_t>(kTableFrames));
+  for (int k = kTableFrom; k < kTableFrom + 20; ++k) EXPECT_LT(scores[k].particles[1].weight, 0.2) << "on the table, frame " << k;
+  for (int k = kTableFrom; k < kTableFrames; ++k) EXPECT_GT(scores[k].particles[0].weight, 0.9) << "on the person, frame " << k;
+}
+
+// The counter-check: without it MOG2 calls the table foreground until it has learnt it (12 frames
+// here, early in MOG2's schedule; about 2 s at a history of 300 frames).
+TEST(MotionCueNode, WithoutSuddenChangesFurnitureThatAppearsAtOnceIsForeground) {
+  const auto scores = motion_scores_around_a_table_that_appears("0");
+  ASSERT_EQ(scores.size(), static_cast<std::size_t>(kTableFrames));
+  for (int k = kTableFrom; k < kTableFrom + 10; ++k) EXPECT_GT(scores[k].particles[1].weight, 0.9) << "on the table, frame " << k;
+}
+
 TEST(MotionCueNode, HoldWithoutItsOwnBackgroundModelIsAnErrorSayingWhichNodeToHold) {
   NodeHarness h("motion_cue", {{"patch", "20"}});
   h.back_edge("hold");
@@ -221,6 +261,19 @@ TEST(MotionCueNode, HoldWithoutItsOwnBackgroundModelIsAnErrorSayingWhichNodeToHo
     FAIL() << "hold with foreground connected was accepted";
   } catch (const std::exception& e) {
     EXPECT_THAT(e.what(), HasSubstr("input 'hold' needs this node's own background model"));
+  }
+}
+
+TEST(MotionCueNode, SuddenAreaWithoutItsOwnBackgroundModelIsAnErrorSayingWhichNodeToSetItOn) {
+  NodeHarness h("motion_cue", {{"patch", "20"}, {"sudden_area", "2500"}});
+  h.feed("image", 0, image_of(cv::Mat(60, 60, CV_8UC3, cv::Scalar(0, 0, 0))));
+  h.feed("foreground", 0, Image{ReadOnlyMat(cv::Mat(60, 60, CV_8U, cv::Scalar(0))), 0, "foreground"});
+  h.feed("particles", 0, particles_at({{30, 30}}));
+  try {
+    h.run();
+    FAIL() << "sudden_area with foreground connected was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("parameter 'sudden_area' needs this node's own background model"));
   }
 }
 
