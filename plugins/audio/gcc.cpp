@@ -138,6 +138,7 @@ Gcc::Gcc(int window_samples, int sample_rate, GccOptions options)
 Gcc::~Gcc() = default;
 
 void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
+  window_is_noise_ = false;
   spectra_.resize(channels.size());
   const bool smoothed = options_.weighting == Weighting::kScot || options_.weighting == Weighting::kRoth;
   if (smoothed && psd_.size() != channels.size()) psd_.assign(channels.size(), {});
@@ -155,6 +156,18 @@ void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
     } else {
       for (std::size_t k = 0; k < g.size(); ++k) g[k] = alpha * g[k] + (1.0f - alpha) * std::norm(spectra_[c][k]);
     }
+  }
+}
+
+void Gcc::learn_noise() {
+  window_is_noise_ = true;
+  noise_psd_.resize(spectra_.size());
+  ++noise_windows_;
+  const float keep = static_cast<float>(noise_windows_ - 1) / static_cast<float>(noise_windows_);
+  for (std::size_t c = 0; c < spectra_.size(); ++c) {
+    auto& n = noise_psd_[c];
+    n.resize(fft_.bins(), 0.0f);
+    for (std::size_t k = 0; k < n.size(); ++k) n[k] = keep * n[k] + (1.0f - keep) * std::norm(spectra_[c][k]);
   }
 }
 
@@ -201,6 +214,14 @@ void Gcc::fill_cross_spectrum(int i, int j, std::complex<float>* out) const {
       break;
     }
   }
+  if (noise_windows_ == 0 || window_is_noise_ || static_cast<std::size_t>(std::max(i, j)) >= noise_psd_.size()) return;
+  const auto& ni = noise_psd_[static_cast<std::size_t>(i)];
+  const auto& nj = noise_psd_[static_cast<std::size_t>(j)];
+  auto presence = [](float power, float noise) {
+    const float xi = std::max(power / (noise + kTiny) - 1.0f, 0.0f);
+    return xi / (1.0f + xi);
+  };
+  for (std::size_t k = first_bin_; k <= last_bin_; ++k) out[k] *= presence(std::norm(a[k]), ni[k]) * presence(std::norm(b[k]), nj[k]);
 }
 
 double Gcc::total_power(const std::complex<float>* cross, std::size_t bins) const { return weighted_power(cross, bins, fft_.size()); }

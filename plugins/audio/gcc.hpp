@@ -58,6 +58,12 @@ class Gcc {
 
   // Spectra of every channel of one window (planar channels × window samples).
   void analyze(const std::vector<std::span<const float>>& channels);
+  // The last analyzed window holds noise only: its power spectra join the noise estimate (a running
+  // mean), and its own cross-spectra stay unweighted by it. Once the noise is known, every bin of a
+  // later cross-spectrum is weighted by the speech presence of both channels, the Wiener gain
+  // G = ξ/(1 + ξ) with ξ = max(|X|²/N − 1, 0): bins the noise fills count little, whatever PHAT
+  // makes of their magnitude.
+  void learn_noise();
   // The weighted cross-power spectrum of channels i and j of the last analyzed window.
   void cross_spectrum(int i, int j, std::vector<std::complex<float>>& out) const;
   // The lag from a (possibly accumulated) cross-power spectrum.
@@ -95,7 +101,10 @@ class Gcc {
   std::vector<float> taper_;
   dsp::FftVector<float> scratch_;
   std::vector<dsp::FftVector<std::complex<float>>> spectra_;
-  std::vector<std::vector<float>> psd_;  // smoothed |X|² per channel (SCOT, ROTH)
+  std::vector<std::vector<float>> psd_;        // smoothed |X|² per channel (SCOT, ROTH)
+  std::vector<std::vector<float>> noise_psd_;  // mean |X|² per channel over the noise windows
+  int noise_windows_ = 0;
+  bool window_is_noise_ = false;
   dsp::FftVector<std::complex<float>> cross_, work_;
   std::vector<std::complex<float>> padded_;
   dsp::FftVector<float> coarse_;  // the unscaled inverse: N × the correlation at the integer lags

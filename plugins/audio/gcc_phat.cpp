@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "frame_checks.hpp"
 #include "gcc.hpp"
@@ -23,12 +24,19 @@ class GccPhat final : public Node {
   static NodeContract contract() {
     NodeContract c("gcc_phat", "direction of arrival by generalized cross-correlation (GCC-PHAT and variants)");
     c.input(kFrames).output(kDirection).output(kTdoa);
+    c.param(ParamSpec::real("noise_calibration",
+                            "the first this many seconds hold noise only (conventions.md: every recording opens with a silent second): "
+                            "learnt, then each frequency bin weighted by its speech presence against it; 0: off")
+                .defaults_to(0.0)
+                .at_least(0)
+                .in_unit("s"));
     return declare_gcc_params(c);
   }
 
   void open(Context& ctx) override {
     options_ = gcc_options_from(ctx);
     pair_ = pair_geometry_from(ctx);
+    noise_calibration_ns_ = seconds_to_ns(ctx.param<double>("noise_calibration"));
   }
 
   void process(Context& ctx) override {
@@ -48,6 +56,8 @@ class GccPhat final : public Node {
     std::vector<std::span<const float>> channels;
     for (int c = 0; c < f.channels; ++c) channels.push_back(f.channel(c));
     gcc_->analyze(channels);
+    if (!first_window_) first_window_ = ctx.timestamp();
+    if (ctx.timestamp() - *first_window_ < noise_calibration_ns_) gcc_->learn_noise();
     TimeDifferences tdoa;
     LagEstimate front;
     for (int i = 0; i < f.channels; ++i)
@@ -69,6 +79,8 @@ class GccPhat final : public Node {
   GccOptions options_;
   PairGeometry pair_;
   int rate_ = 0;
+  Timestamp noise_calibration_ns_ = 0;
+  std::optional<Timestamp> first_window_;
   FrameFormat format_;
   std::unique_ptr<Gcc> gcc_;
 };

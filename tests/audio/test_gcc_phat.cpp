@@ -253,6 +253,51 @@ TEST_F(GccPhat, ScotOnOneWindowsSpectraIsPhatAndSmoothedItIsNot) {
   EXPECT_GT(differs, 1e-3);
 }
 
+// `source` with every frequency outside [low_hz, high_hz) removed (one long FFT).
+std::vector<float> band_limited(const std::vector<float>& source, double low_hz, double high_hz, int rate) {
+  const std::size_t n = source.size();
+  dsp::RealFft fft(n);
+  std::vector<std::complex<float>> spectrum(fft.bins());
+  fft.forward(source, spectrum);
+  for (std::size_t k = 0; k < spectrum.size(); ++k) {
+    const double hz = static_cast<double>(k) * rate / static_cast<double>(n);
+    if (hz < low_hz || hz >= high_hz) spectrum[k] = {0.0f, 0.0f};
+  }
+  std::vector<float> out(n);
+  fft.inverse(spectrum, out);
+  return out;
+}
+
+// A loud interferer at 140° fills 0-5 kHz from the first sample; after the first second a talker at
+// 60° adds 5-8 kHz. PHAT whitens every bin alike, so the interferer's five eighths of the band win;
+// weighed by speech presence against the first second, the bins the interferer alone fills count
+// little and the talker's direction comes out.
+TEST_F(GccPhat, NoiseCalibrationLetsATalkerOutweighALouderStationaryInterferer) {
+  const int rate = 16000;
+  const std::size_t n = 65536;  // 4.1 s
+  const Audio interferer = delayed_pair(band_limited(white_noise(n, 11), 0, 5000, rate), -lag_for(140.0), rate);
+  Audio talker = delayed_pair(band_limited(white_noise(n, 12), 5000, 8000, rate), -lag_for(60.0), rate);
+  Audio mix = interferer;
+  for (int c = 0; c < 2; ++c)
+    for (std::size_t i = static_cast<std::size_t>(rate); i < n; ++i)
+      mix.samples[static_cast<std::size_t>(c)][i] += 0.5f * talker.samples[static_cast<std::size_t>(c)][i];
+  auto talking = [&](std::map<std::string, std::string> params) {
+    std::vector<double> out;
+    const auto h = run_gcc(mix, 1024, 512, std::move(params));
+    for (const Packet& p : h.outputs("direction"))
+      if (p.timestamp() >= seconds_to_ns(1.2)) out.push_back(p.get<DirectionEstimate>().azimuth_head_deg);
+    return out;
+  };
+  const auto plain = talking({});
+  const auto calibrated = talking({{"noise_calibration", "1.0"}});
+  ASSERT_FALSE(plain.empty());
+  ASSERT_EQ(plain.size(), calibrated.size());
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    EXPECT_NEAR(plain[k], 140.0, 5.0) << "PHAT alone, window " << k;  // the talker's bins pull it by about 3°
+    EXPECT_NEAR(calibrated[k], 60.0, 3.0) << "calibrated, window " << k;
+  }
+}
+
 TEST_F(GccPhat, MonoInputIsAClearError) {
   NodeHarness h("gcc_phat");
   AudioFrame f;
