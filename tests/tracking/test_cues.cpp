@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <map>
+#include <string>
 
 #include <fmt/format.h>
 #include <filesystem>
@@ -249,32 +251,30 @@ TEST(MotionCueNode, WithoutSuddenChangesFurnitureThatAppearsAtOnceIsForeground) 
   for (int k = kTableFrom; k < kTableFrom + 10; ++k) EXPECT_GT(scores[k].particles[1].weight, 0.9) << "on the table, frame " << k;
 }
 
-TEST(MotionCueNode, HoldWithoutItsOwnBackgroundModelIsAnErrorSayingWhichNodeToHold) {
-  NodeHarness h("motion_cue", {{"patch", "20"}});
-  h.back_edge("hold");
+// The error of a motion_cue given another's mask on `foreground` (so it has no background model
+// of its own), with `params` and, when `hold` is set, a held track; empty if it ran.
+std::string error_with_foreground_connected(std::map<std::string, std::string> params, bool hold) {
+  NodeHarness h("motion_cue", std::move(params));
+  if (hold) h.back_edge("hold");
   h.feed("image", 0, image_of(cv::Mat(60, 60, CV_8UC3, cv::Scalar(0, 0, 0))));
   h.feed("foreground", 0, Image{ReadOnlyMat(cv::Mat(60, 60, CV_8U, cv::Scalar(0))), 0, "foreground"});
   h.feed("particles", 0, particles_at({{30, 30}}));
-  h.feed("hold", 0, Tracks{});
+  if (hold) h.feed("hold", 0, Tracks{});
   try {
     h.run();
-    FAIL() << "hold with foreground connected was accepted";
   } catch (const std::exception& e) {
-    EXPECT_THAT(e.what(), HasSubstr("input 'hold' needs this node's own background model"));
+    return e.what();
   }
+  return {};
+}
+
+TEST(MotionCueNode, HoldWithoutItsOwnBackgroundModelIsAnErrorSayingWhichNodeToHold) {
+  EXPECT_THAT(error_with_foreground_connected({{"patch", "20"}}, true), HasSubstr("input 'hold' needs this node's own background model"));
 }
 
 TEST(MotionCueNode, SuddenAreaWithoutItsOwnBackgroundModelIsAnErrorSayingWhichNodeToSetItOn) {
-  NodeHarness h("motion_cue", {{"patch", "20"}, {"sudden_area", "2500"}});
-  h.feed("image", 0, image_of(cv::Mat(60, 60, CV_8UC3, cv::Scalar(0, 0, 0))));
-  h.feed("foreground", 0, Image{ReadOnlyMat(cv::Mat(60, 60, CV_8U, cv::Scalar(0))), 0, "foreground"});
-  h.feed("particles", 0, particles_at({{30, 30}}));
-  try {
-    h.run();
-    FAIL() << "sudden_area with foreground connected was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_THAT(e.what(), HasSubstr("parameter 'sudden_area' needs this node's own background model"));
-  }
+  EXPECT_THAT(error_with_foreground_connected({{"patch", "20"}, {"sudden_area", "2500"}}, false),
+              HasSubstr("parameter 'sudden_area' needs this node's own background model"));
 }
 
 TEST(ShapeMemoryNode, LearntKeypointsScoreTheTargetInTheNextFrame) {
