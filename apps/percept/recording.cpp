@@ -1,7 +1,8 @@
 // `percept record PIPELINE --stream node.port ...` runs a pipeline exactly as `percept run` does, with
 // a `recorder` node attached to the named outputs, so any stream of any pipeline, raw or intermediate,
 // can be recorded without editing its YAML. (A pipeline that always records declares a recorder node
-// itself.) `percept info FILE` describes a recording and checks every record's checksum.
+// itself.) `percept info FILE` describes a recording and checks every record's checksum: it exits 1
+// when a record is damaged, 0 for an intact file and for one cut short.
 #include "recording.hpp"
 
 #include <fmt/format.h>
@@ -153,7 +154,11 @@ int recording_info(const std::string& path) {
   if (all.first)
     fmt::print(", {} s to {} s ({} s)", format_seconds(*all.first), format_seconds(*all.last), format_seconds(*all.last - *all.first));
   fmt::print("\n");
-  if (reader->streams().empty()) return kExitOk;
+  // A file cut short is what a killed recorder leaves, and replays whole up to its end; a damaged
+  // record means packets after it are lost, which a script checking its recordings must see.
+  const int code = reader->end() == RecordingEnd::kDamaged ? kExitFailure : kExitOk;
+  if (code != kExitOk) fmt::print(stderr, "error: {}\n", reader->problem());
+  if (reader->streams().empty()) return code;
 
   std::size_t name_width = 4, type_width = 4;
   for (const auto& s : reader->streams()) {
@@ -168,7 +173,7 @@ int recording_info(const std::string& path) {
                s.type.empty() ? "(none)" : s.type, type_width, s.type_version, c.packets, seconds_or_dash(c.first), seconds_or_dash(c.last),
                c.bytes);
   }
-  return kExitOk;
+  return code;
 }
 
 RecordingCommands::RecordingCommands(CLI::App& app, const std::function<void(CLI::App*, PipelineArgs&)>& add_pipeline_options,

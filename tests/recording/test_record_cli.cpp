@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -105,6 +106,26 @@ TEST_F(RecordCli, InfoRefusesFilesThatAreNotRecordings) {
   Result r = Shell("percept info '" + kToneDemo + "'");
   EXPECT_EQ(r.code, 2) << Show(r);
   EXPECT_THAT(r.err, HasSubstr("is not a Percept recording"));
+}
+
+// One byte flipped inside a packet: its checksum fails, the packets before it are still described,
+// and the exit code says the file is damaged (a file cut short, below, exits 0).
+TEST_F(RecordCli, InfoOnADamagedRecordingDescribesWhatPrecedesTheDamageAndExitsOne) {
+  Result r = Shell("percept record '" + kToneDemo + "' --stream tone.frames -o rec.prec --out run --quiet");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  std::string bytes;
+  {
+    std::ifstream in(dir_ / "rec.prec", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_GT(bytes.size(), 100000u) << "47 frames of about 8 KB";
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5a);
+  Write("damaged.prec", bytes);
+  r = Shell("percept info damaged.prec");
+  EXPECT_EQ(r.code, 1) << Show(r);
+  EXPECT_THAT(r.out, HasSubstr("damaged"));
+  EXPECT_THAT(r.err, HasSubstr("error: "));
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("1 stream, (1[0-9]|2[0-9]|3[0-9]) packets")) << "about half of the 47 before the damage";
 }
 
 TEST_F(RecordCli, AKilledRecorderLeavesAFileThatReplaysUpToItsLastPacket) {
