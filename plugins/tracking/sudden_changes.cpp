@@ -80,7 +80,7 @@ cv::Mat SuddenChanges::filter(const cv::Mat& frame, const cv::Mat& raw) {
   }
   if (!previous_raw_.empty()) {
     // A region that turned foreground by a large part at once is a change of the room, and that part
-    // is kept aside: a mover standing next to moved furniture, or under a lamp, stays foreground.
+    // is kept aside: a mover standing next to moved furniture stays foreground.
     const cv::Mat fresh = raw & ~dilated(previous_raw_, std::max(1, options_.reach)) & ~kept_;
     const cv::Mat changed =
         regions_with_fresh(raw, fresh, options_.min_area, options_.max_fraction * static_cast<double>(raw.total())) & fresh;
