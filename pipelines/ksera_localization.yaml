@@ -195,7 +195,7 @@ variants:
     nodes:
       person_update: {inputs: {weights: person_nn.scores}}
   no_sudden_changes:
-    doc: "ablation: a change of the room that appears all at once (moved furniture, a lamp) stays foreground until MOG2 learns it (until session 15)"
+    doc: "ablation: a change of the room that appears all at once (moved furniture) stays foreground until MOG2 learns it (until session 15)"
     nodes:
       person_motion: {params: {sudden_area: 0}}
   no_hold:

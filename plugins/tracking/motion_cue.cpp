@@ -20,7 +20,7 @@
 // both. Frames at their normal light are not smoothed: on small objects (the synthetic 320x240 scene
 // of tests/) a blurred mask let the robot's filter start on the walking person.
 //
-// `sudden_area` tells a change of the room (furniture moved at once, a lamp) from a mover by how it
+// `sudden_area` tells a change of the room (furniture moved at once) from a mover by how it
 // appears: sudden_changes.hpp.
 #include <algorithm>
 #include <cmath>
