@@ -157,6 +157,15 @@ void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
       for (std::size_t k = 0; k < g.size(); ++k) g[k] = alpha * g[k] + (1.0f - alpha) * std::norm(spectra_[c][k]);
     }
   }
+  // Each channel's speech presence once per window, for every pair that channel is in.
+  presence_.resize(noise_psd_.size());
+  for (std::size_t c = 0; c < noise_psd_.size() && c < spectra_.size(); ++c) {
+    presence_[c].resize(fft_.bins());
+    for (std::size_t k = 0; k < presence_[c].size(); ++k) {
+      const float xi = std::max(std::norm(spectra_[c][k]) / (noise_psd_[c][k] + kTiny) - 1.0f, 0.0f);
+      presence_[c][k] = xi / (1.0f + xi);
+    }
+  }
 }
 
 void Gcc::learn_noise() {
@@ -214,14 +223,10 @@ void Gcc::fill_cross_spectrum(int i, int j, std::complex<float>* out) const {
       break;
     }
   }
-  if (noise_windows_ == 0 || window_is_noise_ || static_cast<std::size_t>(std::max(i, j)) >= noise_psd_.size()) return;
-  const auto& ni = noise_psd_[static_cast<std::size_t>(i)];
-  const auto& nj = noise_psd_[static_cast<std::size_t>(j)];
-  auto presence = [](float power, float noise) {
-    const float xi = std::max(power / (noise + kTiny) - 1.0f, 0.0f);
-    return xi / (1.0f + xi);
-  };
-  for (std::size_t k = first_bin_; k <= last_bin_; ++k) out[k] *= presence(std::norm(a[k]), ni[k]) * presence(std::norm(b[k]), nj[k]);
+  if (window_is_noise_ || static_cast<std::size_t>(std::max(i, j)) >= presence_.size()) return;
+  const auto& pi = presence_[static_cast<std::size_t>(i)];
+  const auto& pj = presence_[static_cast<std::size_t>(j)];
+  for (std::size_t k = first_bin_; k <= last_bin_; ++k) out[k] *= pi[k] * pj[k];
 }
 
 double Gcc::total_power(const std::complex<float>* cross, std::size_t bins) const { return weighted_power(cross, bins, fft_.size()); }

@@ -103,6 +103,7 @@ class Gcc {
   std::vector<dsp::FftVector<std::complex<float>>> spectra_;
   std::vector<std::vector<float>> psd_;        // smoothed |X|² per channel (SCOT, ROTH)
   std::vector<std::vector<float>> noise_psd_;  // mean |X|² per channel over the noise windows
+  std::vector<std::vector<float>> presence_;   // this window's speech presence per channel and bin
   int noise_windows_ = 0;
   bool window_is_noise_ = false;
   dsp::FftVector<std::complex<float>> cross_, work_;

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <memory>
-#include <optional>
 
 #include "frame_checks.hpp"
 #include "gcc.hpp"
@@ -36,7 +35,7 @@ class GccPhat final : public Node {
   void open(Context& ctx) override {
     options_ = gcc_options_from(ctx);
     pair_ = pair_geometry_from(ctx);
-    noise_calibration_ns_ = seconds_to_ns(ctx.param<double>("noise_calibration"));
+    noise_calibration_end_ = seconds_to_ns(ctx.param<double>("noise_calibration"));
   }
 
   void process(Context& ctx) override {
@@ -56,8 +55,8 @@ class GccPhat final : public Node {
     std::vector<std::span<const float>> channels;
     for (int c = 0; c < f.channels; ++c) channels.push_back(f.channel(c));
     gcc_->analyze(channels);
-    if (!first_window_) first_window_ = ctx.timestamp();
-    if (ctx.timestamp() - *first_window_ < noise_calibration_ns_) gcc_->learn_noise();
+    // The same windows as energy_gate's calibration: those stamped before its end.
+    if (ctx.timestamp() < noise_calibration_end_) gcc_->learn_noise();
     TimeDifferences tdoa;
     LagEstimate front;
     for (int i = 0; i < f.channels; ++i)
@@ -79,8 +78,7 @@ class GccPhat final : public Node {
   GccOptions options_;
   PairGeometry pair_;
   int rate_ = 0;
-  Timestamp noise_calibration_ns_ = 0;
-  std::optional<Timestamp> first_window_;
+  Timestamp noise_calibration_end_ = 0;
   FrameFormat format_;
   std::unique_ptr<Gcc> gcc_;
 };
