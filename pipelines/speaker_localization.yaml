@@ -15,7 +15,7 @@
 #       --variants weighted_sum,bayes_filter,bayes_av,product_av,product,max,audio_only,vision_only,face_baseline,block,audio_count
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA --seconds in_view --variants vision_only,vision_every_object,face_baseline
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA --variants weighted_sum,with_faces,face_baseline,audio_only,vision_only
-#   percept compare pipelines/speaker_localization.yaml --dataset DATA --variants weighted_sum,weighted_sum+noise_aware
+#   percept compare pipelines/speaker_localization.yaml --dataset DATA --variants weighted_sum,weighted_sum+energy_front_end
 #
 # `with_faces` (beyond the seed) mixes the face detector's histogram into the proto-objects' (histogram_mix,
 # objects_weight 0.5, chosen on val/): the most accurate variant on test/ (docs/results.md), but the
@@ -38,8 +38,10 @@ defaults:
   weighting: phat
   interpolation: 16
   mic_distance: 0.135
-  margin_db: 10
-  noise_calibration: 0
+  # The noise-aware front end (session 16's default; docs/results.md): GCC-PHAT weighs each bin by its
+  # speech presence against the noise of the silent first second, and the gate opens 3 dB over the floor.
+  margin_db: 3
+  noise_calibration: 1.0
   period: 1.0
   objects_weight: 0.5
 nodes:
@@ -162,11 +164,11 @@ variants:
     nodes:
       face_frames: {type: throttle, inputs: {in: video.image}, params: {period: 0.1}}
       faces: {type: face_detector, inputs: {image: face_frames.out}}
-  noise_aware:
-    doc: "for noisy rooms: GCC-PHAT weighs each frequency bin by its speech presence against the noise of the silent first second, and the energy gate opens 3 dB above the noise floor instead of 10 (val/: 82.4% -> 82.8%, 0 dB 55.0% -> 65.0%)"
+  energy_front_end:
+    doc: "the front end until session 16, §A2 as written: plain GCC-PHAT, and the energy gate 10 dB above the noise floor (val/: 82.8% -> 82.4%, 0 dB 65.0% -> 55.0%)"
     nodes:
-      doa: {params: {noise_calibration: 1.0}}
-      gate: {params: {margin_db: 3}}
+      doa: {params: {noise_calibration: 0}}
+      gate: {params: {margin_db: 10}}
   audio_count:
     doc: the audio histogram as the seed's §A3 counts it, every gated window once (the base weighs each by its GCC confidence)
     nodes:
