@@ -5,6 +5,9 @@
 //                             on the decoded frames;
 //   BM_FaceDetectorBranch     face detection (Haar, defaults of face_detector) → detection histogram
 //                             on the same frames;
+//   BM_AttendedFaceDetectorBranch  the same detector searching only around the two most salient
+//                             proto-objects of each frame (face_detector's `regions`, the
+//                             speaker localizer's `attended_faces`), segmentation included;
 //   BM_ProtoObjectNodes       the proto-object branch as nodes: proto_objects then visual_histogram
 //                             through the node harness (the real executor and plugin).
 // Targets: the proto-object branch at ≥ 200 frames/s and ≥ 10× the face-detector branch.
@@ -12,6 +15,7 @@
 // written once to /tmp; without the photos a synthetic skin disc stands in.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -118,6 +122,21 @@ void BM_FaceDetectorBranch(benchmark::State& state) {
   });
 }
 
+void BM_AttendedFaceDetectorBranch(benchmark::State& state) {
+  cv::setNumThreads(1);
+  vision::ProtoObjectSegmenter segmenter;
+  vision::FaceDetection faces("/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml", {});
+  run_branch(state, [&](const cv::Mat& f) {
+    std::vector<vision::ProtoObject> objects = segmenter.segment(f);
+    std::stable_sort(objects.begin(), objects.end(), [](const auto& a, const auto& b) { return a.saliency > b.saliency; });
+    std::vector<cv::Rect> regions;
+    for (std::size_t k = 0; k < objects.size() && k < 2; ++k) regions.push_back(vision::search_region(objects[k].box, 0.5));
+    std::vector<cv::Rect2d> boxes;
+    for (const auto& face : faces.detect_in(f, regions)) boxes.push_back(face.box);
+    return boxes;
+  });
+}
+
 void BM_ProtoObjectNodes(benchmark::State& state) {
   cv::setNumThreads(1);
   setenv("PERCEPT_PLUGIN_PATH", PERCEPT_PLUGIN_DIR, 1);
@@ -139,6 +158,7 @@ void BM_ProtoObjectNodes(benchmark::State& state) {
 BENCHMARK(BM_Decode)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProtoObjectBranch)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FaceDetectorBranch)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_AttendedFaceDetectorBranch)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ProtoObjectNodes)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -5,6 +5,8 @@
 #   - the face-detector baseline (OpenCV's Haar cascade, the seed's peer) in its place,
 #   - the default with the overlay writer (the annotated MP4) added.
 #   bash bench/run_speaker_bench.sh [BUILD_DIR]
+# PERCEPT_BENCH_VARIANTS replaces that list (space-separated; `base` is the default pipeline), e.g.
+#   PERCEPT_BENCH_VARIANTS="base with_faces+faces_at_10hz with_faces+attended_faces" bash bench/run_speaker_bench.sh
 # The recording is simulated once from config/scenes/bench_speaker_10min.yaml into
 # $PERCEPT_BENCH_SPEAKER (default /tmp/percept_bench_speaker_10min, ~600 MB) and kept.
 set -euo pipefail
@@ -33,9 +35,9 @@ cpu_of() {
   end=$(date +%s.%N)
   read -r user sys < <(tail -1 "$out/$variant.time")
   awk -v u="$user" -v s="$sys" -v t0="$start" -v t1="$end" -v len="$seconds" -v name="$variant" \
-    'BEGIN { w = t1 - t0; printf "| %-14s | %8.1f s | %8.1f s | %7.1f× | %7.1f× |\n", name, u + s, w, len / (u + s), len / w }'
+    'BEGIN { w = t1 - t0; printf "| %-26s | %8.1f s | %8.1f s | %7.1f× | %7.1f× |\n", name, u + s, w, len / (u + s), len / w }'
 }
 echo "recording: $rec ($seconds s); $(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "| variant        | CPU time   | wall time  | RTF (CPU) | RTF (wall) |"
-echo "|----------------|-----------:|-----------:|----------:|-----------:|"
-for v in base face_baseline overlay; do cpu_of "$v"; done
+echo "| variant                    | CPU time   | wall time  | RTF (CPU) | RTF (wall) |"
+echo "|----------------------------|-----------:|-----------:|----------:|-----------:|"
+for v in ${PERCEPT_BENCH_VARIANTS:-base face_baseline overlay}; do cpu_of "$v"; done

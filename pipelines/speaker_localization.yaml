@@ -16,11 +16,14 @@
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA --seconds in_view --variants vision_only,vision_every_object,face_baseline
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA --variants weighted_sum,with_faces,face_baseline,audio_only,vision_only
 #   percept compare pipelines/speaker_localization.yaml --dataset DATA --variants weighted_sum,weighted_sum+energy_front_end
+#   percept compare pipelines/speaker_localization.yaml --dataset DATA \
+#       --variants weighted_sum,with_faces,with_faces+faces_at_10hz,with_faces+attended_faces
 #
 # `with_faces` (beyond the seed) mixes the face detector's histogram into the proto-objects' (histogram_mix,
 # objects_weight 0.5, chosen on val/): the most accurate variant on test/ (docs/results.md), but the
 # face detector is far below real time on one core (0.2×; 0.55× with `+faces_at_10hz`, as accurate on
-# test/), so it is not the default.
+# test/), so it is not the default. `with_faces+attended_faces` scans only around the two most salient
+# proto-objects: 1.6× real time on one core against 1.0× (bench/README.md), but 4 points below on test/.
 #
 # The base (default) rule is `weighted_sum`, chosen on val/ for the best accuracy within ±10° over all
 # conditions (docs/results.md); the seed's own rule is the `bayes_av` variant. The trained rules read
@@ -164,6 +167,12 @@ variants:
     nodes:
       face_frames: {type: throttle, inputs: {in: video.image}, params: {period: 0.1}}
       faces: {type: face_detector, inputs: {image: face_frames.out}}
+  attended_faces:
+    doc: "the face detector on 10 frames a second, searching only around the two most salient proto-objects (attention-gated); with face_baseline or with_faces (with_faces on test/: 85.3% at 1.6x real time, against 89.6% at 1.0x with faces_at_10hz)"
+    nodes:
+      face_frames: {type: throttle, inputs: {in: video.image}, params: {period: 0.1}}
+      candidates: {type: proto_objects, inputs: {image: video.image}, params: {max_objects: 2}}
+      faces: {type: face_detector, inputs: {image: face_frames.out, regions: candidates.objects}}
   energy_front_end:
     doc: "the front end until session 16, §A2 as written: plain GCC-PHAT, and the energy gate 10 dB above the noise floor (val/: 82.8% -> 82.4%, 0 dB 65.0% -> 55.0%)"
     nodes:

@@ -22,13 +22,25 @@ struct Face {
   int neighbours = 0;
 };
 
+// Where to look for a face around a salient region: its box grown on every side by `margin` × its
+// longer side (a face's skin region is often its neck's or its shirt's too, with the face at an edge).
+cv::Rect search_region(const cv::Rect2d& box, double margin);
+
 class FaceDetection {
  public:
   // Throws std::runtime_error naming the file when it is missing or not a cascade.
   FaceDetection(const std::string& cascade_file, const FaceDetectorParams& params);
+  // Faces anywhere in the frame.
   std::vector<Face> detect(cv::InputArray image);
+  // Faces only inside these regions (full-resolution pixels; overlapping ones are searched once, as
+  // their union): attention-gated detection, which costs in proportion to the regions' area.
+  // No region, no search.
+  std::vector<Face> detect_in(cv::InputArray image, std::vector<cv::Rect> regions);
 
  private:
+  // Detections in one grey, full-resolution image of its own (equalized in place), offset by `origin`.
+  void detect_view(cv::Mat grey, cv::Point origin, std::vector<Face>& faces);
+
   cv::CascadeClassifier cascade_;
   FaceDetectorParams params_;
 };

@@ -1,8 +1,11 @@
 // The face-detector baseline of the speaker localizer: OpenCV's Viola-Jones cascade on every frame
 // (face_detection.hpp). A missing or invalid cascade file is an error at open, never an empty result.
+// With `regions` connected (beyond the seed) it searches only around those boxes, e.g. the strongest
+// proto-objects: attention picks where to look, the cascade checks, at a fraction of the cost.
 #include <fmt/format.h>
 
 #include <memory>
+#include <vector>
 
 #include "face_detection.hpp"
 #include "image_checks.hpp"
@@ -13,10 +16,12 @@ namespace percept::vision {
 class FaceDetector final : public Node {
  public:
   static constexpr Input<Image> kImage{"image", "frames (BGR or grey)"};
+  static constexpr Input<Detections> kRegions{"regions", "optional: search only around these boxes (each grown by region_margin)"};
   static constexpr Output<Detections> kFaces{"faces", "face boxes, score = merged neighbours, label `face`"};
   static NodeContract contract() {
     return NodeContract("face_detector", "finds faces with an OpenCV cascade classifier (Viola-Jones)")
         .input(kImage)
+        .optional_input(kRegions)
         .output(kFaces)
         .param(ParamSpec::existing_path("cascade", "the cascade XML file")
                    .defaults_to("/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml"))
@@ -26,12 +31,17 @@ class FaceDetector final : public Node {
         .param(ParamSpec::integer("detect_width", "reduce wider frames to this width first; 0: full resolution")
                    .defaults_to(0)
                    .range(0, 8192)
-                   .in_unit("px"));
+                   .in_unit("px"))
+        .param(ParamSpec::real("region_margin", "with regions: each box grown on every side by this share of its longer side")
+                   .defaults_to(0.5)
+                   .range(0, 10));
   }
 
   void open(Context& ctx) override {
     FaceDetectorParams p{ctx.param<double>("scale_factor"), ctx.param<int>("min_neighbors"), ctx.param<int>("min_size"),
                          ctx.param<int>("detect_width")};
+    region_margin_ = ctx.param<double>("region_margin");
+    gated_ = ctx.connected(kRegions.name);
     try {
       detection_ = std::make_unique<FaceDetection>(ctx.param<std::string>("cascade"), p);
     } catch (const std::runtime_error& e) {
@@ -40,16 +50,28 @@ class FaceDetector final : public Node {
   }
 
   void process(Context& ctx) override {
-    const Image& image = *ctx.get(kImage);
-    check_image(ctx, image, kImage.name, false);
+    const Image* image = ctx.get(kImage);
+    if (image == nullptr) return;  // regions of a frame this node does not see (a throttle before `image`)
+    check_image(ctx, *image, kImage.name, false);
     Detections out;
-    for (const Face& f : detection_->detect(image.pixels.input()))
+    for (const Face& f : gated_ ? detection_->detect_in(image->pixels.input(), search_regions(ctx.get(kRegions)))
+                                : detection_->detect(image->pixels.input()))
       out.items.push_back({{f.box.x, f.box.y, f.box.width, f.box.height}, static_cast<double>(f.neighbours), "face"});
     ctx.emit(kFaces, ctx.timestamp(), std::move(out));
   }
 
  private:
+  // A frame without regions at its timestamp is searched nowhere: attention found nothing there.
+  std::vector<cv::Rect> search_regions(const Detections* regions) const {
+    std::vector<cv::Rect> out;
+    if (regions == nullptr) return out;
+    for (const Detection& d : regions->items) out.push_back(search_region({d.box.x, d.box.y, d.box.width, d.box.height}, region_margin_));
+    return out;
+  }
+
   std::unique_ptr<FaceDetection> detection_;
+  double region_margin_ = 0.5;
+  bool gated_ = false;
 };
 
 PERCEPT_REGISTER_NODE(FaceDetector);

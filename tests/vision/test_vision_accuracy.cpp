@@ -2,6 +2,8 @@
 // the two Debian photos with one face each, labelled in tests/vision/data): the face detector's recall
 // and precision at IoU ≥ 0.5, the skin model under four lightings, and how often the strongest
 // proto-object lies on a labelled face. Skips with a message when the photos are absent.
+#include <algorithm>
+
 #include "face_detection.hpp"
 #include "saliency.hpp"
 #include "skin_model.hpp"
@@ -61,6 +63,56 @@ TEST_F(VisionAccuracy, FaceDetectorRecallAndPrecisionAtIoU50) {
   // Measured: recall 0.700 (14/20), precision 0.824 (14/17); plugins/vision/README.md.
   EXPECT_GE(recall, 0.70);
   EXPECT_GE(precision, 0.82);
+}
+
+// Attention-gated detection (`regions`): searched around the labelled faces only, the detector finds
+// the faces the whole-frame search finds there, reports nothing outside the grown regions, and with no
+// region searches nothing.
+TEST_F(VisionAccuracy, FacesSearchedAroundRegionsAreTheFacesTheWholeFrameSearchFindsThere) {
+  auto matched = [](const std::vector<Detection>& found, const std::vector<cv::Rect2d>& faces) {
+    std::size_t n = 0;
+    for (const auto& f : faces)
+      n += std::any_of(found.begin(), found.end(), [&](const Detection& d) {
+        return vision_test::iou(cv::Rect2d(d.box.x, d.box.y, d.box.width, d.box.height), f) >= 0.5;
+      });
+    return n;
+  };
+  NodeHarness whole("face_detector"), gated("face_detector"), nowhere("face_detector");
+  for (std::size_t i = 0; i < images_.size(); ++i) {
+    const auto t = static_cast<Timestamp>(i);
+    Detections regions;
+    for (const auto& f : images_[i].faces) regions.items.push_back({{f.x, f.y, f.width, f.height}, 1.0, "face"});
+    whole.feed("image", t, vision_test::image_of(images_[i].bgr.clone()));
+    gated.feed("image", t, vision_test::image_of(images_[i].bgr.clone()));
+    gated.feed("regions", t, regions);
+    nowhere.feed("image", t, vision_test::image_of(images_[i].bgr.clone()));
+    nowhere.feed("regions", t, Detections{});
+  }
+  whole.run();
+  gated.run();
+  nowhere.run();
+  const auto all = whole.values<Detections>("faces"), around = gated.values<Detections>("faces"),
+             none = nowhere.values<Detections>("faces");
+  ASSERT_EQ(around.size(), images_.size());
+  ASSERT_EQ(none.size(), images_.size());
+  std::size_t found_whole = 0, found_gated = 0;
+  for (std::size_t i = 0; i < images_.size(); ++i) {
+    found_whole += matched(all[i].items, images_[i].faces);
+    found_gated += matched(around[i].items, images_[i].faces);
+    EXPECT_TRUE(none[i].items.empty()) << images_[i].name;
+    for (const Detection& d : around[i].items) {
+      const cv::Rect2d box(d.box.x, d.box.y, d.box.width, d.box.height);
+      EXPECT_TRUE(std::any_of(images_[i].faces.begin(), images_[i].faces.end(),
+                              [&](const cv::Rect2d& f) {
+                                const double grow = 0.5 * std::max(f.width, f.height);
+                                return (cv::Rect2d(f.x - grow - 1, f.y - grow - 1, f.width + 2 * grow + 2, f.height + 2 * grow + 2) &
+                                        box) == box;
+                              }))
+          << images_[i].name << ": a face outside every region";
+    }
+  }
+  std::printf("  labelled faces found: whole frame %zu, around the labelled boxes %zu (of 20)\n", found_whole, found_gated);
+  EXPECT_GE(found_gated, found_whole);
 }
 
 // detectMultiScale gathers candidates on OpenCV's thread pool; the node's faces must not depend on
