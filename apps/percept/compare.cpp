@@ -248,8 +248,8 @@ int compare_variants(const CompareArgs& args) {
           if (!std::filesystem::exists(job.out / "estimates.csv") && std::filesystem::exists(job.out / "clear_mot.json"))
             job.tracks = read_clear_mot_json(job.out / "clear_mot.json");
           else
-            job.periods =
-                score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period), scored);
+            job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period),
+                                    scored, job.out / "estimates.csv");
         } catch (const std::exception& e) {
           job.error = e.what();
         }

@@ -38,7 +38,7 @@ int eval_run(const EvalArgs& args) {
   ScoredSeconds scored = ScoredSeconds::kPresent;
   try {
     scored = parse_scored_seconds(args.seconds);
-    periods = score_run(read_estimates_csv(estimates), truth, seconds_to_ns(args.period), scored);
+    periods = score_run(read_estimates_csv(estimates), truth, seconds_to_ns(args.period), scored, estimates);
     labels = condition_labels(recording);
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());

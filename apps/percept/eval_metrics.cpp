@@ -119,7 +119,7 @@ std::string scored_seconds_note(ScoredSeconds scored) {
 double ScoredPeriod::error_deg() const { return truth_deg && estimate_deg ? std::abs(*estimate_deg - *truth_deg) : NAN; }
 
 std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, const std::filesystem::path& truth_csv, Timestamp period,
-                                    ScoredSeconds scored) {
+                                    ScoredSeconds scored, const std::filesystem::path& estimates_csv) {
   const std::vector<scene::TruthSample> truth = scene::read_truth_csv(truth_csv);
   std::vector<ScoredPeriod> out;
   if (truth.empty())
@@ -154,11 +154,19 @@ std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, c
     }
     out.push_back(p);
   }
-  if (shadowed > 0)
-    fmt::print(stderr,
-               "warning: {} estimate(s) are not scored: a later one falls in the same {} s period (each period scores its last "
-               "estimate); is the run's period {} s?\n",
-               shadowed, format_seconds(period), format_seconds(period));
+  // Scoring only the last of several estimates per period would quietly drop the others: a run made
+  // with another period than the one it is scored with is a usage error, and the fix is known.
+  if (shadowed > 0) {
+    std::vector<Timestamp> gaps;
+    for (std::size_t i = 1; i < estimates.size(); ++i) gaps.push_back(estimates[i].t - estimates[i - 1].t);
+    std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2), gaps.end());
+    const Timestamp spacing = gaps[gaps.size() / 2];
+    throw std::runtime_error(fmt::format(
+        "{}: {} estimate(s) share a {} s period with a later one, and each period scores one estimate: the run's estimates are {} s "
+        "apart (the median gap); score it with --period {}, or run the pipeline with a period of {} s",
+        estimates_csv.string(), shadowed, format_seconds(period), format_seconds(spacing), format_seconds(spacing),
+        format_seconds(period)));
+  }
   return out;
 }
 

@@ -52,9 +52,11 @@ struct ScoredPeriod {
   double error_deg() const;               // |estimate − truth| (head frame, no wrap); NaN without both
 };
 
-// Scores every period [T − period, T) up to the end of the truth.
+// Scores every period [T − period, T) up to the end of the truth. `estimates_csv` names the estimates
+// in errors (two in one period: the run's period is not `period`).
 std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, const std::filesystem::path& truth_csv,
-                                    Timestamp period = kNanosPerSecond, ScoredSeconds scored = ScoredSeconds::kPresent);
+                                    Timestamp period = kNanosPerSecond, ScoredSeconds scored = ScoredSeconds::kPresent,
+                                    const std::filesystem::path& estimates_csv = "estimates.csv");
 
 struct Metrics {
   int periods = 0;          // with the speaker present

@@ -122,6 +122,25 @@ TEST_F(EvalMetrics, TruthWithoutRowsTwoEstimatesAtOneTimeAndAzimuthsOutsideTheHe
   EXPECT_THAT(error_of(), HasSubstr("estimates.csv:2:3: azimuth_head_deg must lie in the head frame's 0-180 deg"));
 }
 
+// A run made every 0.5 s scored per 1 s would score only every second estimate: an error that names
+// the period that fits, and that period scores them all.
+TEST_F(EvalMetrics, EstimatesCloserThanThePeriodAreAnErrorThatNamesThePeriodThatFits) {
+  write_truth({45, 95}, {1, 1});
+  const auto est = read_estimates_csv(write_estimates("0.5,44,,0.9,audio\n1,46,,0.9,audio\n1.5,94,,0.9,audio\n2,96,,0.9,audio\n"));
+  try {
+    score_run(est, dir_ / "truth.csv");
+    ADD_FAILURE() << "estimates every 0.5 s were scored per 1 s";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("estimates.csv: 2 estimate(s) share a 1 s period with a later one"));
+    EXPECT_THAT(e.what(), HasSubstr("score it with --period 0.5"));
+  }
+  const auto periods = score_run(est, dir_ / "truth.csv", kNanosPerSecond / 2);
+  ASSERT_EQ(periods.size(), 4u);
+  const Metrics m = summarize(periods);
+  EXPECT_EQ(m.estimated, 4);
+  EXPECT_DOUBLE_EQ(m.accuracy_10(), 1.0);
+}
+
 TEST_F(EvalMetrics, EstimatesWithoutRequiredColumnsOrWithBadCellsAreErrors) {
   std::ofstream(dir_ / "estimates.csv") << "t,azimuth\n1,40\n";
   EXPECT_THROW(
