@@ -130,7 +130,7 @@ void BM_AttendedFaceDetectorBranch(benchmark::State& state) {
     std::vector<vision::ProtoObject> objects = segmenter.segment(f);
     std::stable_sort(objects.begin(), objects.end(), [](const auto& a, const auto& b) { return a.saliency > b.saliency; });
     std::vector<cv::Rect> regions;
-    for (std::size_t k = 0; k < objects.size() && k < 2; ++k) regions.push_back(vision::search_region(objects[k].box, 0.5));
+    for (std::size_t k = 0; k < objects.size() && k < 2; ++k) regions.push_back(vision::search_region(objects[k].box, 0.5, f.size()));
     std::vector<cv::Rect2d> boxes;
     for (const auto& face : faces.detect_in(f, regions)) boxes.push_back(face.box);
     return boxes;

@@ -157,8 +157,11 @@ std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, c
   // Scoring only the last of several estimates per period would quietly drop the others: a run made
   // with another period than the one it is scored with is a usage error, and the fix is known.
   if (shadowed > 0) {
+    // The gaps shorter than the period are what makes the clash (rows without an azimuth are gone
+    // from `estimates`, which would lengthen others), and at least one exists.
     std::vector<Timestamp> gaps;
-    for (std::size_t i = 1; i < estimates.size(); ++i) gaps.push_back(estimates[i].t - estimates[i - 1].t);
+    for (std::size_t i = 1; i < estimates.size(); ++i)
+      if (estimates[i].t - estimates[i - 1].t < period) gaps.push_back(estimates[i].t - estimates[i - 1].t);
     std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2), gaps.end());
     const Timestamp spacing = gaps[gaps.size() / 2];
     throw std::runtime_error(fmt::format(

@@ -44,8 +44,8 @@ void sort_faces(std::vector<Face>& faces) {
   });
 }
 
-// Unites overlapping rectangles until none overlap, so no pixel is searched twice and a face on the
-// border of two regions is seen whole.
+// Unites overlapping rectangles (into their bounding box) until none overlap, so no pixel is searched
+// twice and a face across the overlap of two regions is seen whole.
 std::vector<cv::Rect> disjoint_union(std::vector<cv::Rect> rects) {
   for (bool merged = true; merged;) {
     merged = false;
@@ -63,17 +63,28 @@ std::vector<cv::Rect> disjoint_union(std::vector<cv::Rect> rects) {
 
 }  // namespace
 
-cv::Rect search_region(const cv::Rect2d& box, double margin) {
+cv::Rect search_region(const cv::Rect2d& box, double margin, cv::Size frame) {
   const double grow = margin * std::max(box.width, box.height);
-  return {cv::Point(static_cast<int>(std::floor(box.x - grow)), static_cast<int>(std::floor(box.y - grow))),
-          cv::Point(static_cast<int>(std::ceil(box.x + box.width + grow)), static_cast<int>(std::ceil(box.y + box.height + grow)))};
+  // Clipped to the frame while still in doubles: a box from any Detections source may be huge or NaN,
+  // and only a value within int range may be converted.
+  const double x0 = std::clamp(box.x - grow, 0.0, static_cast<double>(frame.width));
+  const double y0 = std::clamp(box.y - grow, 0.0, static_cast<double>(frame.height));
+  const double x1 = std::clamp(box.x + box.width + grow, 0.0, static_cast<double>(frame.width));
+  const double y1 = std::clamp(box.y + box.height + grow, 0.0, static_cast<double>(frame.height));
+  if (!(x1 > x0 && y1 > y0)) return {};
+  return {cv::Point(static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0))),
+          cv::Point(static_cast<int>(std::ceil(x1)), static_cast<int>(std::ceil(y1)))};
 }
 
-void FaceDetection::detect_view(cv::Mat grey, cv::Point origin, std::vector<Face>& faces) {
-  double scale = 1.0;
-  if (params_.detect_width > 0 && grey.cols > params_.detect_width) {
-    scale = static_cast<double>(grey.cols) / params_.detect_width;
-    cv::resize(grey, grey, cv::Size(params_.detect_width, static_cast<int>(std::lround(grey.rows / scale))), 0, 0, cv::INTER_AREA);
+double FaceDetection::detection_scale(int frame_width) const {
+  return params_.detect_width > 0 && frame_width > params_.detect_width ? static_cast<double>(frame_width) / params_.detect_width : 1.0;
+}
+
+void FaceDetection::detect_view(cv::Mat grey, cv::Point origin, double scale, std::vector<Face>& faces) {
+  if (scale > 1.0) {
+    const cv::Size reduced(static_cast<int>(std::lround(grey.cols / scale)), static_cast<int>(std::lround(grey.rows / scale)));
+    if (reduced.width < params_.min_size || reduced.height < params_.min_size) return;
+    cv::resize(grey, grey, reduced, 0, 0, cv::INTER_AREA);
   }
   if (grey.cols < params_.min_size || grey.rows < params_.min_size) return;
   cv::equalizeHist(grey, grey);
@@ -89,7 +100,8 @@ void FaceDetection::detect_view(cv::Mat grey, cv::Point origin, std::vector<Face
 
 std::vector<Face> FaceDetection::detect(cv::InputArray image) {
   std::vector<Face> faces;
-  detect_view(grey_of(image.getMat()), {0, 0}, faces);
+  const cv::Mat frame = image.getMat();
+  detect_view(grey_of(frame), {0, 0}, detection_scale(frame.cols), faces);
   sort_faces(faces);
   return faces;
 }
@@ -100,7 +112,9 @@ std::vector<Face> FaceDetection::detect_in(cv::InputArray image, std::vector<cv:
   for (cv::Rect& r : regions) r &= whole;
   std::erase_if(regions, [](const cv::Rect& r) { return r.area() == 0; });
   std::vector<Face> faces;
-  for (const cv::Rect& r : disjoint_union(std::move(regions))) detect_view(grey_of(frame(r)), r.tl(), faces);
+  // Every crop is reduced as the whole frame would be, so `min_size` means the same face size in both.
+  const double scale = detection_scale(frame.cols);
+  for (const cv::Rect& r : disjoint_union(std::move(regions))) detect_view(grey_of(frame(r)), r.tl(), scale, faces);
   sort_faces(faces);
   return faces;
 }

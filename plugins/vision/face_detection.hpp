@@ -13,7 +13,7 @@ namespace percept::vision {
 struct FaceDetectorParams {
   double scale_factor = 1.1;
   int min_neighbors = 4;
-  int min_size = 24;     // pixels, at the detection resolution
+  int min_size = 24;     // pixels, at the detection resolution (the frame reduced to detect_width)
   int detect_width = 0;  // reduce wider frames to this width first; 0: full resolution
 };
 
@@ -23,8 +23,9 @@ struct Face {
 };
 
 // Where to look for a face around a salient region: its box grown on every side by `margin` × its
-// longer side (a face's skin region is often its neck's or its shirt's too, with the face at an edge).
-cv::Rect search_region(const cv::Rect2d& box, double margin);
+// longer side (a face's skin region is often its neck's or its shirt's too, with the face at an edge),
+// clipped to the frame; empty when nothing of it lies in the frame (or the box is not finite).
+cv::Rect search_region(const cv::Rect2d& box, double margin, cv::Size frame);
 
 class FaceDetection {
  public:
@@ -33,13 +34,16 @@ class FaceDetection {
   // Faces anywhere in the frame.
   std::vector<Face> detect(cv::InputArray image);
   // Faces only inside these regions (full-resolution pixels; overlapping ones are searched once, as
-  // their union): attention-gated detection, which costs in proportion to the regions' area.
-  // No region, no search.
+  // their bounding box), each crop reduced as the whole frame would be: attention-gated detection,
+  // which costs in proportion to the area searched. No region, no search.
   std::vector<Face> detect_in(cv::InputArray image, std::vector<cv::Rect> regions);
 
  private:
-  // Detections in one grey, full-resolution image of its own (equalized in place), offset by `origin`.
-  void detect_view(cv::Mat grey, cv::Point origin, std::vector<Face>& faces);
+  // Reduces frames wider than detect_width by this factor (1: full resolution).
+  double detection_scale(int frame_width) const;
+  // Detections in one grey, full-resolution image of its own (equalized in place), reduced by
+  // `scale`, offset by `origin`.
+  void detect_view(cv::Mat grey, cv::Point origin, double scale, std::vector<Face>& faces);
 
   cv::CascadeClassifier cascade_;
   FaceDetectorParams params_;

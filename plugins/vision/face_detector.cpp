@@ -1,5 +1,5 @@
-// The face-detector baseline of the speaker localizer: OpenCV's Viola-Jones cascade on every frame
-// (face_detection.hpp). A missing or invalid cascade file is an error at open, never an empty result.
+// The face-detector baseline of the speaker localizer: OpenCV's Viola-Jones cascade on every frame it
+// receives (face_detection.hpp). A missing or invalid cascade file is an error at open, never an empty result.
 // With `regions` connected (beyond the seed) it searches only around those boxes, e.g. the strongest
 // proto-objects: attention picks where to look, the cascade checks, at a fraction of the cost.
 #include <fmt/format.h>
@@ -54,24 +54,36 @@ class FaceDetector final : public Node {
     if (image == nullptr) return;  // regions of a frame this node does not see (a throttle before `image`)
     check_image(ctx, *image, kImage.name, false);
     Detections out;
-    for (const Face& f : gated_ ? detection_->detect_in(image->pixels.input(), search_regions(ctx.get(kRegions)))
-                                : detection_->detect(image->pixels.input()))
+    const cv::Mat pixels = image->pixels.input().getMat();
+    for (const Face& f : gated_ ? detection_->detect_in(pixels, search_regions(ctx, pixels.size())) : detection_->detect(pixels))
       out.items.push_back({{f.box.x, f.box.y, f.box.width, f.box.height}, static_cast<double>(f.neighbours), "face"});
     ctx.emit(kFaces, ctx.timestamp(), std::move(out));
   }
 
  private:
-  // A frame without regions at its timestamp is searched nowhere: attention found nothing there.
-  std::vector<cv::Rect> search_regions(const Detections* regions) const {
+  // An empty regions packet means attention found nothing, and nothing is searched. No packet at the
+  // frame's timestamp means the two streams are not stamped alike (another video, another sync
+  // policy): the frame is not searched either, but that deserves a word.
+  std::vector<cv::Rect> search_regions(Context& ctx, cv::Size frame) {
     std::vector<cv::Rect> out;
-    if (regions == nullptr) return out;
-    for (const Detection& d : regions->items) out.push_back(search_region({d.box.x, d.box.y, d.box.width, d.box.height}, region_margin_));
+    const Detections* regions = ctx.get(kRegions);
+    if (regions == nullptr) {
+      if (!warned_)
+        ctx.warn(
+            fmt::format("frame at t = {} s has no `regions` packet at its timestamp and is not searched; are `image` and "
+                        "`regions` stamped by the same frames?",
+                        format_seconds(ctx.timestamp())));
+      warned_ = true;
+      return out;
+    }
+    for (const Detection& d : regions->items)
+      out.push_back(search_region({d.box.x, d.box.y, d.box.width, d.box.height}, region_margin_, frame));
     return out;
   }
 
   std::unique_ptr<FaceDetection> detection_;
   double region_margin_ = 0.5;
-  bool gated_ = false;
+  bool gated_ = false, warned_ = false;
 };
 
 PERCEPT_REGISTER_NODE(FaceDetector);

@@ -128,10 +128,10 @@ TEST_F(EvalMetrics, EstimatesCloserThanThePeriodAreAnErrorThatNamesThePeriodThat
   write_truth({45, 95}, {1, 1});
   const auto est = read_estimates_csv(write_estimates("0.5,44,,0.9,audio\n1,46,,0.9,audio\n1.5,94,,0.9,audio\n2,96,,0.9,audio\n"));
   try {
-    score_run(est, dir_ / "truth.csv");
+    score_run(est, dir_ / "truth.csv", kNanosPerSecond, ScoredSeconds::kPresent, dir_ / "run" / "estimates.csv");
     ADD_FAILURE() << "estimates every 0.5 s were scored per 1 s";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("estimates.csv: 2 estimate(s) share a 1 s period with a later one"));
+    EXPECT_THAT(e.what(), HasSubstr((dir_ / "run" / "estimates.csv").string() + ": 2 estimate(s) share a 1 s period with a later one"));
     EXPECT_THAT(e.what(), HasSubstr("score it with --period 0.5"));
   }
   const auto periods = score_run(est, dir_ / "truth.csv", kNanosPerSecond / 2);

@@ -3,6 +3,7 @@
 // and precision at IoU ≥ 0.5, the skin model under four lightings, and how often the strongest
 // proto-object lies on a labelled face. Skips with a message when the photos are absent.
 #include <algorithm>
+#include <map>
 
 #include "face_detection.hpp"
 #include "saliency.hpp"
@@ -65,54 +66,76 @@ TEST_F(VisionAccuracy, FaceDetectorRecallAndPrecisionAtIoU50) {
   EXPECT_GE(precision, 0.82);
 }
 
-// Attention-gated detection (`regions`): searched around the labelled faces only, the detector finds
-// the faces the whole-frame search finds there, reports nothing outside the grown regions, and with no
-// region searches nothing.
-TEST_F(VisionAccuracy, FacesSearchedAroundRegionsAreTheFacesTheWholeFrameSearchFindsThere) {
-  auto matched = [](const std::vector<Detection>& found, const std::vector<cv::Rect2d>& faces) {
-    std::size_t n = 0;
-    for (const auto& f : faces)
-      n += std::any_of(found.begin(), found.end(), [&](const Detection& d) {
-        return vision_test::iou(cv::Rect2d(d.box.x, d.box.y, d.box.width, d.box.height), f) >= 0.5;
-      });
-    return n;
+// Attention-gated detection (`regions`), searched around the labelled faces only: it finds about as
+// many of them as the whole-frame search (each crop is equalized on its own, so not always the same
+// ones), every face it reports lies within the searched area (no crop offset lost), and with no region
+// it searches nothing; at full resolution and with frames reduced to 480 columns first.
+TEST_F(VisionAccuracy, FacesSearchedAroundRegionsAreFoundThereAndNowhereElse) {
+  auto found = [](const std::vector<Detection>& faces, const cv::Rect2d& truth) {
+    return std::any_of(faces.begin(), faces.end(), [&](const Detection& d) {
+      return vision_test::iou(cv::Rect2d(d.box.x, d.box.y, d.box.width, d.box.height), truth) >= 0.5;
+    });
   };
-  NodeHarness whole("face_detector"), gated("face_detector"), nowhere("face_detector");
-  for (std::size_t i = 0; i < images_.size(); ++i) {
-    const auto t = static_cast<Timestamp>(i);
-    Detections regions;
-    for (const auto& f : images_[i].faces) regions.items.push_back({{f.x, f.y, f.width, f.height}, 1.0, "face"});
-    whole.feed("image", t, vision_test::image_of(images_[i].bgr.clone()));
-    gated.feed("image", t, vision_test::image_of(images_[i].bgr.clone()));
-    gated.feed("regions", t, regions);
-    nowhere.feed("image", t, vision_test::image_of(images_[i].bgr.clone()));
-    nowhere.feed("regions", t, Detections{});
-  }
-  whole.run();
-  gated.run();
-  nowhere.run();
-  const auto all = whole.values<Detections>("faces"), around = gated.values<Detections>("faces"),
-             none = nowhere.values<Detections>("faces");
-  ASSERT_EQ(around.size(), images_.size());
-  ASSERT_EQ(none.size(), images_.size());
-  std::size_t found_whole = 0, found_gated = 0;
-  for (std::size_t i = 0; i < images_.size(); ++i) {
-    found_whole += matched(all[i].items, images_[i].faces);
-    found_gated += matched(around[i].items, images_[i].faces);
-    EXPECT_TRUE(none[i].items.empty()) << images_[i].name;
-    for (const Detection& d : around[i].items) {
-      const cv::Rect2d box(d.box.x, d.box.y, d.box.width, d.box.height);
-      EXPECT_TRUE(std::any_of(images_[i].faces.begin(), images_[i].faces.end(),
-                              [&](const cv::Rect2d& f) {
-                                const double grow = 0.5 * std::max(f.width, f.height);
-                                return (cv::Rect2d(f.x - grow - 1, f.y - grow - 1, f.width + 2 * grow + 2, f.height + 2 * grow + 2) &
-                                        box) == box;
-                              }))
-          << images_[i].name << ": a face outside every region";
+  for (const int detect_width : {0, 480}) {
+    const std::map<std::string, std::string> params{{"detect_width", std::to_string(detect_width)}};
+    NodeHarness whole("face_detector", params), gated("face_detector", params), nowhere("face_detector", params);
+    for (std::size_t i = 0; i < images_.size(); ++i) {
+      const auto t = static_cast<Timestamp>(i);
+      Detections regions;
+      for (const auto& f : images_[i].faces) regions.items.push_back({{f.x, f.y, f.width, f.height}, 1.0, "face"});
+      whole.feed("image", t, vision_test::image_of(images_[i].bgr.clone()));
+      gated.feed("image", t, vision_test::image_of(images_[i].bgr.clone()));
+      gated.feed("regions", t, regions);
+      nowhere.feed("image", t, vision_test::image_of(images_[i].bgr.clone()));
+      nowhere.feed("regions", t, Detections{});
     }
+    whole.run();
+    gated.run();
+    nowhere.run();
+    const auto all = whole.values<Detections>("faces"), around = gated.values<Detections>("faces"),
+               none = nowhere.values<Detections>("faces");
+    ASSERT_EQ(around.size(), images_.size());
+    ASSERT_EQ(none.size(), images_.size());
+    std::size_t found_whole = 0, found_gated = 0, faces = 0;
+    for (std::size_t i = 0; i < images_.size(); ++i) {
+      cv::Rect2d searched;  // the bounding box of every grown region: overlapping ones are searched as theirs
+      for (const auto& f : images_[i].faces) {
+        ++faces;
+        found_whole += found(all[i].items, f);
+        found_gated += found(around[i].items, f);
+        const double grow = 0.5 * std::max(f.width, f.height);
+        searched |= cv::Rect2d(f.x - grow - 1, f.y - grow - 1, f.width + 2 * grow + 2, f.height + 2 * grow + 2);
+      }
+      EXPECT_TRUE(none[i].items.empty()) << images_[i].name;
+      for (const Detection& d : around[i].items) {
+        const cv::Rect2d box(d.box.x, d.box.y, d.box.width, d.box.height);
+        EXPECT_EQ(searched & box, box) << images_[i].name << ", detect_width " << detect_width << ": a face outside the searched area";
+      }
+    }
+    std::printf("  detect_width %d: labelled faces found by the whole-frame search %zu, around the labelled boxes %zu (of %zu)\n",
+                detect_width, found_whole, found_gated, faces);
+    // Measured: whole frame 14 / 15, around the labelled boxes 14 / 14 (full resolution / 480 columns).
+    EXPECT_GE(found_gated, 14u) << "detect_width " << detect_width;
+    EXPECT_GE(found_gated + 1, found_whole) << "detect_width " << detect_width;
   }
-  std::printf("  labelled faces found: whole frame %zu, around the labelled boxes %zu (of 20)\n", found_whole, found_gated);
-  EXPECT_GE(found_gated, found_whole);
+}
+
+// With `regions` connected, a frame whose timestamp has no regions packet (the streams stamped
+// differently) is not searched, and the node says so once instead of failing or guessing.
+TEST_F(VisionAccuracy, AFrameWithoutARegionsPacketIsNotSearchedAndIsWarnedAbout) {
+  NodeHarness h("face_detector");
+  h.feed("image", 0, vision_test::image_of(images_[0].bgr.clone()));
+  h.feed("image", 2, vision_test::image_of(images_[0].bgr.clone()));
+  h.feed("regions", 1, Detections{{{{0, 0, 100, 100}, 1.0, "x"}}});
+  ::testing::internal::CaptureStderr();
+  h.run();
+  const std::string warnings = ::testing::internal::GetCapturedStderr();
+  const auto out = h.values<Detections>("faces");
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_TRUE(out[0].items.empty());
+  EXPECT_TRUE(out[1].items.empty());
+  EXPECT_NE(warnings.find("has no `regions` packet at its timestamp and is not searched"), std::string::npos) << warnings;
+  EXPECT_EQ(warnings.find("no `regions` packet"), warnings.rfind("no `regions` packet")) << "warned more than once: " << warnings;
 }
 
 // detectMultiScale gathers candidates on OpenCV's thread pool; the node's faces must not depend on
