@@ -165,12 +165,12 @@ variants:
   faces_at_10hz:
     doc: "the face detector on 10 frames a second (throttle), the seed's camera rate and a third of the cost at 30 fps; with face_baseline or with_faces"
     nodes:
-      face_frames: {type: throttle, inputs: {in: video.image}, params: {period: 0.1}}
+      face_frames: &face_frames {type: throttle, inputs: {in: video.image}, params: {period: 0.1}}
       faces: {type: face_detector, inputs: {image: face_frames.out}}
   attended_faces:
     doc: "the face detector on 10 frames a second, searching only around the two most salient proto-objects (attention-gated); with face_baseline or with_faces (with_faces on test/: 85.3% at 1.6x real time, against 89.6% at 1.0x with faces_at_10hz)"
     nodes:
-      face_frames: {type: throttle, inputs: {in: video.image}, params: {period: 0.1}}
+      face_frames: *face_frames
       candidates: {type: proto_objects, inputs: {image: video.image}, params: {max_objects: 2}}
       faces: {type: face_detector, inputs: {image: face_frames.out, regions: candidates.objects}}
   energy_front_end:

@@ -81,12 +81,11 @@ double FaceDetection::detection_scale(int frame_width) const {
 }
 
 void FaceDetection::detect_view(cv::Mat grey, cv::Point origin, double scale, std::vector<Face>& faces) {
-  if (scale > 1.0) {
-    const cv::Size reduced(static_cast<int>(std::lround(grey.cols / scale)), static_cast<int>(std::lround(grey.rows / scale)));
-    if (reduced.width < params_.min_size || reduced.height < params_.min_size) return;
-    cv::resize(grey, grey, reduced, 0, 0, cv::INTER_AREA);
-  }
-  if (grey.cols < params_.min_size || grey.rows < params_.min_size) return;
+  const cv::Size size = scale > 1.0
+                            ? cv::Size(static_cast<int>(std::lround(grey.cols / scale)), static_cast<int>(std::lround(grey.rows / scale)))
+                            : grey.size();
+  if (size.width < params_.min_size || size.height < params_.min_size) return;  // no face fits (and resize needs a pixel)
+  if (size != grey.size()) cv::resize(grey, grey, size, 0, 0, cv::INTER_AREA);
   cv::equalizeHist(grey, grey);
   std::vector<cv::Rect> boxes;
   std::vector<int> neighbours;
