@@ -1,6 +1,6 @@
 // KSERA localization throughput (issue 10, "Measurements"): the shipped pipelines/ksera_localization.yaml
-// (two particle filters; the person's with all four cues and Sigma-Pi, the robot's with colour,
-// shape memory and motion) run by the real executor on one thread with cv::setNumThreads(1), on a
+// (two particle filters; the person's with all four cues and Sigma-Pi, the robot's with its known
+// look from above and a search of the whole frame once a second) run by the real executor on one thread with cv::setNumThreads(1), on a
 // synthetic ceiling recording (tests/tracking/synthetic_ceiling.hpp: textured floor, a walking
 // person, a driving robot) at 320x240 and 640x480, with 500 and 2,000 particles per filter.
 // Frames per second include decoding the MJPG video and writing the output files.
@@ -56,11 +56,8 @@ std::filesystem::path recording(int width) {
   scene.height = width * 3 / 4;
   scene.frames = kFrames;
   scene.write(dir);
-  // A ceiling pinhole over the synthetic floor, so that foot_point does its work (its cost, not its answer, is measured).
-  CameraModel::from_intrinsics(scene.width, scene.height, 100 * scene.scale, 100 * scene.scale, scene.width / 2.0, scene.height / 2.0,
-                               CameraMounting::kCeiling)
-      .with_ceiling_mounting(2.9, {0, 0})
-      .save(dir / "ceiling_camera.yaml");
+  // A ceiling pinhole over the synthetic floor, so that foot_point and the robot's template_cue do their work.
+  scene.pinhole().save(dir / "ceiling_camera.yaml");
   std::ofstream(dir / "train.yaml")
       << "pipeline: train\nnodes:\n"
          "  video: {type: video_source, params: {source: \"${input}/ceiling.avi\", timestamps: fps, fps: 15, live: \"no\"}}\n"
@@ -83,6 +80,9 @@ void BM_KseraLocalization(benchmark::State& state) {
                  {{"input", dir.string()},
                   {"out", out.string()},
                   {"camera", ""},  // the synthetic robot's speed is in pixels per second
+                  {"robot_camera", (dir / "ceiling_camera.yaml").string()},
+                  {"robot_template", std::string(PERCEPT_SOURCE_DIR) + "/config/ksera/robot_top.png"},
+                  {"robot_template_width", std::to_string(testing::SyntheticCeiling::kRobotTemplateWidth)},
                   {"model", (dir / "shape_nn.yml").string()},
                   {"particles", particles},
                   {"patch", std::to_string(width / 8)},

@@ -4,16 +4,16 @@
 #
 #   video ─┬─> person_predict ─> person_{color,shape,motion,nn} ─> person_weights (sigma_pi) ─> person_update ─> person_floor ─> tracks.txt
 #          │      ^  ^ (back-edges: posterior, moving flag; person_motion holds the track)        ^ exclude      (foot_point)
-#          └─> robot_predict ─> robot_motion ─> robot_update ─────────────────────────────────────┘─> robot_tracks.txt
-#                 ^ (back-edges: posterior, velocity)   ^ exclude: person_update.tracks (back-edge)
-#                   (the commanded velocity comes from robot_commands.csv)
+#          └─> robot_predict ─> robot_look ─> robot_update ───────────────────────────────────────┘─> robot_tracks.txt
+#                 ^ (back-edges: posterior, velocity,   ^ exclude: person_update.tracks (back-edge)
+#                    robot_look's detections)  (the commanded velocity comes from robot_commands.csv)
 #
 # person_floor puts the person's floor position at the feet of their foreground silhouette (the
 # point nearest the lens's nadir), which holds for any height, and under the lap of a seated person
 # (whose feet are half a metre ahead).
 #
-# The person's filter cannot lock onto the moving robot: the robot's own filter (the motion cue and
-# its commanded motion) tracks it, and person_update gives no weight to particles inside the robot's
+# The person's filter cannot lock onto the moving robot: the robot's own filter (its known look from
+# above and its commanded motion) tracks it, and person_update gives no weight to particles inside the robot's
 # box (`exclude`). The robot's filter likewise stays out of the person's box, and each filter gives
 # way only to a track at least as confident as its own (`exclude_only_surer`), so a robot filter that
 # strays onto the person does not push the person's filter off (variant one_way_exclusion: the
@@ -37,6 +37,9 @@ defaults:
   model: config/ksera/shape_nn.yml
   nn_patch: 80
   camera: "${input}/ceiling_camera.yaml"
+  robot_camera: "${camera}"
+  robot_template: config/ksera/robot_top.png
+  robot_template_width: 0.5
   match_rule: floor_distance
 nodes:
   video:
@@ -97,28 +100,36 @@ nodes:
              min_confidence: 0.3, exclude_only_surer: true}
   # The person's floor position at the feet of their silhouette, whatever their height, or under
   # their lap when they sit (val/: motion_only 44.3% -> 56.3% MOTA against the estimate mapped at
-  # 1.4 m; 58.0% -> 64.9% with the seated rule, moving_and_sitting 10.0% -> 50.7%).
+  # 1.4 m; 58.0% -> 64.9% with the seated rule, moving_and_sitting 10.0% -> 50.7%). A walker whose
+  # "feet" lie over 1.4 times as far out as their track's own floor position has legs as dark as the
+  # floor, and keeps that position (chosen on train/, session 17: train/009 by night 5.3% -> 72.4% MOTA;
+  # variant trusted_feet without it).
   person_floor:
     type: foot_point
     inputs: {tracks: person_update.tracks, foreground: person_motion.foreground}
     params: {camera: "${camera}", target_height: 1.7}
 
-  # The robot: (x, y, heading) moved by its commanded velocity, weighed by the motion cue. Its known
-  # appearance (colour reference and shape memory, variant robot_appearance) was measured worse on the
-  # val split: on val/000 the robot's box centre was within 20 px of the truth in 0% of the frames
-  # with Sigma-Pi over colour, shape and motion, 6% with colour alone, 92% with motion alone (a 40-px
-  # patch on a 43-px disc is a quarter floor, and the pale floor matches its light-grey top).
+  # The robot: (x, y, heading) moved by its commanded velocity, weighed by its known look from above
+  # (template_cue: config/ksera/robot_top.png, the light top with its red heading marker, drawn by
+  # scripts/robot_template.py from the robot's specification). Once a second the cue searches the
+  # whole frame, and pf_predict draws a twentieth of the particles around the poses it found: the
+  # correlation peaks within a few pixels of the robot, too narrow for uniform draws to find.
+  # Measured on train/ (three draws, docs/results.md session 17): the robot's box within 15 px of the
+  # truth in 53% of the frames weighed by the motion cue (variant robot_by_motion: a slow robot fades
+  # into MOG2's background, and the filter goes to the walking person), in 96% by its look.
   robot_predict:
     type: pf_predict
     inputs:
       image: video.image
       posterior: {from: robot_update.particles, back_edge: true}
       velocity: {from: commands.velocity, back_edge: true}
+      proposals: {from: robot_look.detections, back_edge: true}
     params: {model: robot, particles: "${particles}", seed: 3, camera: "${camera}", plane_height: 0.58}
-  robot_motion:
-    type: motion_cue
-    inputs: {image: video.image, particles: robot_predict.particles, foreground: person_motion.foreground}
-    params: {patch: "${patch}"}
+  robot_look:
+    type: template_cue
+    inputs: {image: video.image, particles: robot_predict.particles}
+    params: {template: "${robot_template}", template_width: "${robot_template_width}", plane_height: 0.58, camera: "${robot_camera}",
+             search_every: 15}
   # The robot's filter stays out of the person's last box unless it is surer of its own track.
   # Chosen on val/: motion_only 64.9% -> 67.1% MOTA (the robot's filter had sat on the person in the
   # first seconds of most recordings, and person_update's exclusion then pushed the person's filter
@@ -128,7 +139,7 @@ nodes:
   # the runs' noise at 10; test/ was scored with 0.
   robot_update:
     type: pf_update
-    inputs: {predicted: robot_predict.particles, weights: robot_motion.scores, exclude: {from: person_update.tracks, back_edge: true}}
+    inputs: {predicted: robot_predict.particles, weights: robot_look.scores, exclude: {from: person_update.tracks, back_edge: true}}
     params: {id: 100, box_size: ["${box}", "${box}"], seed: 4, camera: "${camera}", tracked_height: 0.58, target_height: 0.58,
              exclusion_margin: 0, exclude_only_surer: true}
 
@@ -207,6 +218,10 @@ variants:
     nodes:
       tracks: {inputs: {tracks: person_update.tracks}}
       score: {inputs: {tracks: person_update.tracks}}
+  trusted_feet:
+    doc: "ablation: a walker's feet are believed however far out they lie (until session 16)"
+    nodes:
+      person_floor: {params: {walking_speed: 0}}
   feet_only:
     doc: "ablation: a seated person is placed at their feet too (foot_point's seated rule off)"
     nodes:
@@ -216,9 +231,20 @@ variants:
     nodes:
       robot_update: {inputs: {exclude: null}}
       person_update: {params: {exclude_only_surer: false}}
-  robot_appearance:
-    doc: "the robot's filter also weighs its known colours and its shape memory (Sigma-Pi over colour, shape and motion)"
+  robot_by_motion:
+    doc: "ablation: the robot's filter weighs the motion cue instead of its known look, without proposals (until session 16)"
     nodes:
+      robot_motion: &robot_motion
+        type: motion_cue
+        inputs: {image: video.image, particles: robot_predict.particles, foreground: person_motion.foreground}
+        params: {patch: "${patch}"}
+      robot_predict: &no_proposals {inputs: {proposals: null}}
+      robot_update: {inputs: {weights: robot_motion.scores}}
+  robot_appearance:
+    doc: "the robot's filter weighs its known colours, its shape memory and the motion cue (Sigma-Pi), without its look from above (session 8)"
+    nodes:
+      robot_motion: *robot_motion
+      robot_predict: *no_proposals
       robot_color:
         type: color_memory
         inputs: {image: video.image, particles: robot_predict.particles, estimate: {from: robot_update.tracks, back_edge: true}}

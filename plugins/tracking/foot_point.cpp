@@ -21,6 +21,16 @@
 // 96.8% with it. 0.9 m and 1 m tie there; 1 m keeps the demo scene's seated person (h* 0.86-0.95,
 // config/scenes/ksera_moving_sitting.yaml) seated.
 //
+// Feet that cannot be seen: in the dark a walker's legs are as dark as the floor and only their upper
+// body is foreground, so its pixel nearest the nadir is a shoulder, which mapped to the floor lies
+// about twice as far from the point below the lens as they stand (train/009 by night: 0.5-2 m out,
+// the track's own floor position within 0.2 m). A person who walks is not seated, and their feet are
+// under them, so while the track's own floor position moves at `walking_speed` or faster (over the
+// last second) a "feet" point more than `hidden_feet_ratio` times as far from the point below the
+// lens as that position is not believed, and the track keeps its own. Measured on train/ (one draw,
+// the floor point within 0.3 m of the truth): night 74.5% -> 91.7%, sitting 97.0% -> 96.6%,
+// standing and walking 99.9% -> 99.9%.
+//
 // For each track: the foreground within `window` of the box centre and `half_width` of the radial
 // line through it (from the nadir); its `percentile` nearest pixel to the nadir (robust to a stray
 // pixel), on that line, is the feet. The box is re-centred half-way between the floor point and the
@@ -30,6 +40,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
@@ -78,7 +90,14 @@ class FootPoint final : public Node {
                    .defaults_to(0.4)
                    .at_least(0)
                    .in_unit("m"))
-        .param(ParamSpec::real("target_height", "height of the target's top, for the box").defaults_to(1.7).at_least(0).in_unit("m"));
+        .param(ParamSpec::real("target_height", "height of the target's top, for the box").defaults_to(1.7).at_least(0).in_unit("m"))
+        .param(ParamSpec::real("walking_speed", "a track whose own floor position moves this fast is walking; 0: never")
+                   .defaults_to(0.3)
+                   .at_least(0)
+                   .in_unit("m/s"))
+        .param(ParamSpec::real("hidden_feet_ratio", "a walker's feet farther out than this times their own floor position are not believed")
+                   .defaults_to(1.4)
+                   .greater_than(1));
   }
 
   void open(Context& ctx) override {
@@ -102,7 +121,9 @@ class FootPoint final : public Node {
     Tracks out = *ctx.get(kTracksIn);
     for (Track& t : out.items)
       if (const std::optional<Silhouette> s = silhouette_of(ctx, mask, t.box)) {
+        const bool walking = is_walking(ctx, t);
         const FloorPoint floor = floor_of(ctx, *s);
+        if (walking && hidden_feet(ctx, floor, *t.floor)) continue;
         const PixelPoint centre = silhouette_centre(*camera_, floor, ctx.param<double>("target_height"));
         t.box.x = centre.u - t.box.width / 2;
         t.box.y = centre.v - t.box.height / 2;
@@ -155,6 +176,26 @@ class FootPoint final : public Node {
                       {static_cast<double>(window.x + deepest.x), static_cast<double>(window.y + deepest.y)}};
   }
 
+  // Whether the track's own floor position (pf_update's) has moved at `walking_speed` or faster over
+  // the last second; the positions of each track id are kept for that second.
+  bool is_walking(const Context& ctx, const Track& t) {
+    const double speed = ctx.param<double>("walking_speed");
+    if (speed <= 0 || !t.floor) return false;
+    auto& history = history_[t.id];
+    const Timestamp now = ctx.timestamp();
+    history.push_back({now, *t.floor});
+    while (history.size() > 1 && now - history.front().first > kWalkWindow) history.pop_front();
+    const auto& [then, at] = history.front();
+    const double dt = ns_to_seconds(now - then);
+    return dt >= 0.5 * ns_to_seconds(kWalkWindow) && std::hypot(t.floor->x - at.x, t.floor->y - at.y) >= speed * dt;
+  }
+
+  bool hidden_feet(const Context& ctx, const FloorPoint& feet, const FloorPosition& own) const {
+    const FloorPoint lens = camera_->below_lens();
+    return std::hypot(feet.x - lens.x, feet.y - lens.y) >
+           ctx.param<double>("hidden_feet_ratio") * std::hypot(own.x - lens.x, own.y - lens.y);
+  }
+
   // The feet while standing; the thickest point at lap height while seated (h* below `seated_below`).
   // Every ray's floor point moves linearly toward the point below the lens as the plane rises, so
   // the distance from there at height h is r(0)·(1 − h/H).
@@ -170,8 +211,11 @@ class FootPoint final : public Node {
     return h_star < seated_below ? camera_->floor_of(s.thickest, ctx.param<double>("lap_height")) : feet;
   }
 
+  static constexpr Timestamp kWalkWindow = 1'000'000'000;  // ns
+
   std::optional<CameraModel> camera_;
   PixelPoint nadir_;
+  std::map<int, std::deque<std::pair<Timestamp, FloorPosition>>> history_;
 };
 
 PERCEPT_REGISTER_NODE(FootPoint);

@@ -84,6 +84,25 @@ void reseed_uniform(ParticleSet& set, double fraction, ImageArea area, bool with
   }
 }
 
+void reseed_around(ParticleSet& set, const ParticleSet& proposals, double fraction, double spread_px, double heading_rad, ImageArea area,
+                   ParticleRng& rng) {
+  if (fraction <= 0 || set.particles.empty()) return;
+  std::vector<double> weights;
+  for (const Particle& q : proposals.particles) weights.push_back(std::isfinite(q.weight) && q.weight > 0 ? q.weight : 0.0);
+  if (std::none_of(weights.begin(), weights.end(), [](double w) { return w > 0; })) return;
+  std::discrete_distribution<std::size_t> pick(weights.begin(), weights.end());
+  std::normal_distribution<double> position(0.0, spread_px), heading(0.0, heading_rad);
+  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / fraction)));
+  for (std::size_t i = every / 2; i < set.particles.size(); i += every) {
+    const Particle& q = proposals.particles[pick(rng)];
+    Particle& p = set.particles[i];
+    p.x = q.x + position(rng);
+    p.y = q.y + position(rng);
+    p.heading = wrap_angle(q.heading + heading(rng));
+    clamp_to(p, area);
+  }
+}
+
 std::vector<double> normalized_weights(const std::vector<double>& raw) {
   double total = 0;
   for (double w : raw) total += (std::isfinite(w) && w > 0) ? w : 0.0;

@@ -59,6 +59,14 @@ void commanded_motion(ParticleSet& set, const CommandedMotion& motion, const Mot
 // target can find it again anywhere in the image.
 void reseed_uniform(ParticleSet& set, double fraction, ImageArea area, bool with_heading, ParticleRng& rng);
 
+// Replaces a fraction of the particles (every k-th, between reseed_uniform's) by draws around
+// `proposals`, each picked with probability proportional to its weight: position N(0, spread_px^2)
+// per axis, heading N(0, heading_rad^2) about the proposal's. A detector's proposals bring the
+// filter to a target whose likelihood is too narrow for uniform draws to hit (Isard and Blake's
+// importance sampling, ICONDENSATION). No proposal with positive weight: nothing changes.
+void reseed_around(ParticleSet& set, const ParticleSet& proposals, double fraction, double spread_px, double heading_rad, ImageArea area,
+                   ParticleRng& rng);
+
 // Weights normalized to sum 1; all-zero or non-finite weights become uniform (no evidence).
 std::vector<double> normalized_weights(const std::vector<double>& raw);
 

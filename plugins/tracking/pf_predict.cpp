@@ -4,6 +4,8 @@
 // motion cue's "moving" flag of the previous frame is set (the action a_{t-1}), narrow otherwise.
 // Robot: the commanded velocity in force since the previous frame (conventions.md "Ceiling camera"
 // motion update, on the floor through the ceiling camera's model when one is given) plus noise.
+// `proposals` (a detector's poses, e.g. template_cue's `detections`) draw a share of the particles
+// near where the target was seen, so a narrow likelihood is found without waiting for chance.
 #include <fmt/format.h>
 
 #include <optional>
@@ -23,6 +25,7 @@ class PfPredict final : public Node {
   static constexpr Input<ParticleSet> kPosterior{"posterior", "the previous posterior (pf_update.particles through a back-edge)"};
   static constexpr Input<Flag> kMoving{"moving", "person model: the motion cue's flag of the previous frame (back-edge)"};
   static constexpr Input<BaseVelocity> kVelocity{"velocity", "robot model: the commanded velocity (back-edge or latest)"};
+  static constexpr Input<ParticleSet> kProposals{"proposals", "poses a detector proposes, weighted (a cue's `detections`, back-edge)"};
   static constexpr Output<ParticleSet> kParticles{"particles", "the predicted particles, weights uniform"};
   static NodeContract contract() {
     return NodeContract("pf_predict",
@@ -31,6 +34,7 @@ class PfPredict final : public Node {
         .input(kPosterior, ParticleSet{})
         .optional_input(kMoving)
         .optional_input(kVelocity)
+        .optional_input(kProposals)
         .output(kParticles)
         .param(ParamSpec::choice("model", {"person", "robot"}, "person: (x, y) random walk; robot: (x, y, heading) commanded motion"))
         .param(ParamSpec::integer("particles", "particles of the filter").defaults_to(500).range(1, 1000000))
@@ -43,7 +47,15 @@ class PfPredict final : public Node {
         .param(
             ParamSpec::real("plane_height", "robot: height of the tracked top above the floor").defaults_to(0.58).at_least(0).in_unit("m"))
         .param(
-            ParamSpec::real("reseed_fraction", "share of particles redrawn uniformly each frame (recovery)").defaults_to(0.01).range(0, 1));
+            ParamSpec::real("reseed_fraction", "share of particles redrawn uniformly each frame (recovery)").defaults_to(0.01).range(0, 1))
+        .param(ParamSpec::real("proposal_fraction", "share of particles drawn around the proposals when there are any")
+                   .defaults_to(0.05)
+                   .range(0, 1))
+        .param(ParamSpec::real("proposal_spread", "position spread of a draw around a proposal").defaults_to(3.0).at_least(0).in_unit("px"))
+        .param(ParamSpec::real("proposal_heading_noise", "robot: heading spread of a draw around a proposal")
+                   .defaults_to(0.3)
+                   .at_least(0)
+                   .in_unit("rad"));
   }
 
   void open(Context& ctx) override {
@@ -70,6 +82,9 @@ class PfPredict final : public Node {
       random_walk(set, ctx.param<double>(moving && moving->value ? "sigma_moving" : "sigma_still"), area, rng_);
     }
     reseed_uniform(set, ctx.param<double>("reseed_fraction"), area, robot_, rng_);
+    if (const ParticleSet* proposals = ctx.get(kProposals))
+      reseed_around(set, *proposals, ctx.param<double>("proposal_fraction"), ctx.param<double>("proposal_spread"),
+                    robot_ ? ctx.param<double>("proposal_heading_noise") : 0.0, area, rng_);
     for (Particle& p : set.particles) p.weight = 1.0 / static_cast<double>(set.particles.size());
     ctx.emit(kParticles, ctx.timestamp(), std::move(set));
   }

@@ -14,8 +14,9 @@ percept_test(test_ksera_units unit
   test_particle_filter.cpp
   test_sigma_pi.cpp
   test_cues.cpp
-  test_foot_point.cpp)
-target_link_libraries(test_ksera_units PRIVATE percept_tracking_algorithms opencv_videoio)
+  test_foot_point.cpp
+  test_template_cue.cpp)
+target_link_libraries(test_ksera_units PRIVATE percept_tracking_algorithms opencv_videoio opencv_imgcodecs)
 target_include_directories(test_ksera_units PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 add_dependencies(test_ksera_units percept_tracking)
 percept_test(test_ksera_localization integration

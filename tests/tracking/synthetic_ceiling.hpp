@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "percept/camera/camera_model.hpp"
+
 namespace percept::testing {
 
 struct SyntheticPose {
@@ -33,6 +35,15 @@ struct SyntheticCeiling {
   double robot_speed = 22;     // px/s (of a 320x240 view)
   double robot_turn = 0.15;    // rad/s
   double robot_start_t = 0.0;  // s: the robot stands still before
+
+  // A ceiling pinhole 2.9 m over the floor, 100 px of focal length per 320 px of width. The robot's
+  // 10-px top (per 320 px) is then 0.232 m across at its 0.58 m, so the shipped robot template, 0.5 m
+  // wide for a 0.2 m top, is given as `kRobotTemplateWidth` for it.
+  static constexpr double kRobotTemplateWidth = 0.58;
+  CameraModel pinhole() const {
+    return CameraModel::from_intrinsics(width, height, 100 * scale, 100 * scale, width / 2.0, height / 2.0, CameraMounting::kCeiling)
+        .with_ceiling_mounting(2.9, {0, 0});
+  }
 
   SyntheticPose person_at(double t) const {
     const double a = person_phase + 2 * std::numbers::pi * t / person_period;

@@ -152,6 +152,39 @@ TEST(FootPointNode, APersonStandingAnywhereOffTheNadirIsNotTakenForSeated) {
   }
 }
 
+// By night a walker's legs can be as dark as the floor: only the upper body is foreground, and its
+// pixel nearest the nadir is a shoulder. Walking at 1 m/s, the track keeps its own floor position
+// (the shoulders' centroid mapped at 1.4 m); believed, the "feet" lie far out.
+std::vector<FloorPosition> upper_body_walker(std::map<std::string, std::string> params, std::vector<FloorPoint>& truths) {
+  const CameraModel camera = ceiling_fisheye();
+  std::vector<Part> upper;
+  for (const Part& p : standing(1.7))
+    if (p.height >= 1.0) upper.push_back(p);
+  std::vector<cv::Mat> masks;
+  for (int k = 0; k < 24; ++k) {
+    truths.push_back({4.0 + k / 15.0, 2.9});
+    masks.push_back(silhouette(camera, truths.back(), upper));
+  }
+  return placed(camera, masks, std::move(params));
+}
+
+TEST(FootPointNode, AWalkerWhoseLegsAreNotForegroundKeepsTheTracksOwnFloorPosition) {
+  std::vector<FloorPoint> truths;
+  const auto at = upper_body_walker({}, truths);
+  ASSERT_EQ(at.size(), truths.size());
+  for (std::size_t k = 8; k < at.size(); ++k)  // walking is known after half a second
+    EXPECT_LT(std::hypot(at[k].x - truths[k].x, at[k].y - truths[k].y), 0.3) << "frame " << k;
+}
+
+TEST(FootPointNode, WithoutTheWalkingCheckAWalkersShoulderIsTakenForTheirFeet) {
+  std::vector<FloorPoint> truths;
+  const auto at = upper_body_walker({{"walking_speed", "0"}}, truths);
+  ASSERT_EQ(at.size(), truths.size());
+  int far = 0;
+  for (std::size_t k = 8; k < at.size(); ++k) far += std::hypot(at[k].x - truths[k].x, at[k].y - truths[k].y) > 0.3;
+  EXPECT_GT(far, 12) << "of 16 frames";
+}
+
 TEST(FootPointNode, AMaskOfAnotherSizeThanTheCameraIsAnErrorNamingBothSizes) {
   NodeHarness h("foot_point", {{"camera", saved(ceiling_fisheye()).string()}});
   h.feed("tracks", 0, Tracks{{Track{1, Box{10, 10, 40, 40}, 0.8}}});

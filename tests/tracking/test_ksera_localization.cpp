@@ -42,6 +42,7 @@ class KseraLocalization : public ::testing::Test {
     train.frames = 150;
     train.write(root_ / "train");
     scene_.write(root_ / "test");
+    scene_.pinhole().save(root_ / "test" / "robot_camera.yaml");
     // shape_nn_trainer on the training recording.
     std::ofstream(root_ / "train.yaml")
         << "pipeline: train_shape_nn\nnodes:\n"
@@ -61,6 +62,9 @@ class KseraLocalization : public ::testing::Test {
                             {{"input", (root_ / "test").string()},
                              {"out", out.string()},
                              {"camera", ""},  // the synthetic robot's speed is in pixels per second
+                             {"robot_camera", (root_ / "test" / "robot_camera.yaml").string()},
+                             {"robot_template", std::string(PERCEPT_SOURCE_DIR) + "/config/ksera/robot_top.png"},
+                             {"robot_template_width", std::to_string(SyntheticCeiling::kRobotTemplateWidth)},
                              {"model", (root_ / "shape_nn.yml").string()},
                              {"patch", "32"},
                              {"nn_patch", "32"},  // as trained above
@@ -137,7 +141,9 @@ TEST_F(KseraLocalization, CompareOfTrackerVariantsWritesTablesAndAReport) {
   const std::string command = "cd '" + root_.string() + "' && PERCEPT_PLUGIN_PATH='" + PERCEPT_PLUGIN_DIR + "' '" + PERCEPT_CLI +
                               "' compare '" + PERCEPT_SOURCE_DIR + "/pipelines/ksera_localization.yaml' --variants motion_only,product" +
                               " --dataset data --out cmp --set camera= model=shape_nn.yml patch=32 nn_patch=32 box=32 match_rule=iou" +
-                              " > cmp.log 2>&1";
+                              " robot_camera='" + (root_ / "test" / "robot_camera.yaml").string() +
+                              "' robot_template_width=" + std::to_string(SyntheticCeiling::kRobotTemplateWidth) + " robot_template='" +
+                              PERCEPT_SOURCE_DIR + "/config/ksera/robot_top.png'" + " > cmp.log 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << read_file(root_ / "cmp.log");
   EXPECT_NE(read_file(out / "compare.md").find("| motion_only |"), std::string::npos);
   EXPECT_NE(read_file(out / "compare.csv").find("mota,product,all,1,"), std::string::npos) << read_file(out / "compare.csv");

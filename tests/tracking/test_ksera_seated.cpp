@@ -32,9 +32,11 @@ class KseraSeated : public test_support::SceneTest {
   double seated_within_gate(const std::string& extra) {
     const fs::path run = dir_ / ("run" + std::to_string(runs_++));
     const fs::path source(PERCEPT_SOURCE_DIR);
-    const auto r = percept(fmt::format("run '{}' --variant motion_only --set input='{}' --set model='{}' {} --out '{}' --quiet",
-                                       (source / "pipelines" / "ksera_localization.yaml").string(), recording().string(),
-                                       (source / "config" / "ksera" / "shape_nn.yml").string(), extra, run.string()));
+    const auto r = percept(
+        fmt::format("run '{}' --variant motion_only --set input='{}' --set model='{}' --set robot_template='{}' {} --out '{}' --quiet",
+                    (source / "pipelines" / "ksera_localization.yaml").string(), recording().string(),
+                    (source / "config" / "ksera" / "shape_nn.yml").string(), (source / "config" / "ksera" / "robot_top.png").string(),
+                    extra, run.string()));
     if (r.code != 0) ADD_FAILURE() << show(r);
     const auto truth = floor_points(recording() / "gt.txt"), tracks = floor_points(run / "tracks.txt");
     int frames = 0, within = 0;

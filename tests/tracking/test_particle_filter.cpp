@@ -105,6 +105,34 @@ TEST(ParticleFilter, CommandedMotionOnTheFloorMovesByTheCameraScale) {
   EXPECT_NEAR(set.particles[0].y, 119.5, 1e-6);
 }
 
+// Draws around proposals land near them, in proportion to their weights; a proposal of weight 0 is
+// never used, and without any proposal of positive weight nothing changes.
+TEST(ParticleFilter, DrawsAroundProposalsLandNearThemInProportionToTheirWeights) {
+  ParticleRng rng(5);
+  ParticleSet set = uniform_particles(1000, {640, 480}, true, rng);
+  const ParticleSet before = set;
+  ParticleSet proposals;
+  proposals.particles = {{100, 100, 1.0, 3.0}, {500, 400, -2.0, 1.0}, {320, 240, 0.0, 0.0}};
+  reseed_around(set, proposals, 0.2, 2.0, 0.1, {640, 480}, rng);
+  int near_first = 0, near_second = 0, near_zero = 0, changed = 0;
+  for (std::size_t i = 0; i < set.particles.size(); ++i) {
+    const Particle& p = set.particles[i];
+    if (p.x == before.particles[i].x && p.y == before.particles[i].y) continue;
+    ++changed;
+    if (std::hypot(p.x - 100, p.y - 100) < 8 && std::abs(p.heading - 1.0) < 0.4) ++near_first;
+    if (std::hypot(p.x - 500, p.y - 400) < 8 && std::abs(p.heading + 2.0) < 0.4) ++near_second;
+    if (std::hypot(p.x - 320, p.y - 240) < 8) ++near_zero;
+  }
+  EXPECT_EQ(changed, 200);
+  EXPECT_EQ(near_first + near_second, changed) << "every draw within 4 sigma of a proposal";
+  EXPECT_NEAR(near_first / static_cast<double>(changed), 0.75, 0.08);
+  EXPECT_EQ(near_zero, 0);
+  ParticleSet unchanged = before;
+  proposals.particles = {{320, 240, 0.0, 0.0}};
+  reseed_around(unchanged, proposals, 0.2, 2.0, 0.1, {640, 480}, rng);
+  for (std::size_t i = 0; i < unchanged.particles.size(); ++i) EXPECT_EQ(unchanged.particles[i].x, before.particles[i].x);
+}
+
 // The seed's claim (B1): particles with the wrong orientation drift away from the robot and only those
 // with the right one survive. The robot drives a known arc; the weights are a Gaussian likelihood of
 // the true position only (no heading measurement), so the heading comes from the motion model alone.
