@@ -81,12 +81,17 @@ inline ParamSpec nadir_camera_param() {
   return ParamSpec::existing_path("camera", "ceiling camera calibration, for the nadir patches are turned about; empty: the image centre")
       .defaults_to("");
 }
-inline std::optional<cv::Point2d> nadir_of_camera(const Context& ctx) {
+// The ceiling calibration that parameter `camera` names, or a failure saying it is not one.
+inline CameraModel ceiling_camera_of(const Context& ctx) {
   const std::string file = ctx.param<std::string>("camera");
-  if (file.empty()) return std::nullopt;
-  const CameraModel model = CameraModel::load(file);
+  CameraModel model = CameraModel::load(file);
   if (model.mounting() != CameraMounting::kCeiling)
     ctx.fail(fmt::format("parameter 'camera': '{}' is not a ceiling camera (mounting: ceiling with a height)", file));
+  return model;
+}
+inline std::optional<cv::Point2d> nadir_of_camera(const Context& ctx) {
+  if (ctx.param<std::string>("camera").empty()) return std::nullopt;
+  const CameraModel model = ceiling_camera_of(ctx);
   const PixelPoint nadir = model.pixel_of_floor(model.below_lens(), 0.0);
   return cv::Point2d(nadir.u, nadir.v);
 }

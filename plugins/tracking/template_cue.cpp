@@ -52,10 +52,7 @@ class TemplateCue final : public Node, CuePorts {
     } catch (const std::invalid_argument& e) {
       ctx.fail(fmt::format("parameter 'template': '{}': {}", file, e.what()));
     }
-    camera_.emplace(CameraModel::load(ctx.param<std::string>("camera")));
-    if (camera_->mounting() != CameraMounting::kCeiling)
-      ctx.fail(fmt::format("parameter 'camera': '{}' is not a ceiling camera (mounting: ceiling with a height)",
-                           ctx.param<std::string>("camera")));
+    camera_.emplace(ceiling_camera_of(ctx));
     level_.emplace(detection_level(ctx));
   }
   void process(Context& ctx) override {
