@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 
@@ -33,7 +32,6 @@ class TemplateCue final : public Node, CuePorts {
             .param(ParamSpec::real("plane_height", "height of the target's top above the floor").defaults_to(0.58).at_least(0).in_unit("m"))
             .param(ParamSpec::existing_path("camera", "ceiling camera calibration (YAML)"))
             .param(ParamSpec::integer("step", "template pixels between sample points").defaults_to(4).range(1, 64).in_unit("px"))
-            .param(ParamSpec::real("sharpness", "the value is the correlation to this power").defaults_to(1.0).greater_than(0))
             .param(ParamSpec::integer("search_every", "frames between searches of the whole frame; 0: never").defaults_to(0).at_least(0))
             .param(ParamSpec::integer("search_step", "grid step of the search").defaults_to(6).range(1, 256).in_unit("px"))
             .param(ParamSpec::integer("search_headings", "headings tried at each grid point").defaults_to(12).range(1, 360))
@@ -61,15 +59,14 @@ class TemplateCue final : public Node, CuePorts {
       ctx.fail(fmt::format("the frame is {}x{}, but parameter 'camera' is calibrated for {}x{}", frame.cols, frame.rows, camera_->width(),
                            camera_->height()));
     ParticleSet scores = *ctx.get(kParticles);
-    const double height = ctx.param<double>("plane_height"), sharpness = ctx.param<double>("sharpness");
-    // The detection level follows the best correlation itself; the power only sharpens the weights.
+    const double height = ctx.param<double>("plane_height");
     double best = 0;
     for (Particle& p : scores.particles) {
       p.weight = std::max(0.0, template_->score(frame, *camera_, height, p.x, p.y, p.heading));
       best = std::max(best, p.weight);
     }
     const double level = level_->update(best);
-    for (Particle& p : scores.particles) p.weight = level * std::pow(p.weight, sharpness);
+    for (Particle& p : scores.particles) p.weight *= level;
     ParticleSet detections;
     if (const auto every = ctx.param<std::int64_t>("search_every"); every > 0 && frames_++ % every == 0)
       detections.particles = template_->search(frame, *camera_,

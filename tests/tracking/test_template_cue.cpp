@@ -69,11 +69,18 @@ cv::Mat robot_frame(const CameraModel& camera, FloorPose pose) {
   return img;
 }
 
-// A folder of this process's own (ctest runs tests of one binary side by side).
+// A folder of this process's own (ctest runs tests of one binary side by side), removed at exit.
 std::filesystem::path own_folder() {
-  const auto dir = std::filesystem::temp_directory_path() / ("percept_template_cue_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
+  struct RemovedAtExit {
+    std::filesystem::path path = std::filesystem::temp_directory_path() / ("percept_template_cue_" + std::to_string(::getpid()));
+    ~RemovedAtExit() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  };
+  static const RemovedAtExit folder;
+  std::filesystem::create_directories(folder.path);
+  return folder.path;
 }
 
 TopViewTemplate shipped_template() { return TopViewTemplate(cv::imread(kTemplate.string(), cv::IMREAD_UNCHANGED), 0.5, 4); }
