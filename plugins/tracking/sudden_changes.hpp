@@ -11,10 +11,6 @@
 // A change over a large part of the frame is a light switch, and is left alone: the person stands
 // in it, and their surroundings of the frame before, foreground in the flood but never fresh, would
 // stay behind as a ghost of their size when they walk on (train/012 of the KSERA data set).
-//
-// A change over a large part of the frame is a light switch, and is left alone: the person stands
-// in it, and their surroundings of the frame before, foreground in the flood but never fresh, would
-// stay behind as a ghost of their size when they walk on (train/012 of the KSERA data set).
 #pragma once
 
 #include <cstdint>
