@@ -4,7 +4,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "percept/harness.hpp"
 #include "percept/messages/image.hpp"
 #include "percept/messages/pose.hpp"
+#include "pipeline_runner.hpp"
 #include "synthetic_ceiling.hpp"
 #include "tracking/top_view_template.hpp"
 
@@ -69,20 +69,6 @@ cv::Mat robot_frame(const CameraModel& camera, FloorPose pose) {
   return img;
 }
 
-// A folder of this process's own (ctest runs tests of one binary side by side), removed at exit.
-std::filesystem::path own_folder() {
-  struct RemovedAtExit {
-    std::filesystem::path path = std::filesystem::temp_directory_path() / ("percept_template_cue_" + std::to_string(::getpid()));
-    ~RemovedAtExit() {
-      std::error_code ignored;
-      std::filesystem::remove_all(path, ignored);
-    }
-  };
-  static const RemovedAtExit folder;
-  std::filesystem::create_directories(folder.path);
-  return folder.path;
-}
-
 TopViewTemplate shipped_template() { return TopViewTemplate(cv::imread(kTemplate.string(), cv::IMREAD_UNCHANGED), 0.5, 4); }
 
 PixelPoint top_pixel(const CameraModel& camera, FloorPose pose) { return camera.pixel_of_floor({pose.x, pose.y}, kTop); }
@@ -134,7 +120,7 @@ TEST(TopViewTemplate, ATemplateWithNothingOpaqueOrOneFlatColourIsRejected) {
 // The node: the particle on the robot scores, the others do not, and the search reports the robot.
 TEST(TemplateCueNode, TheParticleOnTheRobotScoresAndTheSearchReportsIt) {
   const CameraModel camera = ceiling_camera();
-  const auto dir = own_folder();
+  const auto dir = fresh_temp_dir("template_cue");
   camera.save(dir / "ceiling.yaml");
   const FloorPose pose{2.0, 3.1, 2.5};
   const PixelPoint p = top_pixel(camera, pose);
@@ -158,7 +144,7 @@ TEST(TemplateCueNode, TheParticleOnTheRobotScoresAndTheSearchReportsIt) {
 }
 
 TEST(TemplateCueNode, AFileThatIsNotAnImageIsAnErrorNamingTheParameterAndTheFile) {
-  const auto dir = own_folder();
+  const auto dir = fresh_temp_dir("template_cue");
   ceiling_camera().save(dir / "ceiling.yaml");
   const auto not_image = dir / "robot.png";
   std::ofstream(not_image) << "not a picture";
