@@ -26,7 +26,9 @@
 # proto-objects: 1.6× real time on one core against 1.0× (bench/README.md), but 4 points below on test/.
 #
 # The base (default) rule is `weighted_sum`, chosen on val/ for the best accuracy within ±10° over all
-# conditions (docs/results.md); the seed's own rule is the `bayes_av` variant. The trained rules read
+# conditions (docs/results.md), with the audio of a voiced second held over the silent second after it
+# (`audio_hold`, chosen on val/ too; `no_hold` is the rule without); the seed's own rule is the
+# `bayes_av` variant. The trained rules read
 # `${tables}`, shipped in config/fusion/ (regenerate: the `percept train` line above; it uses the
 # `train` variant). Without --set input=DIR the pipeline runs on the README's demo recording, which
 # `bash scripts/demo.sh` simulates.
@@ -47,6 +49,9 @@ defaults:
   noise_calibration: 1.0
   period: 1.0
   objects_weight: 0.5
+  # A second without voice keeps the audio of the second before it (session 19; docs/results.md): the
+  # talker is still where they were last heard, and the silent second no longer rests on vision alone.
+  audio_hold: 1
 nodes:
   mic:
     type: wav_source
@@ -80,6 +85,7 @@ nodes:
   fusion:
     type: weighted_sum
     inputs: {audio: audio_hist.histogram, vision: visual_hist.histogram, voice: gate.voice}
+    params: {audio_hold: "${audio_hold}"}
   split:
     type: split_estimate
     inputs: {estimate: fusion.estimate}
@@ -119,7 +125,11 @@ variants:
   weighted_sum:
     doc: untrained average of the histograms (the base pipeline; named for --variants lists)
     nodes:
-      fusion: {type: weighted_sum}
+      fusion: {type: weighted_sum, params: {audio_hold: "${audio_hold}"}}
+  no_hold:
+    doc: "the default until session 19: a second without voice rests on vision alone (val/: 84.6% -> 82.8%)"
+    nodes:
+      fusion: {params: {audio_hold: 0}}
   max:
     doc: untrained bin-wise maximum of the histograms
     nodes:

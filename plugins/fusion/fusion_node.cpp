@@ -18,13 +18,19 @@ NodeContract FusionNode::fusion_contract(std::string type, std::string doc) {
       .param(
           ParamSpec::real("min_voice_fraction", "share of a period's gate flags that must say voice for the audio to count (at least one)")
               .defaults_to(0.0)
-              .range(0, 1));
+              .range(0, 1))
+      .param(ParamSpec::integer("audio_hold",
+                                "periods after the last one with audio evidence in which that evidence stands in for a silent period "
+                                "(the talker is still where they were last heard); it counts as audio evidence")
+                 .defaults_to(0)
+                 .range(0, 10));
 }
 
 void FusionNode::open(Context& ctx) {
   if (!ctx.connected(kAudio.name) && !ctx.connected(kVision.name))
     ctx.fail("neither `audio` nor `vision` is connected: a fusion rule needs at least one histogram stream");
   min_voice_fraction_ = ctx.param<double>("min_voice_fraction");
+  audio_hold_ = ctx.param<int>("audio_hold");
   configure(ctx);
 }
 
@@ -42,6 +48,12 @@ void FusionNode::process(Context& ctx) {
       if (ctx.connected(kVoice.name)) {
         const bool voice = voiced_ > 0 && static_cast<double>(voiced_) >= min_voice_fraction_ * static_cast<double>(windows_);
         if (!voice) a.reset();
+      }
+      if (a) {
+        last_audio_ = *a;
+        periods_since_audio_ = 0;
+      } else if (last_audio_ && ++periods_since_audio_ <= audio_hold_) {
+        a = last_audio_;
       }
       const std::vector<double>& edges = audio ? audio->edges_deg : vision->edges_deg;
       const FusionInput in{ctx.timestamp(), a ? &*a : nullptr, v ? &*v : nullptr, &edges};

@@ -14,7 +14,8 @@
 // the period has and emits one FusedEstimate stamped at the histograms' time, then (3) counts the
 // set's voice flag into the next period. Vision is used alone when the voice gate (if connected)
 // flagged fewer than `min_voice_fraction` of the period's windows; each modality drops out when its
-// histogram says "no evidence" or is missing at that stamp. Different bin edges on the two
+// histogram says "no evidence" or is missing at that stamp. With `audio_hold` the last audio
+// evidence stands in for that many silent periods after it. Different bin edges on the two
 // histograms (or against a rule's tables) stop the run with both edge lists.
 #pragma once
 
@@ -60,6 +61,8 @@ class FusionNode : public Node {
  private:
   bool use_audio_ = true, use_vision_ = true;
   double min_voice_fraction_ = 0.0;
+  int audio_hold_ = 0, periods_since_audio_ = 0;
+  std::optional<Evidence> last_audio_;
   std::int64_t voiced_ = 0, windows_ = 0;
   std::optional<double> pan_deg_;
 };

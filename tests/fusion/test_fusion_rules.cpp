@@ -94,6 +94,37 @@ TEST_F(FusionRules, VisionAloneWhenTheVoiceGateSaysNobodySpeaks) {
   EXPECT_EQ(out[1].bin, 3);  // audio weighted 0.9
 }
 
+// The talker speaks in second 1 (audio at bin 3) and falls silent in seconds 2 and 3, while vision
+// points at bin 9 throughout. Held for one period, second 2 still fuses the talker's audio (weighted
+// 0.9, it decides); second 3 is beyond the hold and rests on vision, as every silent second does
+// without it. A voice gate saying nobody speaks makes a silent second as a missing histogram does.
+TEST_F(FusionRules, AudioHoldLetsTheLastVoicedSecondStandInForTheSilentOneAfterIt) {
+  for (const bool gated : {false, true}) {
+    SCOPED_TRACE(gated ? "silence from the voice gate" : "silence from the audio histogram");
+    auto run = [&](int hold) {
+      NodeHarness h("weighted_sum", {{"audio_weight", "0.9"}, {"audio_hold", std::to_string(hold)}});
+      for (int second = 1; second <= 3; ++second) {
+        if (gated)
+          for (int w = 0; w < 10; ++w) h.feed("voice", (second - 1) * kNanosPerSecond + w * 100'000'000LL, Flag{second == 1});
+        h.feed("audio", second * kNanosPerSecond, gated || second == 1 ? one_hot(3) : no_evidence());
+        h.feed("vision", second * kNanosPerSecond, one_hot(9));
+      }
+      h.run();
+      return h.values<FusedEstimate>("estimate");
+    };
+    const auto held = run(1), plain = run(0);
+    ASSERT_EQ(held.size(), 3u);
+    ASSERT_EQ(plain.size(), 3u);
+    EXPECT_EQ(held[0].bin, 3);
+    EXPECT_EQ(held[1].evidence, "both");
+    EXPECT_EQ(held[1].bin, 3);
+    EXPECT_EQ(held[2].evidence, "vision");
+    EXPECT_EQ(held[2].bin, 9);
+    EXPECT_EQ(plain[1].evidence, "vision");
+    EXPECT_EQ(plain[1].bin, 9);
+  }
+}
+
 TEST_F(FusionRules, UnobservedVisualBinsNeitherGainNorLose) {
   // The camera sees bins 6–11 and has no preference among them. Audio: 0.55 in bin 2 (outside the
   // view), 0.45 in bin 8. Treating the unseen bins as "zero visual mass" would hand bin 8 the win
