@@ -309,6 +309,23 @@ LagEstimate Gcc::peak_of(const std::complex<float>* cross, std::complex<float>* 
   double second = -std::numeric_limits<double>::infinity();
   for (long lag = -coarse_reach; lag <= coarse_reach; ++lag)
     if (std::abs(lag - best) > 1) second = std::max(second, at(lag));
+  // The outer peak (gcc.hpp): scanned from the end of the range inward, the first local maximum at
+  // least two samples beyond the highest one and at least `outer_peak_ratio` of its height.
+  const double maximum = at(best);
+  bool moved = false;
+  if (options_.outer_peak_ratio > 0 && best != 0) {
+    const long side = best > 0 ? 1 : -1;
+    for (long lag = side * coarse_reach; lag != best; lag -= side) {
+      if (std::abs(lag) < std::abs(best) + 2) break;
+      const double v = at(lag);
+      const bool local = v >= at(lag - 1) && v >= at(lag + 1);
+      if (local && v >= options_.outer_peak_ratio * maximum) {
+        best = lag;
+        moved = true;
+        break;
+      }
+    }
+  }
   double peak = 0.0, fine_lag = 0.0;
   if (factor == 1) {
     double offset = 0.0;
@@ -351,6 +368,7 @@ LagEstimate Gcc::peak_of(const std::complex<float>* cross, std::complex<float>* 
     fine_lag = (static_cast<double>(best * factor + best_row - factor - 1) + offset) / factor;
   }
   e.lag_samples = fine_lag;
+  if (moved) peak = maximum;  // the window's confidence stays the highest peak's
   e.peak = peak * norm;
   e.sharpness = peak > 0 ? std::clamp(1.0 - std::max(second, 0.0) / peak, 0.0, 1.0) : 0.0;
   return e;

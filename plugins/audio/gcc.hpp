@@ -16,6 +16,14 @@
 // 1/G_ii, PHAT-β 1/|X_i·X_j*|^β. SCOT and ROTH use auto-spectra G smoothed over successive windows
 // (`psd_smoothing`), as their definitions ask for: with the window's own |X|² SCOT would equal PHAT
 // exactly, since |X_i·X_j*| = |X_i|·|X_j|.
+//
+// The outer peak. In a room, the reflections off the floor, the ceiling and the walls ahead and
+// behind reach the microphones from nearer broadside than the talker (the same lateral offset over
+// a longer path; two microphones cannot tell elevation from azimuth). Several of them can stack
+// into a correlation peak higher than the direct path's, nearer lag 0 (a talker at 135° read at
+// 105-115° in the simulated rooms). With `outer_peak_ratio` > 0 a local maximum at least two
+// samples farther from lag 0 than the highest one, on its side, and at least that fraction of its
+// height, is taken for the direct path (the outermost such one); 0 keeps the maximum (the seed's).
 #pragma once
 
 #include <algorithm>
@@ -38,9 +46,10 @@ struct GccOptions {
   double psd_smoothing = 0.9;  // SCOT/ROTH: G ← α·G + (1 − α)·|X|² per window; 0: this window only
   double min_freq_hz = 0.0;    // band; max 0 means Nyquist
   double max_freq_hz = 0.0;
-  int interpolation = 1;         // lag resolution 1/interpolation sample
-  double max_lag_samples = 0.0;  // search |lag| <= this (> 0)
-  std::string window = "hann";   // hann, hamming, rect
+  int interpolation = 1;          // lag resolution 1/interpolation sample
+  double max_lag_samples = 0.0;   // search |lag| <= this (> 0)
+  std::string window = "hann";    // hann, hamming, rect
+  double outer_peak_ratio = 0.0;  // 0: the highest peak; else the outer peak at this fraction of it
 };
 
 struct LagEstimate {

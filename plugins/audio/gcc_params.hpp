@@ -33,6 +33,12 @@ inline NodeContract& declare_gcc_params(NodeContract& c) {
           ParamSpec::integer("interpolation", "interpolation factor of the correlation, as zero padding (lag resolution 1/factor sample)")
               .defaults_to(16)
               .range(1, 64))
+      .param(ParamSpec::real("outer_peak_ratio",
+                             "a local maximum two or more samples farther from lag 0 than the highest peak, and at least this fraction of "
+                             "its height, is the direct path (reflections from nearer broadside stack into the highest one; gcc.hpp); "
+                             "0: the highest peak")
+                 .defaults_to(0.0)
+                 .range(0, 1))
       .param(ParamSpec::real("mic_distance", "distance between microphones 0 and 1").defaults_to(0.135).greater_than(0).in_unit("m"))
       .param(
           ParamSpec::existing_path("geometry",
@@ -53,6 +59,7 @@ inline GccOptions gcc_options_from(const Context& ctx) {
   o.min_freq_hz = ctx.param<double>("min_freq");
   o.max_freq_hz = ctx.param<double>("max_freq");
   o.interpolation = ctx.param<int>("interpolation");
+  o.outer_peak_ratio = ctx.param<double>("outer_peak_ratio");
   return o;
 }
 

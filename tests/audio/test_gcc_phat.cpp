@@ -112,9 +112,9 @@ TEST_F(GccPhat, ParabolaBiasOnThePeerVectorAndItsRemovalByInterpolation) {
   EXPECT_LT(std::fabs(fine - 0.6), 0.3 * std::fabs(plain - 0.6)) << "plain " << plain << ", factor 16 " << fine;
 }
 
-// White noise delayed by `delay` samples on channel 1 relative to channel 0, made by a phase ramp
-// over one long FFT: an exact band-limited (circular) delay.
-Audio delayed_pair(const std::vector<float>& source, double delay, int rate) {
+// `source` delayed by `delay` samples, made by a phase ramp over one long FFT: an exact band-limited
+// (circular) delay.
+std::vector<float> delayed(const std::vector<float>& source, double delay) {
   const std::size_t n = source.size();
   dsp::RealFft fft(n);
   std::vector<std::complex<float>> spectrum(fft.bins());
@@ -124,12 +124,17 @@ Audio delayed_pair(const std::vector<float>& source, double delay, int rate) {
     spectrum[k] *= std::complex<float>(static_cast<float>(std::cos(phase)), static_cast<float>(std::sin(phase)));
   }
   if (n % 2 == 0) spectrum.back() = std::complex<float>(spectrum.back().real(), 0.0f);
+  std::vector<float> out(n);
+  fft.inverse(spectrum, out);
+  return out;
+}
+
+// Channel 0 the source, channel 1 the source delayed by `delay` samples.
+Audio delayed_pair(const std::vector<float>& source, double delay, int rate) {
   Audio a;
   a.rate = rate;
   a.channels = 2;
-  a.samples.resize(2, std::vector<float>(n));
-  fft.inverse(spectrum, a.samples[1]);
-  a.samples[0] = source;
+  a.samples = {source, delayed(source, delay)};
   return a;
 }
 
@@ -296,6 +301,37 @@ TEST_F(GccPhat, NoiseCalibrationLetsATalkerOutweighALouderStationaryInterferer) 
     EXPECT_NEAR(plain[k], 140.0, 5.0) << "PHAT alone, window " << k;  // the talker's bins pull it by about 3°
     EXPECT_NEAR(calibrated[k], 60.0, 3.0) << "calibrated, window " << k;
   }
+}
+
+// A talker at 135° and three of its reflections arriving 3–8 ms later from 110–114°, each at 0.8 of
+// the direct path's amplitude (the floor, the ceiling, the wall behind: nearer broadside, and close
+// enough to each other to stack into one peak higher than the direct path's; in the simulated rooms
+// more and weaker ones do). The highest peak reads the stack; the outer peak, the talker. With only
+// the direct path both read the talker.
+TEST_F(GccPhat, OuterPeakIsTheDirectPathWhereReflectionsStackIntoAHigherOne) {
+  const auto noise = white_noise(32768, 31);
+  Audio direct = delayed_pair(noise, -lag_for(135.0), 16000);
+  Audio room = direct;
+  const std::vector<std::pair<double, double>> reflections = {{110.0, 50.0}, {112.0, 90.0}, {114.0, 130.0}};  // azimuth, delay (samples)
+  for (const auto& [azimuth, delay] : reflections) {
+    const auto left = delayed(noise, delay), right = delayed(noise, delay - lag_for(azimuth));
+    for (std::size_t i = 0; i < noise.size(); ++i) {
+      room.samples[0][i] += 0.8f * left[i];
+      room.samples[1][i] += 0.8f * right[i];
+    }
+  }
+  auto median_azimuth = [](const Audio& a, std::map<std::string, std::string> params) {
+    std::vector<double> azimuths;
+    for (const auto& d : run_gcc(a, 1024, 512, std::move(params)).values<DirectionEstimate>("direction"))
+      azimuths.push_back(d.azimuth_head_deg);
+    std::sort(azimuths.begin(), azimuths.end());
+    return azimuths[azimuths.size() / 2];
+  };
+  const std::map<std::string, std::string> outer = {{"outer_peak_ratio", "0.7"}};
+  EXPECT_NEAR(median_azimuth(room, {}), 112.0, 3.0) << "the highest peak: the reflections";
+  EXPECT_NEAR(median_azimuth(room, outer), 135.0, 2.0) << "the outer peak: the talker";
+  EXPECT_NEAR(median_azimuth(direct, outer), 135.0, 0.5) << "the direct path alone";
+  EXPECT_NEAR(median_azimuth(direct, {}), 135.0, 0.5) << "the direct path alone, the highest peak";
 }
 
 TEST_F(GccPhat, MonoInputIsAClearError) {
