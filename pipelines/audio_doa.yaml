@@ -120,6 +120,10 @@ variants:
     doc: PHAT-β weighting 1/|X0·X1*|^0.7
     nodes:
       doa: {params: {weighting: phat_beta, beta: 0.7}}
+  outer_peak:
+    doc: "the outer of two strong correlation peaks (at least 0.7 of the highest) is the direct path: the speaker localizer's choice (docs/results.md); with plain PHAT it loses at T60 0.4 s / 10 dB"
+    nodes:
+      doa: {params: {outer_peak_ratio: 0.7}}
   interpolation_1:
     doc: no zero padding, the seed's plain 3-point parabola
     nodes:
