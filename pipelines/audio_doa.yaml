@@ -124,6 +124,10 @@ variants:
     doc: "the outer of two strong correlation peaks (at least 0.7 of the highest) is the direct path: the speaker localizer's choice (docs/results.md); with plain PHAT it loses at T60 0.4 s / 10 dB"
     nodes:
       doa: {params: {outer_peak_ratio: 0.7}}
+  onset:
+    doc: "each bin weighted by its onset share, the power above the tail the earlier windows left (decaying 60 dB in 0.64 s): the speaker localizer's choice (docs/results.md)"
+    nodes:
+      doa: {params: {onset_t60: 0.64}}
   interpolation_1:
     doc: no zero padding, the seed's plain 3-point parabola
     nodes:

@@ -28,7 +28,8 @@
 # The base (default) rule is `weighted_sum`, chosen on val/ for the best accuracy within ±10° over all
 # conditions (docs/results.md), with the audio of a voiced second held over the silent second after it
 # (`audio_hold`, chosen on val/ too; `no_hold` is the rule without) and GCC-PHAT taking the outer of two
-# strong peaks (`outer_peak_ratio`, chosen on val/; `highest_peak` is the seed's maximum); the seed's own
+# strong peaks (`outer_peak_ratio`, chosen on val/; `highest_peak` is the seed's maximum) and weighing each
+# frequency bin by its onset share (`onset_t60`, chosen on train/; `no_onset` is without); the seed's own
 # rule is the `bayes_av` variant. The trained rules read
 # `${tables}`, shipped in config/fusion/ (regenerate: the `percept train` line above; it uses the
 # `train` variant). Without --set input=DIR the pipeline runs on the README's demo recording, which
@@ -51,6 +52,9 @@ defaults:
   # The direct path is the outer of two strong correlation peaks (session 19; docs/results.md): the
   # room's reflections from nearer broadside stack into a peak that can outgrow the talker's.
   outer_peak_ratio: 0.7
+  # Each bin counts with the share of its power above the dying tail of the earlier windows' (session
+  # 20; docs/results.md): PHAT gives a reverberant bin the same say as a direct one, whatever its power.
+  onset_t60: 0.64
   period: 1.0
   objects_weight: 0.5
   # A second without voice keeps the audio of the second before it (session 19; docs/results.md): the
@@ -64,7 +68,7 @@ nodes:
     type: gcc_phat
     inputs: {frames: mic.frames}
     params: {weighting: "${weighting}", interpolation: "${interpolation}", mic_distance: "${mic_distance}",
-             noise_calibration: "${noise_calibration}", outer_peak_ratio: "${outer_peak_ratio}"}
+             noise_calibration: "${noise_calibration}", outer_peak_ratio: "${outer_peak_ratio}", onset_t60: "${onset_t60}"}
   gate:
     type: energy_gate
     inputs: {frames: mic.frames}
@@ -134,6 +138,10 @@ variants:
     doc: "gcc_phat takes the highest correlation peak (the seed's), not the outer strong one (val/: 85.9% -> 84.6%)"
     nodes:
       doa: {params: {outer_peak_ratio: 0}}
+  no_onset:
+    doc: "gcc_phat weighs every bin alike, without the onset weighting (the default until session 20)"
+    nodes:
+      doa: {params: {onset_t60: 0}}
   no_hold:
     doc: "the default until session 19: a second without voice rests on vision alone (val/: 84.6% -> 82.8%)"
     nodes:
@@ -194,7 +202,7 @@ variants:
   energy_front_end:
     doc: "the front end until session 16, §A2 as written: plain GCC-PHAT, and the energy gate 10 dB above the noise floor (val/: 82.8% -> 82.4%, 0 dB 65.0% -> 55.0%)"
     nodes:
-      doa: {params: {noise_calibration: 0, outer_peak_ratio: 0}}
+      doa: {params: {noise_calibration: 0, outer_peak_ratio: 0, onset_t60: 0}}
       gate: {params: {margin_db: 10}}
   audio_count:
     doc: the audio histogram as the seed's §A3 counts it, every gated window once (the base weighs each by its GCC confidence)

@@ -137,7 +137,7 @@ Gcc::Gcc(int window_samples, int sample_rate, GccOptions options)
 
 Gcc::~Gcc() = default;
 
-void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
+void Gcc::analyze(const std::vector<std::span<const float>>& channels, double time_s) {
   window_is_noise_ = false;
   spectra_.resize(channels.size());
   const bool smoothed = options_.weighting == Weighting::kScot || options_.weighting == Weighting::kRoth;
@@ -157,6 +157,7 @@ void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
       for (std::size_t k = 0; k < g.size(); ++k) g[k] = alpha * g[k] + (1.0f - alpha) * std::norm(spectra_[c][k]);
     }
   }
+  if (options_.onset_t60 > 0) update_onsets(time_s);
   // Each channel's speech presence once per window, for every pair that channel is in.
   presence_.resize(noise_psd_.size());
   for (std::size_t c = 0; c < noise_psd_.size() && c < spectra_.size(); ++c) {
@@ -164,6 +165,24 @@ void Gcc::analyze(const std::vector<std::span<const float>>& channels) {
     for (std::size_t k = 0; k < presence_[c].size(); ++k) {
       const float xi = std::max(std::norm(spectra_[c][k]) / (noise_psd_[c][k] + kTiny) - 1.0f, 0.0f);
       presence_[c][k] = xi / (1.0f + xi);
+    }
+  }
+}
+
+void Gcc::update_onsets(double time_s) {
+  const bool fresh = tail_.size() != spectra_.size() || !(time_s > previous_time_s_);
+  // What the tail keeps from one window to the next: the decay of 60 dB per onset_t60 seconds.
+  const auto keep = fresh ? 0.0f : static_cast<float>(std::pow(10.0, -6.0 * (time_s - previous_time_s_) / options_.onset_t60));
+  previous_time_s_ = time_s;
+  tail_.resize(spectra_.size());
+  onset_.resize(spectra_.size());
+  for (std::size_t c = 0; c < spectra_.size(); ++c) {
+    tail_[c].resize(fft_.bins(), 0.0f);
+    onset_[c].resize(fft_.bins());
+    for (std::size_t k = 0; k < fft_.bins(); ++k) {
+      const float power = std::norm(spectra_[c][k]), tail = keep * tail_[c][k];
+      onset_[c][k] = std::max(0.0f, 1.0f - tail / (power + kTiny));
+      tail_[c][k] = std::max(tail, power);
     }
   }
 }
@@ -222,6 +241,11 @@ void Gcc::fill_cross_spectrum(int i, int j, std::complex<float>* out) const {
       fill([half_beta](std::size_t, float re, float im) { return 1.0f / (std::pow(re * re + im * im, half_beta) + kTiny); });
       break;
     }
+  }
+  if (!onset_.empty()) {
+    const auto& oi = onset_[static_cast<std::size_t>(i)];
+    const auto& oj = onset_[static_cast<std::size_t>(j)];
+    for (std::size_t k = first_bin_; k <= last_bin_; ++k) out[k] *= oi[k] * oj[k];
   }
   if (window_is_noise_ || static_cast<std::size_t>(std::max(i, j)) >= presence_.size()) return;
   const auto& pi = presence_[static_cast<std::size_t>(i)];

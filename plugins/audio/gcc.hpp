@@ -24,6 +24,14 @@
 // 105-115° in the simulated rooms). With `outer_peak_ratio` > 0 a local maximum at least two
 // samples farther from lag 0 than the highest one, on its side, and at least that fraction of its
 // height, is taken for the direct path (the outermost such one); 0 keeps the maximum (the seed's).
+//
+// Onsets (the precedence effect). The direct sound reaches the microphones before its reflections,
+// and a room's reverberation decays exponentially; so where a bin's power rises above what the
+// earlier windows' sound leaves behind, the new power is mostly direct sound. With `onset_t60` > 0
+// each channel keeps a tail per bin, the running maximum of its past power decaying 60 dB in
+// `onset_t60` seconds (window to window by the time between them), and every bin of a cross-spectrum
+// is weighted by both channels' onset share max(0, 1 − tail/|X|²): the reverberant tail of a word
+// counts nothing, a steady vowel a little, each new syllable fully. 0 keeps every bin (the seed's).
 #pragma once
 
 #include <algorithm>
@@ -50,6 +58,7 @@ struct GccOptions {
   double max_lag_samples = 0.0;   // search |lag| <= this (> 0)
   std::string window = "hann";    // hann, hamming, rect
   double outer_peak_ratio = 0.0;  // 0: the highest peak; else the outer peak at this fraction of it
+  double onset_t60 = 0.0;         // s: the tail's decay time for the onset weighting; 0: off
 };
 
 struct LagEstimate {
@@ -65,8 +74,9 @@ class Gcc {
   Gcc(const Gcc&) = delete;
   Gcc& operator=(const Gcc&) = delete;
 
-  // Spectra of every channel of one window (planar channels × window samples).
-  void analyze(const std::vector<std::span<const float>>& channels);
+  // Spectra of every channel of one window (planar channels × window samples) at `time_s`, the
+  // window's time (only the onset weighting reads it: a time that does not advance starts a new tail).
+  void analyze(const std::vector<std::span<const float>>& channels, double time_s = 0.0);
   // The last analyzed window holds noise only: its power spectra join the noise estimate (a running
   // mean), and its own cross-spectra stay unweighted by it. Once the noise is known, every bin of a
   // later cross-spectrum is weighted by the speech presence of both channels, the Wiener gain
@@ -97,6 +107,8 @@ class Gcc {
   // The weighted cross-power spectrum into out[0 … bins()), zero outside the band.
   void fill_cross_spectrum(int i, int j, std::complex<float>* out) const;
   double total_power(const std::complex<float>* cross, std::size_t bins) const;
+  // Each channel's onset share of this window (onset_t60 > 0), then its power into the tail.
+  void update_onsets(double time_s);
   // lag_of() proper: `cross` is the spectrum (`size` bins), `work` a copy of it that the inverse FFT
   // overwrites (the same array at factor 1, where nothing reads the spectrum afterwards), `total` its
   // total power.
@@ -113,6 +125,9 @@ class Gcc {
   std::vector<std::vector<float>> psd_;        // smoothed |X|² per channel (SCOT, ROTH)
   std::vector<std::vector<float>> noise_psd_;  // mean |X|² per channel over the noise windows
   std::vector<std::vector<float>> presence_;   // this window's speech presence per channel and bin
+  std::vector<std::vector<float>> tail_;       // the decaying maximum of the past power per channel and bin
+  std::vector<std::vector<float>> onset_;      // this window's onset share per channel and bin
+  double previous_time_s_ = 0.0;
   int noise_windows_ = 0;
   bool window_is_noise_ = false;
   dsp::FftVector<std::complex<float>> cross_, work_;

@@ -83,7 +83,7 @@ class GccBlock final : public Node {
     while (t >= block_end_) flush(ctx);
     const Flag* voice = ctx.get(kVoice);
     if (ctx.connected(kVoice.name) && (voice == nullptr || !voice->value)) return;
-    gcc_->analyze({f.channel(0), f.channel(1)});
+    gcc_->analyze({f.channel(0), f.channel(1)}, ns_to_seconds(t));
     gcc_->cross_spectrum(0, 1, cross_);
     for (std::size_t k = 0; k < cross_.size(); ++k) sum_[k] += std::complex<double>(cross_[k]);
     ++windows_;

@@ -39,6 +39,12 @@ inline NodeContract& declare_gcc_params(NodeContract& c) {
                              "0: the highest peak")
                  .defaults_to(0.0)
                  .range(0, 1))
+      .param(ParamSpec::real("onset_t60",
+                             "each frequency bin counts with the share of its power above the tail the earlier windows left, decaying "
+                             "60 dB in this time (the direct sound precedes its reflections; gcc.hpp); 0: every bin")
+                 .defaults_to(0.0)
+                 .range(0, 10)
+                 .in_unit("s"))
       .param(ParamSpec::real("mic_distance", "distance between microphones 0 and 1").defaults_to(0.135).greater_than(0).in_unit("m"))
       .param(
           ParamSpec::existing_path("geometry",
@@ -60,6 +66,7 @@ inline GccOptions gcc_options_from(const Context& ctx) {
   o.max_freq_hz = ctx.param<double>("max_freq");
   o.interpolation = ctx.param<int>("interpolation");
   o.outer_peak_ratio = ctx.param<double>("outer_peak_ratio");
+  o.onset_t60 = ctx.param<double>("onset_t60");
   return o;
 }
 

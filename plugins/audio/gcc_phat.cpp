@@ -54,7 +54,7 @@ class GccPhat final : public Node {
     }
     std::vector<std::span<const float>> channels;
     for (int c = 0; c < f.channels; ++c) channels.push_back(f.channel(c));
-    gcc_->analyze(channels);
+    gcc_->analyze(channels, ns_to_seconds(ctx.timestamp()));
     // The same windows as energy_gate's calibration: those stamped before its end.
     if (ctx.timestamp() < noise_calibration_end_) gcc_->learn_noise();
     TimeDifferences tdoa;

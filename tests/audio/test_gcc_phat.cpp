@@ -334,6 +334,42 @@ TEST_F(GccPhat, OuterPeakIsTheDirectPathWhereReflectionsStackIntoAHigherOne) {
   EXPECT_NEAR(median_azimuth(direct, {}), 135.0, 0.5) << "the direct path alone, the highest peak";
 }
 
+// A word from 60° (300-1500 Hz) begins at 0.5 s while the tail of an earlier sound from 120°, over a
+// wider band (1.5-6 kHz), dies away (60 dB in 0.5 s from 0.3 s on: 12 dB down at the onset). PHAT
+// gives every bin the same say whatever its power, so the tail's more numerous bins win the windows
+// after the onset; with the onset weighting the dying bins count nothing and the word comes out.
+TEST_F(GccPhat, OnsetWeightingHearsTheNewWordNotTheDyingTailOfTheLastOne) {
+  const int rate = 16000;
+  const std::size_t n = 32768;  // 2.05 s
+  auto word = white_noise(n, 7), tail = band_limited(white_noise(n, 8), 1500.0, 6000.0, rate);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / rate;
+    if (t < 0.5) word[i] = 0.0f;
+    if (t > 0.3) tail[i] *= static_cast<float>(std::pow(10.0, -3.0 * (t - 0.3) / 0.5));
+  }
+  word = band_limited(word, 300.0, 1500.0, rate);
+  const auto word_1 = delayed(word, -lag_for(60.0)), tail_1 = delayed(tail, -lag_for(120.0));
+  Audio a;
+  a.rate = rate;
+  a.channels = 2;
+  a.samples.assign(2, std::vector<float>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    a.samples[0][i] = word[i] + tail[i];
+    a.samples[1][i] = word_1[i] + tail_1[i];
+  }
+  auto median_after_onset = [&](std::map<std::string, std::string> params) {
+    std::vector<double> azimuths;
+    const auto h = run_gcc(a, 1024, 512, std::move(params));
+    for (const Packet& p : h.outputs("direction"))
+      if (p.timestamp() >= seconds_to_ns(0.5) && p.timestamp() < seconds_to_ns(0.9))
+        azimuths.push_back(p.get<DirectionEstimate>().azimuth_head_deg);
+    std::sort(azimuths.begin(), azimuths.end());
+    return azimuths.empty() ? 0.0 : azimuths[azimuths.size() / 2];
+  };
+  EXPECT_NEAR(median_after_onset({}), 120.0, 3.0) << "PHAT alone: the tail";
+  EXPECT_NEAR(median_after_onset({{"onset_t60", "0.5"}}), 60.0, 3.0) << "onset-weighted: the word";
+}
+
 TEST_F(GccPhat, MonoInputIsAClearError) {
   NodeHarness h("gcc_phat");
   AudioFrame f;
