@@ -26,7 +26,8 @@
 # proto-objects: 1.6× real time on one core against 1.0× (bench/README.md), but 4 points below on test/.
 #
 # The base (default) rule is `weighted_sum`, chosen on val/ for the best accuracy within ±10° over all
-# conditions (docs/results.md), with the audio of a voiced second held over the silent second after it
+# conditions (docs/results.md), the audio weighing 0.8 (chosen on train/ and val/; `even_weights` is ½
+# each), with the audio of a voiced second held over the silent second after it
 # (`audio_hold`, chosen on val/ too; `no_hold` is the rule without) and GCC-PHAT taking the outer of two
 # strong peaks (`outer_peak_ratio`, chosen on val/; `highest_peak` is the seed's maximum) and weighing each
 # frequency bin by its onset share (`onset_t60`, chosen on train/; `no_onset` is without); the seed's own
@@ -60,6 +61,9 @@ defaults:
   # A second without voice keeps the audio of the second before it (session 19; docs/results.md): the
   # talker is still where they were last heard, and the silent second no longer rests on vision alone.
   audio_hold: 1
+  # The audio histogram weighs 0.8 in the sum, the visual 0.2 (session 20, chosen on train/ and val/ with
+  # the onset weighting; docs/results.md): the onset-weighted audio is the more reliable cue.
+  audio_weight: 0.8
 nodes:
   mic:
     type: wav_source
@@ -93,7 +97,7 @@ nodes:
   fusion:
     type: weighted_sum
     inputs: {audio: audio_hist.histogram, vision: visual_hist.histogram, voice: gate.voice}
-    params: {audio_hold: "${audio_hold}"}
+    params: {audio_hold: "${audio_hold}", audio_weight: "${audio_weight}"}
   split:
     type: split_estimate
     inputs: {estimate: fusion.estimate}
@@ -133,11 +137,15 @@ variants:
   weighted_sum:
     doc: untrained average of the histograms (the base pipeline; named for --variants lists)
     nodes:
-      fusion: {type: weighted_sum, params: {audio_hold: "${audio_hold}"}}
+      fusion: {type: weighted_sum, params: {audio_hold: "${audio_hold}", audio_weight: "${audio_weight}"}}
   highest_peak:
     doc: "gcc_phat takes the highest correlation peak (the seed's), not the outer strong one (val/: 85.9% -> 84.6%)"
     nodes:
       doa: {params: {outer_peak_ratio: 0}}
+  even_weights:
+    doc: "the audio and visual histograms weigh ½ each (the default until session 20)"
+    nodes:
+      fusion: {params: {audio_weight: 0.5}}
   no_onset:
     doc: "gcc_phat weighs every bin alike, without the onset weighting (the default until session 20)"
     nodes:
