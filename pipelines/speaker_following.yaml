@@ -18,6 +18,12 @@
 # controller's setpoints), `decisions.csv` (steer/hold per period, with the reason) and
 # `pointing.csv` (per truth row: pan, pointing direction, the speaker's body azimuth, the error).
 # `startup` must be `period` + the controller's `latency` (sim_head's doc says why).
+#
+# The front end stays the seed's plain GCC-PHAT with one vote per gated window, not the localizer's
+# (speaker_localization.yaml). Measured in closed loop on following_still (session 21; limit 5°):
+# pan peak-to-peak 4.0° as here, 7.1° with the noise calibration and the 3-dB gate, 7.0° with the
+# onset weighting, 7.9° with the outer peak, and with confidence-weighted votes the product rule
+# sent the head to 145° after 8 s (58° peak-to-peak).
 pipeline: speaker_following
 doc: the robot head turns toward the speaker (closed loop in simulation; GCC-PHAT, proto-objects, fusion, head control)
 defaults:
