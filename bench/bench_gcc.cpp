@@ -105,7 +105,8 @@ void BM_GccPhatWindow(benchmark::State& state) {
   double lag_sum = 0, azimuth = 0;
   for (auto _ : state) {
     const auto& x = w[k];
-    gcc.analyze({std::span<const float>(x.data(), kWindow), std::span<const float>(x.data() + kWindow, kWindow)});
+    gcc.analyze({std::span<const float>(x.data(), kWindow), std::span<const float>(x.data() + kWindow, kWindow)},
+                static_cast<double>(k) * kWindow / kRate);
     const audio::LagEstimate e = gcc.lag(0, 1);
     azimuth = std::acos(std::clamp(343.0 * e.lag_samples / kRate / 0.135, -1.0, 1.0));
     benchmark::DoNotOptimize(azimuth);

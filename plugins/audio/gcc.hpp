@@ -75,8 +75,9 @@ class Gcc {
   Gcc& operator=(const Gcc&) = delete;
 
   // Spectra of every channel of one window (planar channels × window samples) at `time_s`, the
-  // window's time (only the onset weighting reads it: a time that does not advance starts a new tail).
-  void analyze(const std::vector<std::span<const float>>& channels, double time_s = 0.0);
+  // window's time (only the onset weighting reads it: a time that does not advance starts a new tail;
+  // no default, so that a caller that turns the weighting on cannot forget it).
+  void analyze(const std::vector<std::span<const float>>& channels, double time_s);
   // The last analyzed window holds noise only: its power spectra join the noise estimate (a running
   // mean), and its own cross-spectra stay unweighted by it. Once the noise is known, every bin of a
   // later cross-spectrum is weighted by the speech presence of both channels, the Wiener gain

@@ -83,7 +83,7 @@ class SrpPhat final : public Node {
     }
     std::vector<std::span<const float>> channels;
     for (int c = 0; c < f.channels; ++c) channels.push_back(f.channel(c));
-    const SrpEstimate e = srp_->locate(channels);
+    const SrpEstimate e = srp_->locate(channels, ns_to_seconds(ctx.timestamp()));
     DirectionEstimate d;
     // Directions behind the head (full range) read as negative: (−180°, 180°], as body-frame azimuths do.
     d.azimuth_head_deg = options_.front_only ? e.azimuth_deg : DirectionEstimate::wrap_deg(e.azimuth_deg);

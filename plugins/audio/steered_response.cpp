@@ -38,8 +38,8 @@ double SteeredResponse::exact_power(double azimuth_deg) const {
   return sum / static_cast<double>(pairs_.size());
 }
 
-SrpEstimate SteeredResponse::locate(const std::vector<std::span<const float>>& channels) {
-  gcc_.analyze(channels);
+SrpEstimate SteeredResponse::locate(const std::vector<std::span<const float>>& channels, double time_s) {
+  gcc_.analyze(channels, time_s);
   std::fill(response_.begin(), response_.end(), 0.0);
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     gcc_.cross_spectrum(pairs_[p].first, pairs_[p].second, cross_[p]);

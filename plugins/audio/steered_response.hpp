@@ -32,7 +32,7 @@ class SteeredResponse {
   SteeredResponse(const ArrayGeometry& geometry, int window_samples, int sample_rate, SrpOptions options);
 
   // One window of every microphone (channel c = microphone c).
-  SrpEstimate locate(const std::vector<std::span<const float>>& channels);
+  SrpEstimate locate(const std::vector<std::span<const float>>& channels, double time_s);
   // The response over the grid of the last locate(), one value per grid direction.
   const std::vector<double>& response() const { return response_; }
   const std::vector<double>& grid_deg() const { return grid_deg_; }

@@ -34,7 +34,7 @@ int main() {
           x[i] = s + 0.01f * gauss(rng);
           x[1024 + (i + 3) % 1024] = s;
         }
-        gcc.analyze({std::span<const float>(x.data(), 1024), std::span<const float>(x.data() + 1024, 1024)});
+        gcc.analyze({std::span<const float>(x.data(), 1024), std::span<const float>(x.data() + 1024, 1024)}, w * 1024.0 / 16000);
         const LagEstimate e = gcc.lag(0, 1);
         gcc.cross_spectrum(0, 1, cross);
         const LagEstimate again = gcc.lag_of(cross);

@@ -211,7 +211,7 @@ TEST_F(GccPhat, InterpolationAroundThePeakEqualsZeroPaddingTheSpectrum) {
       for (std::size_t start = 0; start + 1024 <= 16384; start += 2048) {
         std::vector<std::span<const float>> ch = {std::span<const float>(a.samples[0]).subspan(start, 1024),
                                                   std::span<const float>(a.samples[1]).subspan(start, 1024)};
-        gcc.analyze(ch);
+        gcc.analyze(ch, static_cast<double>(start) / 16000);
         std::vector<std::complex<float>> cross;
         gcc.cross_spectrum(0, 1, cross);
         const audio::LagEstimate e = gcc.lag_of(cross);
