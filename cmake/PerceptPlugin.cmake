@@ -4,6 +4,12 @@
 include(GNUInstallDirs)
 
 function(percept_add_plugin name)
+  # The registry loads only libpercept_*.so from a plugin folder (other libraries may share it), so a
+  # differently named plugin would be built and then never found.
+  if(NOT name MATCHES "^percept_")
+    message(FATAL_ERROR "percept_add_plugin(${name} ...): a plugin's name must start with 'percept_' "
+                        "(the registry loads only libpercept_*.so from a plugin folder); call it percept_${name}")
+  endif()
   cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
   add_library(${name} MODULE ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Percept::core ${ARG_LIBRARIES})

@@ -2,7 +2,8 @@
 # Checks the installable SDK: installs a build (default build/) into a temporary prefix, builds the
 # out-of-tree example plugin (examples/out_of_tree) against it with find_package(Percept), and runs the
 # installed `percept` with that plugin: inspect, a pipeline that records, info, and a replay whose CSV
-# must match the original run's byte for byte.
+# must match the original run's byte for byte; then builds the same plugin against the build folder
+# itself (-DCMAKE_PREFIX_PATH=build) and runs it with the build tree's `percept`.
 #   [JOBS=n] scripts/check_install.sh [BUILD_DIR]   (JOBS: build jobs, default nproc)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,4 +41,13 @@ grep -q "Library: percept_loudness 1.0.0 ($work/build/lib/percept/" "$work/inspe
 grep -Eq "^ *1 +level +Loudness +1 +10 " "$work/info.txt"
 "$percept" run examples/out_of_tree/replay.yaml --set recording="$work/run/levels.prec" --out "$work/replay" --quiet
 cmp "$work/run/levels.csv" "$work/replay/levels.csv"
-echo "check_install: installed into a temporary prefix, built and ran the out-of-tree plugin in $(( $(date +%s) - start )) s"
+
+# The build folder is a package too: the same plugin builds against it without installing, and the
+# build tree's `percept` loads it.
+build_abs=$(realpath "$build_dir")
+cmake -S examples/out_of_tree -B "$work/build_tree" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_PREFIX_PATH="$build_abs" \
+  -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" > /dev/null
+cmake --build "$work/build_tree" > /dev/null
+PERCEPT_PLUGIN_PATH=$work/build_tree/lib/percept "$build_abs/bin/percept" run examples/out_of_tree/pipeline.yaml --out "$work/run_build_tree" --quiet
+cmp "$work/run/levels.csv" "$work/run_build_tree/levels.csv"
+echo "check_install: installed into a temporary prefix, built and ran the out-of-tree plugin against it and against the build tree in $(( $(date +%s) - start )) s"

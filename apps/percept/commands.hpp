@@ -45,6 +45,9 @@ int run_pipeline(const RunArgs& args);
 int validate_pipeline(const PipelineArgs& args);
 int print_graph(const PipelineArgs& args);
 int list_variants(const std::string& path);
+// Prints a warning for every plugin library the registry refused, before any listing (stdout is
+// flushed first, so the two streams never interleave mid-line).
+void warn_about_refused_plugins(const Registry& registry);
 int list_plugins();
 int inspect_node(const std::string& type);
 int print_node_docs();

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "commands.hpp"
 #include "percept/runtime/registry.hpp"
@@ -28,8 +29,15 @@ std::string range_text(const ParamSpec& p) {
 
 }  // namespace
 
+void warn_about_refused_plugins(const Registry& registry) {
+  std::fflush(stdout);
+  for (const auto& p : registry.problems())
+    fmt::print(stderr, "warning: plugin library {} was not loaded: {}\n", p.path.string(), p.reason);
+}
+
 int list_plugins() {
   Registry& registry = Registry::global();
+  warn_about_refused_plugins(registry);
   std::size_t type_width = 4, library_width = 7;
   for (const auto& type : registry.node_types()) {
     type_width = std::max(type_width, type.size());
@@ -39,18 +47,15 @@ int list_plugins() {
     const RegisteredNode* n = registry.find(type);
     fmt::print("{:<{}} {:<{}} {}\n", type, type_width, n->library->name, library_width, n->factory->contract.doc());
   }
-  for (const auto& p : registry.problems())
-    fmt::print(stderr, "warning: plugin library {} was not loaded: {}\n", p.path.string(), p.reason);
   return kExitOk;
 }
 
 int inspect_node(const std::string& type) {
   Registry& registry = Registry::global();
+  warn_about_refused_plugins(registry);
   const RegisteredNode* n = registry.find(type);
   if (n == nullptr) {
     std::string hint = did_you_mean(type, registry.node_types());
-    for (const auto& p : registry.problems())
-      fmt::print(stderr, "warning: plugin library {} was not loaded: {}\n", p.path.string(), p.reason);
     fmt::print(stderr, "error: unknown node type '{}'{}\n  fix: {}\n", type, hint.empty() ? "" : "; " + hint, registry.unknown_type_fix());
     return kExitInvalid;
   }

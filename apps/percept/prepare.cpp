@@ -64,8 +64,7 @@ bool prepare(const PipelineArgs& args, PreparedPipeline& out, int& exit_code) {
   Registry& registry = Registry::global();
   std::vector<std::filesystem::path> extra(out.loaded.file.plugin_path.begin(), out.loaded.file.plugin_path.end());
   registry.load_from(extra);
-  for (const auto& p : registry.problems())
-    fmt::print(stderr, "warning: plugin library {} was not loaded: {}\n", p.path.string(), p.reason);
+  warn_about_refused_plugins(registry);
   out.graph = build_graph(out.loaded.file.name, out.loaded.nodes, registry, diag);
   if (!diag.empty()) {
     fmt::print(stderr, "{}", diag.format());

@@ -50,13 +50,17 @@ void resolve_params(const NodeSpec& spec, GraphNode& node, Diagnostics& diag) {
     if (p.unresolved) continue;
     auto parsed = p.is_list ? parse_param_list(*ps, p.items) : parse_param(*ps, p.text);
     if (auto* reason = std::get_if<std::string>(&parsed)) {
-      diag.error(p.where, fmt::format("parameter '{}' of node {}: {}", p.name, describe_node(node), *reason),
+      diag.error(p.where,
+                 fmt::format("parameter '{}' of node {}: {}{}", p.name, describe_node(node), *reason,
+                             p.origin.empty() ? "" : " (" + p.origin + ")"),
                  fmt::format("give {} {}", p.name, ps->expectation()));
       continue;
     }
     ParamValue value = std::get<ParamValue>(parsed);
     if (auto problem = check_param(*ps, value)) {
-      diag.error(p.where, fmt::format("parameter '{}' of node {}: {}", p.name, describe_node(node), *problem),
+      diag.error(p.where,
+                 fmt::format("parameter '{}' of node {}: {}{}", p.name, describe_node(node), *problem,
+                             p.origin.empty() ? "" : " (" + p.origin + ")"),
                  fmt::format("give {} {}{}", p.name, ps->expectation(), ps->doc.empty() ? "" : " (" + p.name + ": " + ps->doc + ")"));
       continue;
     }

@@ -51,9 +51,11 @@ struct NodeHarness::Impl {
 
 NodeHarness::NodeHarness(const std::string& type, std::map<std::string, std::string> params) {
   const RegisteredNode* reg = Registry::global().find(type);
-  if (reg == nullptr)
-    throw std::invalid_argument(
-        fmt::format("node type '{}' is not on the plugin path ({})", type, did_you_mean(type, Registry::global().node_types())));
+  if (reg == nullptr) {
+    const std::string hint = did_you_mean(type, Registry::global().node_types());
+    throw std::invalid_argument(fmt::format("node type '{}' is not on the plugin path{}; {}", type, hint.empty() ? "" : " (" + hint + ")",
+                                            Registry::global().unknown_type_fix()));
+  }
   impl_ = std::make_unique<Impl>(Impl{*reg->factory, std::move(params), {}, {}, {}, {}, {}});
 }
 
@@ -92,7 +94,7 @@ RunSummary NodeHarness::run(int threads) {
   tested.name = "node";
   tested.type = contract.type();
   for (const auto& [k, v] : im.params) {
-    ParamText p{k, false, v, {}, {}, {}, {}};
+    ParamText p{k, false, v, {}, {}, {}, {}, false, {}};
     if (auto items = parse_flow_list(v)) {  // "[1, 2]": a list, as in YAML flow style
       p.is_list = true;
       p.items = *items;

@@ -430,7 +430,7 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
                  "use --set <node>.<parameter>=<value> with a node of this pipeline");
       continue;
     }
-    ParamText p{param, false, value, {}, where, {}, where};
+    ParamText p{param, false, value, {}, where, {}, where, false, {}};
     if (auto items = parse_flow_list(value)) {
       p.is_list = true;
       p.items = *items;
@@ -442,8 +442,29 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
       *q = p;
   }
 
+  // An error about a substituted value is reported where the ${name} is used; it also says where
+  // the value came from, since that is what to change.
+  auto origin_of = [&](const std::string& text) {
+    std::string origin;
+    for (std::size_t open = text.find("${"); open != std::string::npos; open = text.find("${", open + 2)) {
+      const auto close = text.find('}', open);
+      if (close == std::string::npos) break;
+      const std::string name = text.substr(open + 2, close - open - 2);
+      const auto value = out.variables.find(name);
+      if (value == out.variables.end()) continue;
+      const bool from_set = request.variables.count(name) != 0;
+      origin += fmt::format("{}${{{}}} = '{}', from {}", origin.empty() ? "" : "; ", name, value->second,
+                            from_set                                              ? "--set " + name + "=" + value->second
+                            : name == "out" && !parsed.file.defaults.count("out") ? "--out"
+                                                                                  : "defaults:");
+    }
+    return origin;
+  };
   for (auto& node : out.nodes)
     for (auto& p : node.params) {
+      p.origin = origin_of(p.text);
+      for (const auto& item : p.items)
+        if (std::string o = origin_of(item); !o.empty()) p.origin += (p.origin.empty() ? "" : "; ") + o;
       const std::size_t before = diag.size();
       p.text = substitute(p.text, out.variables, p.where, diag);
       for (std::size_t i = 0; i < p.items.size(); ++i)

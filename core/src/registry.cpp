@@ -21,6 +21,9 @@ namespace percept {
 struct Registry::Impl {
   std::vector<boost::dll::shared_library> libraries;
   std::set<fs::path> seen;
+  // Shared libraries in a plugin folder that are not named libpercept_*.so, so never loaded: named
+  // in "unknown node type" messages, since a plugin built under another name would vanish silently.
+  std::vector<fs::path> skipped;
 };
 
 Registry::Registry() : impl_(std::make_unique<Impl>()) {}
@@ -59,8 +62,13 @@ void Registry::load_from(const std::vector<fs::path>& dirs) {
     }
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(dir, ec))
-      if (entry.path().extension() == ".so" && entry.path().filename().string().starts_with("libpercept_")) files.push_back(entry.path());
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (entry.path().extension() != ".so") continue;
+      if (entry.path().filename().string().starts_with("libpercept_"))
+        files.push_back(entry.path());
+      else if (std::find(impl_->skipped.begin(), impl_->skipped.end(), entry.path()) == impl_->skipped.end())
+        impl_->skipped.push_back(entry.path());
+    }
     std::sort(files.begin(), files.end());  // load order decides which duplicate is refused
     for (const auto& f : files) load_library(f);
   }
@@ -72,6 +80,12 @@ std::string Registry::unknown_type_fix() const {
   std::string fix = fmt::format("`percept plugins` lists the node types found; searched: {}", where.empty() ? "(nothing)" : where);
   if (!problems_.empty())
     fix += fmt::format("; {} librar{} could not be loaded (warnings above)", problems_.size(), problems_.size() == 1 ? "y" : "ies");
+  if (!impl_->skipped.empty()) {
+    std::string names;
+    for (const auto& f : impl_->skipped) names += (names.empty() ? "" : ", ") + f.string();
+    fix += fmt::format("; not loaded, since a plugin library's name starts with libpercept_ (percept_add_plugin(percept_NAME ...)): {}",
+                       names);
+  }
   return fix + "; a plugin built elsewhere: add its folder to PERCEPT_PLUGIN_PATH or to the pipeline's plugin_path:";
 }
 

@@ -4,8 +4,27 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <utility>
 
 namespace percept {
+
+namespace {
+
+// The first tab in the indentation of a line with content, up to `last_line` (0-based; -1: any
+// line), as a 1-based line and column. Blank and comment lines may hold tabs.
+std::optional<std::pair<int, int>> indentation_tab(const std::string& file, int last_line) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  for (int n = 0; std::getline(in, line) && (last_line < 0 || n <= last_line); ++n) {
+    const std::size_t content = line.find_first_not_of(" \t\r");
+    if (content == std::string::npos || line[content] == '#') continue;
+    if (const std::size_t tab = line.find('\t'); tab < content) return std::pair{n + 1, static_cast<int>(tab) + 1};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 std::optional<YAML::Node> YamlReader::load(const std::string& what) const {
   std::error_code ec;
@@ -19,7 +38,14 @@ std::optional<YAML::Node> YamlReader::load(const std::string& what) const {
     diag_.error(SourceLocation{file_, 0, 0, ""}, fmt::format("cannot open the {}", what),
                 "check the path (run from the project root, or give an absolute path)");
   } catch (const YAML::ParserException& e) {
-    diag_.error(at(e.mark, ""), fmt::format("YAML syntax error: {}", e.msg), "fix the YAML syntax at this position");
+    // yaml-cpp reports a tab in the indentation as a structural error further on ("end of map not
+    // found"); the tab itself is what to fix, so it is named where it is.
+    if (auto tab = indentation_tab(file_, e.mark.is_null() ? -1 : e.mark.line))
+      diag_.error(SourceLocation{file_, tab->first, tab->second, ""},
+                  fmt::format("YAML syntax error: a tab in the indentation ({})", e.msg),
+                  "indent with spaces: YAML does not allow tabs there");
+    else
+      diag_.error(at(e.mark, ""), fmt::format("YAML syntax error: {}", e.msg), "fix the YAML syntax at this position");
   } catch (const std::exception& e) {  // a device or special file that cannot be read as text
     diag_.error(SourceLocation{file_, 0, 0, ""}, fmt::format("cannot read the {}: {}", what, e.what()), "give the path of a YAML file");
   }

@@ -2,6 +2,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+
 #include "percept/runtime/registry.hpp"
 
 namespace percept {
@@ -75,6 +79,22 @@ TEST(Registry, LoadingTheSameLibraryTwiceIsHarmless) {
   EXPECT_TRUE(twice.problems().empty());
   EXPECT_EQ(twice.libraries().size(), once.libraries().size());
   EXPECT_EQ(twice.node_types(), once.node_types());
+}
+
+TEST(Registry, AnUnknownTypeNamesTheLibrariesSkippedForTheirName) {
+  // A real plugin copied under a name without the libpercept_ prefix: it is not loaded, and the
+  // "unknown node type" fix says which file was passed over and why.
+  const auto dir = std::filesystem::temp_directory_path() / ("percept_skipped_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(std::filesystem::path(PERCEPT_PLUGIN_DIR) / "libpercept_io.so", dir / "libio_renamed.so",
+                             std::filesystem::copy_options::overwrite_existing);
+  Registry r;
+  r.load_from({dir});
+  EXPECT_EQ(r.find("throttle"), nullptr);
+  EXPECT_TRUE(r.problems().empty());
+  EXPECT_THAT(r.unknown_type_fix(), HasSubstr((dir / "libio_renamed.so").string()));
+  EXPECT_THAT(r.unknown_type_fix(), HasSubstr("starts with libpercept_"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Registry, DefaultSearchPathIncludesThePluginPathVariable) {

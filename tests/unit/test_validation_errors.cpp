@@ -131,6 +131,12 @@ nodes:
   ExpectOnly(diag, 5, 30, {"YAML syntax error", "illegal flow end"}, {"fix the YAML syntax"});
 }
 
+TEST_F(Validation, ATabInTheIndentationIsNamedWhereItIs) {
+  // Line 4 is indented with a tab (column 1); yaml-cpp itself reports a missing end of map later.
+  Diagnostics diag = Check("pipeline: p\nnodes:\n  src:\n\ttype: number_source\n");
+  ExpectOnly(diag, 4, 1, {"YAML syntax error: a tab in the indentation"}, {"indent with spaces"});
+}
+
 TEST_F(Validation, UnknownNodeTypeSuggestsNearestType) {
   // Line 7: `    type: throtle`; the value starts at column 11.
   Diagnostics diag = Check(R"yaml(pipeline: p
@@ -411,6 +417,27 @@ nodes:
 )yaml");
   ExpectOnly(diag, 11, 22, {"undefined variable '${perod}'", "did you mean 'period'?"},
              {"pass `--set perod=<value>` or add `perod: <value>` under `defaults:`"});
+}
+
+TEST_F(Validation, ABadSubstitutedValueSaysWhereTheValueCameFrom) {
+  // Line 11: `    params: {period: "${period}"}`, where the value is used (column 22); the value
+  // itself came from --set in one run and from defaults: in the other.
+  constexpr std::string_view yaml = R"yaml(pipeline: p
+defaults:
+  period: -1
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {period: "${period}"}
+)yaml";
+  PipelineRequest from_set;
+  from_set.variables["period"] = "abc";
+  ExpectOnly(Check(yaml, from_set), 11, 22, {"parameter 'period' of node 'thin'", "got 'abc'", "${period} = 'abc', from --set period=abc"});
+  ExpectOnly(Check(yaml), 11, 22, {"out of range", "${period} = '-1', from defaults:"});
 }
 
 TEST_F(Validation, UnknownVariantSuggestsNearestAndListsTheKnownOnes) {

@@ -11,16 +11,20 @@
 //       return NodeContract("throttle", "passes at most one packet per period")
 //           .input(kIn)
 //           .output(kOut, kIn)   // the output carries whatever type the input carries
-//           .param(ParamSpec::real("period", "minimum time between packets")
+//           .param(ParamSpec::real("period", "minimum time between packets let through")
 //                      .defaults_to(1.0).greater_than(0).in_unit("s"));
 //     }
 //     void open(Context& ctx) override { period_ = seconds_to_ns(ctx.param<double>("period")); }
 //     void process(Context& ctx) override {
 //       const Packet& p = ctx.input(kIn);
-//       if (next_ <= p.timestamp()) { ctx.emit(kOut, p); next_ = p.timestamp() + period_; }
+//       if (passed_any_ && p.timestamp() - last_ < period_) return;
+//       ctx.emit(kOut, p);
+//       last_ = p.timestamp();
+//       passed_any_ = true;
 //     }
 //    private:
-//     Timestamp period_ = 0, next_ = kTimestampMin;
+//     Timestamp period_ = 0, last_ = 0;
+//     bool passed_any_ = false;
 //   };
 //   PERCEPT_REGISTER_NODE(Throttle);
 //

@@ -26,6 +26,7 @@ struct ParamText {
   std::vector<SourceLocation> item_where;  // of each list item
   SourceLocation key_where;                // of the key
   bool unresolved = false;                 // an undefined variable was already reported
+  std::string origin;                      // where a substituted value came from, for errors: "${period} = 'abc', from --set period=abc"
 };
 
 struct Connection {
@@ -33,8 +34,8 @@ struct Connection {
   std::string from_node;
   std::string from_port;
   bool back_edge = false;
-  std::int64_t queue = 0;    // capacity of the edge's queue; 0: the executor's default
-  std::string policy;        // "block" or "drop_oldest"; empty: block
+  std::int64_t queue = 0;     // capacity of the edge's queue; 0: the executor's default
+  std::string policy;         // "block" or "drop_oldest"; empty: block
   SourceLocation where;       // of the connection (`node.port`)
   SourceLocation port_where;  // of the input port's key
 };
