@@ -190,6 +190,11 @@ int compare_variants(const CompareArgs& args) {
   if (!recordings) return kExitInvalid;
   const std::filesystem::path out =
       args.pipeline.out.empty() ? std::filesystem::path("out") / ("compare-" + pipeline_name) : std::filesystem::path(args.pipeline.out);
+  if (std::error_code ec; std::filesystem::create_directories(out / "runs", ec), ec) {
+    fmt::print(stderr, "error: cannot create the output folder '{}': {}\n  fix: give --out a folder you can write\n",
+               (out / "runs").string(), ec.message());
+    return kExitInvalid;
+  }
 
   // Every variant must build before anything runs (every problem of every variant at once).
   bool valid = true;
@@ -204,6 +209,41 @@ int compare_variants(const CompareArgs& args) {
   }
   if (!valid) return kExitInvalid;
 
+  // Conditions, in order of first appearance (read before anything runs, so that a --by typo costs no runs) ("all" first), and the
+  // recordings of each; only the keys asked for make columns (every key of conditions.json would repeat each recording many times).
+  std::set<std::string> keys;
+  for (const auto& k : split_names(args.by)) keys.insert(k);
+  auto grouped_by = [&](const std::string& label) { return keys.count("*") || keys.count(label.substr(0, label.find('='))); };
+  std::vector<std::string> conditions;
+  std::map<std::string, std::vector<std::size_t>> members;  // condition -> recording indices
+  std::set<std::string> available;                          // the keys the recordings' conditions.json have
+  for (std::size_t r = 0; r < recordings->size(); ++r) {
+    std::vector<std::string> labels;
+    try {
+      labels = condition_labels((*recordings)[r]);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "error: {}\n", e.what());
+      return kExitInvalid;
+    }
+    for (const auto& l : labels) {
+      if (l != "all") available.insert(l.substr(0, l.find('=')));
+      if (l != "all" && !grouped_by(l)) continue;
+      if (!members.count(l)) conditions.push_back(l);
+      members[l].push_back(r);
+    }
+  }
+  for (const auto& k : keys) {
+    if (k == "*" || available.count(k)) continue;
+    const std::string listed = available.empty() ? "none" : fmt::format("{}", fmt::join(available, ", "));
+    if (args.by != "condition") {
+      fmt::print(stderr, "error: --by {}: no recording's conditions.json has the key '{}'\n  fix: keys there: {} (or * for all)\n", args.by,
+                 k, listed);
+      return kExitInvalid;
+    }
+    fmt::print(stderr,
+               "note: the recordings' conditions.json have no key 'condition', so only 'all' is a column; --by KEY groups by one of: {}\n",
+               listed);
+  }
   // jobs[job_index(r, v, s)]: variant v on recording r with the s-th seed offset.
   const std::vector<std::int64_t>& offsets = args.seed_offsets;
   const bool several_draws = offsets.size() > 1 || offsets.front() != 0;
@@ -224,7 +264,10 @@ int compare_variants(const CompareArgs& args) {
   auto worker = [&] {
     for (std::size_t i; !g_interrupted && (i = next++) < jobs.size();) {
       Job& job = jobs[i];
-      std::filesystem::create_directories(job.out);
+      if (std::error_code ec; std::filesystem::create_directories(job.out, ec), ec) {
+        job.error = fmt::format("cannot create the run folder '{}': {}", job.out.string(), ec.message());
+        continue;
+      }
       std::vector<std::string> sets{"input=" + job.recording.string()};
       sets.insert(sets.end(), args.pipeline.sets.begin(), args.pipeline.sets.end());
       std::vector<std::string> argv{"percept",
@@ -291,41 +334,6 @@ int compare_variants(const CompareArgs& args) {
       return kExitFailure;
     }
 
-  // Conditions, in order of first appearance ("all" first), and the recordings of each; only the
-  // keys asked for make columns (every key of conditions.json would repeat each recording many times).
-  std::set<std::string> keys;
-  for (const auto& k : split_names(args.by)) keys.insert(k);
-  auto grouped_by = [&](const std::string& label) { return keys.count("*") || keys.count(label.substr(0, label.find('='))); };
-  std::vector<std::string> conditions;
-  std::map<std::string, std::vector<std::size_t>> members;  // condition -> recording indices
-  std::set<std::string> available;                          // the keys the recordings' conditions.json have
-  for (std::size_t r = 0; r < recordings->size(); ++r) {
-    std::vector<std::string> labels;
-    try {
-      labels = condition_labels((*recordings)[r]);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "error: {}\n", e.what());
-      return kExitInvalid;
-    }
-    for (const auto& l : labels) {
-      if (l != "all") available.insert(l.substr(0, l.find('=')));
-      if (l != "all" && !grouped_by(l)) continue;
-      if (!members.count(l)) conditions.push_back(l);
-      members[l].push_back(r);
-    }
-  }
-  for (const auto& k : keys) {
-    if (k == "*" || available.count(k)) continue;
-    const std::string listed = available.empty() ? "none" : fmt::format("{}", fmt::join(available, ", "));
-    if (args.by != "condition") {
-      fmt::print(stderr, "error: --by {}: no recording's conditions.json has the key '{}'\n  fix: keys there: {} (or * for all)\n", args.by,
-                 k, listed);
-      return kExitInvalid;
-    }
-    fmt::print(stderr,
-               "note: the recordings' conditions.json have no key 'condition', so only 'all' is a column; --by KEY groups by one of: {}\n",
-               listed);
-  }
   std::string command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
                                     args.split == "test" ? "" : " --split " + args.split);
   if (args.by != "condition") command += " --by " + args.by;

@@ -4,6 +4,10 @@
 // into RUN_DIR/eval (or --out). The Markdown table is printed too.
 #include <fmt/format.h>
 
+#include <fstream>
+#include <iterator>
+#include <string>
+
 #include "commands.hpp"
 #include "eval_faces.hpp"
 #include "eval_plots.hpp"
@@ -11,6 +15,18 @@
 #include "percept/output_file.hpp"
 
 namespace percept::cli {
+
+namespace {
+
+// Data rows of a CSV file: its lines after the header.
+std::size_t count_rows(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line);) lines += line.empty() ? 0 : 1;
+  return lines > 0 ? lines - 1 : 0;
+}
+
+}  // namespace
 
 int eval_run(const EvalArgs& args) {
   std::filesystem::path run = args.run_dir;
@@ -44,6 +60,18 @@ int eval_run(const EvalArgs& args) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitInvalid;
   }
+  // A run that stopped early is scored as it is, but not silently: its missing seconds are misses.
+  std::string run_note;
+  if (std::ifstream in(run / "summary.json"); in) {
+    const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (summary.find("\"interrupted\": true") != std::string::npos)
+      run_note = "the run was interrupted (summary.json), so the seconds after it stopped count as misses";
+    else if (summary.find("\"failed\": true") != std::string::npos)
+      run_note = "the run failed (summary.json), so the seconds after it stopped count as misses";
+  }
+  if (std::filesystem::file_size(estimates) > 0 && count_rows(estimates) == 0)
+    run_note += (run_note.empty() ? "" : "; ") + std::string("estimates.csv holds no estimate, so every scored second is a miss");
+  if (!run_note.empty()) fmt::print(stderr, "warning: {}: {}\n", run.string(), run_note);
   const Metrics m = summarize(periods);
   const std::filesystem::path out = args.out.empty() ? run / "eval" : std::filesystem::path(args.out);
   std::vector<std::pair<std::string, Metrics>> rows;
@@ -55,6 +83,7 @@ int eval_run(const EvalArgs& args) {
   std::string md =
       fmt::format("Run `{}` against `{}` (`percept eval`; {} periods of {} s{}).\n\n{}", run.string(), truth.string(), periods.size(),
                   args.period, scored == ScoredSeconds::kPresent ? "" : "; " + scored_seconds_note(scored), metrics_markdown(rows));
+  if (!run_note.empty()) md += "\nNote: " + run_note + ".\n";
   // A face detector's run (detections.csv) is also scored box by box against faces.csv.
   if (std::filesystem::exists(run / "detections.csv") && std::filesystem::exists(recording / "faces.csv")) {
     FaceScore faces;

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <thread>
 #include <vector>
 
@@ -28,6 +29,24 @@ const CLI::Validator kWholeNumberAtLeastZero(
     },
     "INT>=0");
 
+// CLI11's PositiveNumber has the same 309-digit bound.
+const CLI::Validator kGreaterThanZero(
+    [](std::string& text) {
+      std::size_t used = 0;
+      double value = 0;
+      try {
+        value = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      return used == text.size() && value > 0 && std::isfinite(value) ? std::string() : "'" + text + "' is not a number greater than 0";
+    },
+    "NUMBER>0");
+
+// An empty folder name would silently mean the default one.
+const CLI::Validator kNotEmpty([](std::string& text) { return text.empty() ? std::string("an empty name; give a folder") : std::string(); },
+                               "FOLDER");
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,7 +58,7 @@ int main(int argc, char** argv) {
     sub->add_option("pipeline", a.path, "the pipeline YAML file")->required();
     sub->add_option("--set", a.sets, "name=value for a ${name} variable, or node.param=value")->take_all();
     sub->add_option("--variant", a.variant, "a variant of the pipeline, several joined with + (a+b), or base");
-    sub->add_option("--out", a.out, "the output folder (default out/<pipeline name>), the ${out} variable");
+    sub->add_option("--out", a.out, "the output folder (default out/<pipeline name>), the ${out} variable")->check(kNotEmpty);
     sub->add_option("--seed-offset", a.seed_offset, "added to every node's `seed` of 0 or more: the same pipeline with other random draws")
         ->check(kWholeNumberAtLeastZero)
         ->capture_default_str();
@@ -53,7 +72,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "no progress and no summary table");
   run_cmd->add_flag("--live", run.live, "live devices: every edge gets a bounded queue (see `queue:` and `policy:` of an input)");
   run_cmd->add_option("--rate", run.rate, "replay files paced at this multiple of real time (1 = real time); default as fast as possible")
-      ->check(CLI::PositiveNumber);
+      ->check(kGreaterThanZero);
 
   PipelineArgs validate;
   auto* validate_cmd = app.add_subcommand("validate", "check a pipeline without running it");
@@ -85,7 +104,7 @@ int main(int argc, char** argv) {
   auto* eval_cmd = app.add_subcommand("eval", "score a run folder's estimates against a recording's truth, per condition");
   eval_cmd->add_option("run_dir", eval.run_dir, "the run folder (estimates.csv)")->required();
   eval_cmd->add_option("--truth", eval.truth, "the recording folder (truth.csv, conditions.json) or a truth.csv")->required();
-  eval_cmd->add_option("--out", eval.out, "where to write metrics and plots (default <run_dir>/eval)");
+  eval_cmd->add_option("--out", eval.out, "where to write metrics and plots (default <run_dir>/eval)")->check(kNotEmpty);
   eval_cmd->add_option("--period", eval.period, "the estimates' period in seconds")
       ->capture_default_str()
       ->check(CLI::Range(0.001, 3600.0));
@@ -107,7 +126,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   compare_cmd->add_option("--set", compare.pipeline.sets, "name=value or node.param=value for every run")->take_all();
-  compare_cmd->add_option("--out", compare.pipeline.out, "the output folder (default out/compare-<pipeline name>)");
+  compare_cmd->add_option("--out", compare.pipeline.out, "the output folder (default out/compare-<pipeline name>)")->check(kNotEmpty);
   compare_cmd->add_option("--resamples", compare.resamples, "bootstrap resamples")->check(CLI::Range(100, 1000000))->capture_default_str();
   compare_cmd->add_option("--seed", compare.seed, "bootstrap seed")->capture_default_str();
   compare_cmd

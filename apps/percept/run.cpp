@@ -1,5 +1,5 @@
 // `percept run`: loads, validates and runs a pipeline; progress on stderr, a per-node table at the
-// end and summary.json in the output folder. SIGINT/SIGTERM stop the sources and let the graph drain
+// end and summary.json in the output folder. SIGINT/SIGTERM/SIGHUP stop the sources and let the graph drain
 // so every sink closes its files (exit 0, summary.json says "interrupted": true: a graceful stop is how
 // a live pipeline ends); a second signal more than a second later aborts at once (exit 130).
 #include <fmt/format.h>
@@ -153,6 +153,7 @@ int run_pipeline(const RunArgs& args) {
   g_executor = &executor;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);  // the terminal went away: stop as for Ctrl-C
   RunSummary summary;
   try {
     summary = executor.run();

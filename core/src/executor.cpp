@@ -196,6 +196,13 @@ Timestamp steady_now_ns() {
 
 std::string who(const NodeRuntime& n) { return fmt::format("node '{}' ({})", n.spec->name, n.spec->contract().type()); }
 
+// A node's failure starts where the node is defined, as validation errors do (file:line:column: ).
+std::string failed(const NodeRuntime& n, std::string_view phase, std::string_view what) {
+  const SourceLocation& at = n.spec->where;
+  const std::string where = at.line > 0 ? fmt::format("{}:{}:{}: ", at.file, at.line, at.column) : "";
+  return fmt::format("{}{} failed in {}: {}", where, who(n), phase, what);
+}
+
 }  // namespace
 
 struct Executor::State {
@@ -622,7 +629,7 @@ struct Executor::State {
       else
         n.node->process(ctx);
     } catch (const std::exception& e) {
-      failure = fmt::format("{} failed in {}: {}", who(n), task.kind == TaskKind::kClose ? "close()" : "process()", e.what());
+      failure = failed(n, task.kind == TaskKind::kClose ? "close()" : "process()", e.what());
     }
     const auto ended = std::chrono::steady_clock::now();
     const double seconds = std::chrono::duration<double>(ended - started).count();
@@ -706,7 +713,7 @@ RunSummary Executor::run() {
       n.node->open(ctx);
       n.phase = Phase::kOpen;
     } catch (const std::exception& e) {
-      error = fmt::format("{} failed in open(): {}", who(n), e.what());
+      error = failed(n, "open()", e.what());
       break;
     }
   }
@@ -728,7 +735,7 @@ RunSummary Executor::run() {
     try {
       n.node->close(ctx);
     } catch (const std::exception& e) {
-      if (error.empty()) error = fmt::format("{} failed in close(): {}", who(n), e.what());
+      if (error.empty()) error = failed(n, "close()", e.what());
     }
     n.phase = Phase::kClosed;
   }

@@ -44,12 +44,19 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
     release();
     throw NodeError(fmt::format("cannot write '{}': {}", path_, std::strerror(error)));
   }
+  // Unbuffered: stdio would pass a full buffer on mid-line; pending_ is handed over whole instead.
+  std::setvbuf(file_, nullptr, _IONBF, 0);
+  stored_at_ = std::chrono::steady_clock::now();
 }
 
 OutputFile::~OutputFile() { release(); }
 
 OutputFile::OutputFile(OutputFile&& other) noexcept
-    : file_(std::exchange(other.file_, nullptr)), path_(std::move(other.path_)), claimed_(std::exchange(other.claimed_, {})) {}
+    : file_(std::exchange(other.file_, nullptr)),
+      path_(std::move(other.path_)),
+      claimed_(std::exchange(other.claimed_, {})),
+      pending_(std::exchange(other.pending_, {})),
+      stored_at_(other.stored_at_) {}
 
 OutputFile& OutputFile::operator=(OutputFile&& other) noexcept {
   if (this != &other) {
@@ -57,11 +64,15 @@ OutputFile& OutputFile::operator=(OutputFile&& other) noexcept {
     file_ = std::exchange(other.file_, nullptr);
     path_ = std::move(other.path_);
     claimed_ = std::exchange(other.claimed_, {});
+    pending_ = std::exchange(other.pending_, {});
+    stored_at_ = other.stored_at_;
   }
   return *this;
 }
 
 void OutputFile::release() noexcept {
+  if (file_ != nullptr && !pending_.empty()) (void)std::fwrite(pending_.data(), 1, pending_.size(), file_);
+  pending_.clear();
   if (file_ != nullptr) std::fclose(file_);
   file_ = nullptr;
   if (!claimed_.empty()) {
@@ -73,19 +84,34 @@ void OutputFile::release() noexcept {
 
 void OutputFile::write(std::string_view text) {
   if (file_ == nullptr) throw NodeError(fmt::format("write to '{}' after it was closed", path_));
-  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size())
-    throw NodeError(fmt::format("cannot write '{}': {}", path_, std::strerror(errno)));
+  pending_.append(text);
+  constexpr std::size_t kStoreAt = 64 * 1024;
+  if (pending_.size() >= kStoreAt || std::chrono::steady_clock::now() - stored_at_ >= std::chrono::seconds(1)) store();
+}
+
+void OutputFile::store() {
+  stored_at_ = std::chrono::steady_clock::now();
+  if (pending_.empty()) return;
+  const bool written = std::fwrite(pending_.data(), 1, pending_.size(), file_) == pending_.size();
+  const int error = errno;
+  pending_.clear();
+  if (!written) throw NodeError(fmt::format("cannot write '{}': {}", path_, std::strerror(error)));
 }
 
 void OutputFile::close() {
   if (file_ == nullptr) return release();
-  // fwrite only fills a buffer: a full disk shows at the flush.
-  const bool flushed = std::fflush(file_) == 0;
-  const int error = errno;
+  std::string failure;
+  try {
+    store();
+  } catch (const NodeError& e) {
+    failure = e.what();
+  }
   const bool closed = std::fclose(file_) == 0;
+  const int error = errno;
   file_ = nullptr;
   release();
-  if (!flushed || !closed) throw NodeError(fmt::format("cannot write '{}': {}", path_, std::strerror(flushed ? errno : error)));
+  if (!failure.empty()) throw NodeError(failure);
+  if (!closed) throw NodeError(fmt::format("cannot write '{}': {}", path_, std::strerror(error)));
 }
 
 void write_text_file(const std::string& path, std::string_view content) {

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <optional>
 #include <set>
 
@@ -32,6 +34,7 @@ struct ParsedFile {
   std::vector<NodeSpec> nodes;
   std::vector<ParsedVariant> variants;
   SourceLocation variants_where;
+  bool readable = false;  // the file was read and parsed as YAML
 };
 
 // The pipeline's structure on top of the shared YAML helpers (yaml_reader.hpp).
@@ -112,7 +115,7 @@ class Parser : public YamlReader {
     return s;
   }
 
-  void params(Yaml& value, const std::string& path, std::vector<ParamText>& out) {
+  void params(Yaml& value, const std::string& node, const std::string& path, std::vector<ParamText>& out) {
     if (!check_map(value, path, {}, "`params`")) return;
     for (auto it = value.begin(); it != value.end(); ++it) {
       // Copies, not references: yaml-cpp's iterator proxies die at the end of each expression.
@@ -129,15 +132,19 @@ class Parser : public YamlReader {
         p.is_list = true;
         for (const auto& item : item_value) {
           if (!item.IsScalar()) {
-            diag_.error(at(item, p_path), fmt::format("parameter '{}' must be a list of plain values", p.name));
+            diag_.error(at(item, p_path), fmt::format("parameter '{}' of node '{}' must be a list of plain values", p.name, node),
+                        "write the list as [a, b, c] of numbers or words (`percept inspect <type>` gives what each parameter takes)");
             continue;
           }
           p.items.push_back(item.Scalar());
           p.item_where.push_back(at(item, p_path));
         }
       } else {
-        diag_.error(p.where, fmt::format("parameter '{}' must be a value or a list of values", p.name));
-        continue;
+        diag_.error(p.where,
+                    fmt::format("parameter '{}' of node '{}' is {}, not a value or a list of values", p.name, node,
+                                item_value.IsNull() ? "empty (~ or nothing after the colon)" : "a map"),
+                    "give it a value, e.g. `" + p.name + ": 0.5`, or leave it out for its default (`percept inspect <type>` lists them)");
+        p.unresolved = true;  // reported here; it still counts as given, so it is not "missing" too
       }
       bool duplicate = false;
       for (const auto& q : out) duplicate = duplicate || q.name == p.name;
@@ -150,6 +157,15 @@ class Parser : public YamlReader {
     NodePatch n;
     n.spec.name = name;
     n.spec.where = at(key, path);
+    // `inputs` and --set name a node's port or parameter as <node>.<name>, so a node name holds no dot.
+    const bool identifier = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) != 0 || name[0] == '_') &&
+                            std::all_of(name.begin(), name.end(),
+                                        [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-'; });
+    if (!identifier) {
+      diag_.error(n.spec.where, fmt::format("'{}' cannot name a node", name),
+                  "name nodes with letters, digits, '_' and '-', starting with a letter or '_' (inputs refer to them as <node>.<port>)");
+      return std::nullopt;
+    }
     if (patch && value.IsNull()) {
       n.remove = true;
       return n;
@@ -163,7 +179,7 @@ class Parser : public YamlReader {
       diag_.error(at(key, path), fmt::format("node '{}' has no `type`", name), "add `type: <node type>` (`percept plugins` lists them)");
       return std::nullopt;
     }
-    if (Yaml p = value["params"]) params(p, path + ".params", n.spec.params);
+    if (Yaml p = value["params"]) params(p, name, path + ".params", n.spec.params);
     if (Yaml in = value["inputs"]) {
       if (check_map(in, path + ".inputs", {}, "`inputs`"))
         for (auto it = in.begin(); it != in.end(); ++it) {
@@ -247,7 +263,9 @@ ParsedFile parse_file(const std::filesystem::path& path, Diagnostics& diag) {
   Parser parser(file, diag);
   const std::optional<YAML::Node> root = parser.load("pipeline file");
   if (!root) return {};
-  return parser.file(*root, path);
+  ParsedFile parsed = parser.file(*root, path);
+  parsed.readable = true;
+  return parsed;
 }
 
 void apply_variant(const ParsedVariant& v, std::vector<NodeSpec>& nodes, Diagnostics& diag) {
@@ -312,7 +330,9 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
     out += text.substr(pos, open - pos);
     const std::string name = text.substr(open + 2, close - open - 2);
     auto it = vars.find(name);
-    if (it == vars.end()) {
+    if (name.empty()) {
+      diag.error(where, fmt::format("'{}' refers to a variable with no name ('${{}}')", text), "write variables as ${name}");
+    } else if (it == vars.end()) {
       std::vector<std::string> names;
       for (const auto& [k, v] : vars) names.push_back(k);
       std::string hint = did_you_mean(name, names);
@@ -349,6 +369,8 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
   LoadedPipeline out;
   out.file = parsed.file;
   out.nodes = parsed.nodes;
+  // An unreadable file has no variables or variants to check --set and --variant against.
+  if (!parsed.readable) return out;
 
   if (!request.variant.empty() && request.variant != "base") {
     if (request.variant.back() == '+')
@@ -469,7 +491,7 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
       p.text = substitute(p.text, out.variables, p.where, diag);
       for (std::size_t i = 0; i < p.items.size(); ++i)
         p.items[i] = substitute(p.items[i], out.variables, i < p.item_where.size() ? p.item_where[i] : p.where, diag);
-      p.unresolved = diag.size() != before;
+      p.unresolved = p.unresolved || diag.size() != before;
     }
   for (std::size_t i = 0; i < out.file.plugin_path.size(); ++i) {
     std::string& dir = out.file.plugin_path[i];

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
 
 #include "percept/node.hpp"
 #include "percept/plugin.hpp"
@@ -37,7 +38,9 @@ class VideoSource final : public Node {
         .output(kImage)
         .param(ParamSpec::source("source", "a video file, a camera index (0), a device (/dev/video0) or a GStreamer pipeline",
                                  names_a_video_file))
-        .param(ParamSpec::choice("backend", {"auto", "ffmpeg", "gstreamer", "v4l2"}, "OpenCV's capture backend").defaults_to("auto"))
+        .param(ParamSpec::choice("backend", {"auto", "ffmpeg", "gstreamer", "v4l2"},
+                                 "OpenCV's capture backend; auto: FFmpeg for files, GStreamer for pipelines, V4L2 for camera indices")
+                   .defaults_to("auto"))
         .param(ParamSpec::choice("live", {"auto", "yes", "no"}, "live: stamped at capture, running dry is an error; auto: cameras")
                    .defaults_to("auto"))
         .param(ParamSpec::choice("timestamps", {"container", "fps"}, "file timestamps: the container's, or frame / fps")
@@ -62,7 +65,11 @@ class VideoSource final : public Node {
       ctx.fail(fmt::format(
           "param 'source': '{}' does not exist (a video file, a camera index, a /dev/video device or a GStreamer pipeline)", source_));
     const std::string b = ctx.param<std::string>("backend");
-    const int api = b == "ffmpeg"                                   ? cv::CAP_FFMPEG
+    // A file on `auto` goes to FFmpeg alone: given a damaged file, OpenCV's fall-through to the
+    // GStreamer backend can block inside open() for good (seen with an AVI cut to 1000 bytes).
+    const bool file = !pipeline && !index && !device;
+    const bool ffmpeg = b == "ffmpeg" || (b == "auto" && file && cv::videoio_registry::hasBackend(cv::CAP_FFMPEG));
+    const int api = ffmpeg                                          ? cv::CAP_FFMPEG
                     : b == "gstreamer" || (b == "auto" && pipeline) ? cv::CAP_GSTREAMER
                     : b == "v4l2"                                   ? cv::CAP_V4L2
                                                                     : cv::CAP_ANY;

@@ -1,5 +1,6 @@
-// OutputFile, the file every sink writes: a full disk is an error when the buffered data cannot be
-// stored, and two sinks given one path are refused at the second open instead of interleaving.
+// OutputFile, the file every sink writes: whole lines reach the disk while it is open, a full disk is
+// an error when the buffered data cannot be stored, and two sinks given one path are refused at the
+// second open instead of interleaving.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -38,6 +39,27 @@ TEST(OutputFile, WritesWholeLinesAndCreatesItsFolder) {
   f.write("0,1\n");
   f.close();
   EXPECT_EQ(slurp(dir / "sub/a.csv"), "t,x\n0,1\n");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(OutputFile, WholeLinesReachTheFileWhileItIsOpen) {
+  // What a run killed outright leaves: the file as it is on disk while still open. The first line is
+  // held; a write a second later stores both, whole; a batch of 64 KiB is stored at once.
+  const auto dir = fresh_dir("open");
+  const auto path = dir / "a.csv";
+  OutputFile f(path.string());
+  f.write("t,x\n");
+  ::usleep(1'100'000);
+  f.write("0,1\n");
+  EXPECT_EQ(slurp(path), "t,x\n0,1\n");
+  const std::string row = "0.5,123456789\n";
+  std::string batch;
+  while (batch.size() < 64 * 1024) batch += row;
+  f.write(batch);
+  EXPECT_EQ(slurp(path).size(), 8 + batch.size());
+  f.write(row);  // held again, until close()
+  f.close();
+  EXPECT_EQ(slurp(path).size(), 8 + batch.size() + row.size());
   std::filesystem::remove_all(dir);
 }
 

@@ -137,6 +137,28 @@ TEST_F(Validation, ATabInTheIndentationIsNamedWhereItIs) {
   ExpectOnly(diag, 4, 1, {"YAML syntax error: a tab in the indentation"}, {"indent with spaces"});
 }
 
+TEST_F(Validation, ANodeNameWithADotIsRefused) {
+  // Line 3: `  thin.x:`; inputs name ports as <node>.<port>, so this node could never be connected.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  thin.x:
+    type: number_source
+    params: {times: [0.1]}
+)yaml");
+  ExpectOnly(diag, 3, 3, {"'thin.x' cannot name a node"}, {"letters, digits, '_' and '-'"});
+}
+
+TEST_F(Validation, AnEmptyParameterNamesTheNodeAndSaysWhatToGive) {
+  // Line 5: `    params: {times: ~}`; the value starts at column 21.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: ~}
+)yaml");
+  ExpectOnly(diag, 5, 21, {"parameter 'times' of node 'src' is empty"}, {"give it a value"});
+}
+
 TEST_F(Validation, UnknownNodeTypeSuggestsNearestType) {
   // Line 7: `    type: throtle`; the value starts at column 11.
   Diagnostics diag = Check(R"yaml(pipeline: p

@@ -1,9 +1,13 @@
 // A file a sink writes. Its folder is created, every failure names the path, and the destructor
 // closes it, so a run that fails still leaves complete lines behind (write whole lines at a time).
-// close() reports what buffered writes could not store (a full disk); two OutputFiles open on one
-// path at once (two sinks of a pipeline given the same file) are an error at the second open.
+// Writes are buffered here and reach the file in whole write() calls, at the first write a second or
+// more after the last (or at 64 KiB): a run killed outright (SIGKILL, a crash, a power cut) still
+// leaves whole lines, all but about its last second. close() reports what could not be stored (a full
+// disk); two OutputFiles open on one path at once (two sinks of a pipeline given the same file) are an
+// error at the second open.
 #pragma once
 
+#include <chrono>
 #include <cstdio>
 #include <string>
 #include <string_view>
@@ -29,10 +33,13 @@ class OutputFile {
   const std::string& path() const { return path_; }
 
  private:
-  void release() noexcept;  // closes without reporting, for the destructor
+  void release() noexcept;  // stores what it can and closes without reporting, for the destructor
+  void store();             // writes the pending text to the file; throws NodeError naming the path
 
   std::FILE* file_ = nullptr;
   std::string path_, claimed_;  // claimed_: the absolute path held in the process-wide set of open files
+  std::string pending_;         // whole lines not yet written to the file
+  std::chrono::steady_clock::time_point stored_at_{};
 };
 
 // Writes `content` as the whole of `path` (folder created); throws NodeError naming the path.

@@ -27,8 +27,8 @@ struct NodeStats {
 };
 
 struct EdgeStats {
-  std::string from;  // node.port
-  std::string to;    // node.port
+  std::string from;          // node.port
+  std::string to;            // node.port
   std::size_t capacity = 0;  // 0: unbounded
   std::string policy;
   std::int64_t drops = 0;
