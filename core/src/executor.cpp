@@ -92,6 +92,7 @@ struct NodeRuntime {
   Phase phase = Phase::kNew;
   bool running = false;
   bool stopped = false;  // a source said stop(), or the run was interrupted
+  bool failed = false;   // its process() threw: it is closed next, and the rest of the graph drains
   Timestamp lag = 0;
   Timestamp in_flight = kTimestampMax;
   std::optional<InputSet> pending;
@@ -223,6 +224,7 @@ struct Executor::State {
   int running = 0;
   int waiting = 0;  // workers waiting for `changed`
   std::string error;
+  Timestamp drain_until = kTimestampMin;  // after a failure: sources read packets up to this time
   bool interrupted = false;
   const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
@@ -468,7 +470,6 @@ struct Executor::State {
 
   Task pick() {
     propagate_stale_bounds();
-    if (!error.empty()) return {};
     // Drain first (downstream nodes), then feed (sources, least advanced first). Only candidates can
     // be ready; the others were found not ready and nothing they depend on changed since. Each is
     // visited once, from the most downstream: a node marked above the one being looked at waits for
@@ -479,8 +480,9 @@ struct Executor::State {
       const int v = graph.topological_order[static_cast<std::size_t>(pos)];
       NodeRuntime& n = nodes[static_cast<std::size_t>(v)];
       if (n.running || n.phase != Phase::kOpen) continue;  // running: marked again when it ends
-      if (!n.pending && !may_form_a_set(n)) continue;      // marked again when a packet arrives or an input ends
-      if (blocked(n)) continue;                            // marked again when a consumer takes from its queue
+      if (n.failed) return Task{TaskKind::kClose, v, {}};
+      if (!n.pending && !may_form_a_set(n)) continue;  // marked again when a packet arrives or an input ends
+      if (blocked(n)) continue;                        // marked again when a consumer takes from its queue
       if (!n.pending) {
         n.pending = n.policy->next(n.inputs);
         if (n.pending) {
@@ -500,8 +502,11 @@ struct Executor::State {
     for (int i : sources) {
       NodeRuntime& n = nodes[static_cast<std::size_t>(i)];
       if (n.running || n.phase != Phase::kOpen) continue;
-      if (n.stopped || stop_requested.load()) {
-        if (!n.stopped) interrupted = true;
+      // After a node failed, every source reads up to the time of the failure and no further, and
+      // the graph drains: each output holds all that the data before the failure gives, whatever
+      // the thread count (a source that raced ahead has read no more than that either way).
+      if (n.stopped || stop_requested.load() || (!error.empty() && (n.failed || source_bound(n) > drain_until))) {
+        if (!n.stopped && error.empty()) interrupted = true;
         return Task{TaskKind::kClose, i, {}};
       }
       if (blocked(n)) continue;
@@ -620,6 +625,7 @@ struct Executor::State {
     }
     TaskContext ctx(n, task.set.timestamp, std::move(task.set.packets), false);
     if (interrupted) ctx.reason = CloseReason::kStopped;
+    if (!error.empty()) ctx.reason = CloseReason::kFailed;
     lock.unlock();
     std::string failure;
     const auto started = std::chrono::steady_clock::now();
@@ -663,6 +669,10 @@ struct Executor::State {
       n.stats.max_seconds = std::max(n.stats.max_seconds, seconds);
     }
     if (failure.empty()) failure = publish(n, ctx, set_origin, now);
+    if (!failure.empty() && task.kind != TaskKind::kClose) {
+      n.failed = true;
+      if (error.empty()) drain_until = task.kind == TaskKind::kSourceStep ? source_bound(n) : task.set.timestamp;
+    }
     if (task.kind == TaskKind::kClose) {
       n.phase = Phase::kClosed;
       --open_nodes;
@@ -679,7 +689,7 @@ struct Executor::State {
   void worker() {
     std::unique_lock<std::mutex> lock(mutex);
     while (true) {
-      if (finished() || (!error.empty() && running == 0)) break;
+      if (finished()) break;
       Task task = pick();
       if (task.kind == TaskKind::kNone) {
         if (running == 0) {

@@ -332,8 +332,8 @@ variants:
 }
 
 TEST_F(Cli, RunThatFailsExitsOneNamesTheNodeAndKeepsCompleteRows) {
-  // gate fails on its 4th packet; with one thread the scheduler drains downstream nodes first, so
-  // the sink has written the 3 packets gate passed before failing: complete rows, then nothing.
+  // gate fails on its 4th packet; the sink has written the 3 packets gate passed before failing:
+  // complete rows, then nothing.
   const fs::path p = Write("failing.yaml", R"yaml(pipeline: failing
 nodes:
   src:
@@ -360,14 +360,40 @@ nodes:
   EXPECT_THAT(summary, Not(HasSubstr("interrupted")));
   EXPECT_THAT(summary, EndsWith("\"\n}\n"));
 
-  // With several threads the sink may be behind when the run stops; what it wrote is still a
-  // prefix of those rows, each complete.
+  // After the failure the graph drains what was read before it, so any thread count writes the same rows.
   r = Percept("run '" + p.string() + "' --threads 4 --out '" + (dir_ / "out4").string() + "'",
               std::string("PERCEPT_PLUGIN_PATH='") + PERCEPT_TEST_PLUGIN_DIR + "'");
   EXPECT_EQ(r.code, 1) << Show(r);
-  const std::string rows = Slurp(dir_ / "out4/numbers.csv");
-  const std::string all = "t,value\n0.1,1\n0.2,2\n0.3,3\n";
-  EXPECT_TRUE(rows.empty() || (all.compare(0, rows.size(), rows) == 0 && rows.back() == '\n')) << rows;
+  EXPECT_EQ(Slurp(dir_ / "out4/numbers.csv"), "t,value\n0.1,1\n0.2,2\n0.3,3\n");
+}
+
+TEST_F(Cli, AfterAFailureEverySourceReadsUpToItsTimeAndTheGraphDrains) {
+  // gate fails on the packet at 0.4 s. The other source reads on until its next packet is past
+  // 0.4 s (0.45 s) and stops there, and its branch writes all of that, whatever the thread count.
+  const fs::path p = Write("failing_two.yaml", R"yaml(pipeline: failing_two
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]}
+  gate:
+    type: fail_at
+    inputs: {in: src.out}
+    params: {fail_at: 4}
+  other:
+    type: number_source
+    params: {times: [0.15, 0.25, 0.35, 0.45, 0.55, 0.65, 0.75]}
+  csv:
+    type: csv_sink
+    inputs: {in: other.out}
+    params: {path: "${out}/other.csv"}
+)yaml");
+  for (const int threads : {1, 4}) {
+    const fs::path out = dir_ / ("out" + std::to_string(threads));
+    Result r = Percept("run '" + p.string() + "' --threads " + std::to_string(threads) + " --quiet --out '" + out.string() + "'",
+                       std::string("PERCEPT_PLUGIN_PATH='") + PERCEPT_TEST_PLUGIN_DIR + "'");
+    EXPECT_EQ(r.code, 1) << Show(r);
+    EXPECT_EQ(Slurp(out / "other.csv"), "t,value\n0.15,1\n0.25,2\n0.35,3\n0.45,4\n") << threads << " threads";
+  }
 }
 
 TEST_F(Cli, PluginPathInPipelineFileLoadsTestPlugins) {
