@@ -1,6 +1,9 @@
 #include "percept/runtime/graph.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 
 #include <functional>
 #include <set>
@@ -193,6 +196,18 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
         diag.error(spec.where,
                    fmt::format("required input '{}' ({}) of node {} is not connected", port.name, port.type, describe_node(node)),
                    fmt::format("add `{}: <node>.<port>` under nodes.{}.inputs", port.name, node.name));
+    }
+    // A node whose inputs are all optional and none connected gets no input set, ever: it would be
+    // opened and closed and do nothing (typically a variant's misspelt node name, or a lost line).
+    if (!contract.inputs().empty() && !contract.has_control_inputs() && attempted.empty() &&
+        std::all_of(contract.inputs().begin(), contract.inputs().end(), [](const PortSpec& port) { return port.optional; }) &&
+        std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e.has_value(); })) {
+      std::vector<std::string> ports;
+      for (const auto& port : contract.inputs()) ports.push_back(port.name);
+      diag.error(spec.where,
+                 fmt::format("node {} has none of its inputs connected ({}: each optional, but one is needed), so it would never run",
+                             describe_node(node), fmt::join(ports, ", ")),
+                 fmt::format("connect one under nodes.{}.inputs (`{}: <node>.<port>`), or remove the node", node.name, ports.front()));
     }
     if (spec.sync) {
       const SyncText& s = *spec.sync;

@@ -85,7 +85,7 @@ void OutputFile::release() noexcept {
 void OutputFile::write(std::string_view text) {
   if (file_ == nullptr) throw NodeError(fmt::format("write to '{}' after it was closed", path_));
   pending_.append(text);
-  constexpr std::size_t kStoreAt = 64 * 1024;
+  constexpr std::size_t kStoreAt = std::size_t{64} * 1024;
   if (pending_.size() >= kStoreAt || std::chrono::steady_clock::now() - stored_at_ >= std::chrono::seconds(1)) store();
 }
 

@@ -45,6 +45,15 @@ std::optional<LikelihoodTable> read_table(const YamlReader& r, const YAML::Node&
                 "a row is a normalized histogram (or zeros for a bin never trained)");
         ok = false;
       }
+    // A row is p(E | S_k) over the bins: it sums to 1, or is all zeros for a bin never trained. A
+    // row off by more than rounding is a table written by hand or by something else.
+    double sum = 0;
+    for (const double v : *values) sum += v;
+    if (ok && sum > 0 && std::abs(sum - 1.0) > 1e-3) {
+      r.error(row, rpath, fmt::format("row {} of the `{}` table sums to {}, not 1: a row is p(E | S_{}) over the bins", k, path, sum, k),
+              "normalize the row (or give zeros for a bin never trained); `percept train` writes such tables");
+      ok = false;
+    }
     t.rows.push_back(*values);
   }
   if (const YAML::Node s = node["samples"]) {

@@ -114,6 +114,17 @@ TEST_F(TrainedRules, BadTablesStopTheRunWithTheFilePosition) {
   } catch (const std::exception& e) {
     EXPECT_THAT(e.what(), HasSubstr("tables.yaml:2:28: error: entry (1, 1) of the `audio` table is -1"));
   }
+  // A row is a distribution: one that sums to 2 is no likelihood table.
+  std::ofstream(dir_ / "unnormalized.yaml")
+      << "edges_deg: [0, 90, 180]\naudio: {rows: [[1, 0], [0, 1]]}\nvision: {rows: [[1, 1], [0, 1]]}\n";
+  NodeHarness unnormalized("bayes_av", {{"tables", (dir_ / "unnormalized.yaml").string()}});
+  unnormalized.feed("audio", kNanosPerSecond, histogram({1, 0}));
+  try {
+    unnormalized.run();
+    FAIL() << "a row summing to 2 was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("unnormalized.yaml:3:17: error: row 0 of the `vision` table sums to 2, not 1"));
+  }
   NodeHarness missing("product_av", {{"tables", (dir_ / "nope.yaml").string()}});
   missing.feed("audio", kNanosPerSecond, histogram({1, 0}));
   EXPECT_THROW(missing.run(), std::exception);

@@ -159,6 +159,20 @@ nodes:
   ExpectOnly(diag, 5, 21, {"parameter 'times' of node 'src' is empty"}, {"give it a value"});
 }
 
+TEST_F(Validation, ANodeWithNoneOfItsOptionalInputsConnectedWouldNeverRun) {
+  // A variant adding `fusoin` (for `fusion`) makes such a node. Line 6: `  fusoin:`.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1]}
+  fusoin:
+    type: product
+)yaml");
+  ExpectOnly(diag, 6, 3, {"node 'fusoin' (product) has none of its inputs connected (audio, vision", "so it would never run"},
+             {"or remove the node"});
+}
+
 TEST_F(Validation, UnknownNodeTypeSuggestsNearestType) {
   // Line 7: `    type: throtle`; the value starts at column 11.
   Diagnostics diag = Check(R"yaml(pipeline: p
