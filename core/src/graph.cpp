@@ -5,7 +5,9 @@
 
 #include <algorithm>
 
+#include <filesystem>
 #include <functional>
+#include <map>
 #include <set>
 
 #include "percept/runtime/registry.hpp"
@@ -122,11 +124,26 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
   }
 
   // Parameters, connections, sync.
+  std::map<std::string, std::string> written_by;  // a file some node writes -> that node
   for (std::size_t ni = 0; ni < graph.nodes.size(); ++ni) {
     GraphNode& node = graph.nodes[ni];
     const NodeSpec& spec = *spec_of[ni];
     const NodeContract& contract = node.contract();
     resolve_params(spec, node, diag);
+    // Two nodes writing one file would garble it; devices (/dev/null) may be shared.
+    for (const ParamSpec& ps : contract.params()) {
+      if (ps.type != ParamType::kPath || ps.must_exist || !node.params.has(ps.name)) continue;
+      const auto* value = std::get_if<std::string>(&node.params.value(ps.name));
+      if (value == nullptr || value->empty() || value->starts_with("/dev/")) continue;
+      const std::string file = std::filesystem::path(*value).lexically_normal().string();
+      const auto [it, first] = written_by.emplace(file, node.name);
+      if (first) continue;
+      SourceLocation at = spec.where;
+      for (const ParamText& p : spec.params)
+        if (p.name == ps.name) at = p.where;
+      diag.error(at, fmt::format("node {} writes '{}', which node '{}' writes too", describe_node(node), *value, it->second),
+                 fmt::format("give each a file of its own (nodes.{}.params.{})", node.name, ps.name));
+    }
     std::set<std::string> attempted;  // a broken connection is reported once, not also as missing
     for (const auto& c : spec.inputs) {
       attempted.insert(c.to_port);

@@ -159,6 +159,9 @@ void RecordingWriter::finish(CloseReason reason) {
 Packet RecordedPacket::decode() const { return deserialize(stream->type, stream->type_version, timestamp, payload()); }
 
 RecordingReader::RecordingReader(const std::string& path) : name_(path) {
+  if (std::error_code ec; std::filesystem::is_directory(path, ec))
+    throw RecordingError(
+        fmt::format("'{}' is a folder, not a recording file (.prec, written by `percept record` or a recorder node)", path));
   auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
   if (!*file) throw RecordingError(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
   in_ = std::move(file);

@@ -173,6 +173,22 @@ nodes:
              {"or remove the node"});
 }
 
+TEST_F(Validation, TwoNodesWritingOneFileAreRefusedBeforeTheRun) {
+  // Line 10: `    params: {path: out/./n.csv}`, the second spelling of out/n.csv (value at column 20).
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1]}
+  a: {type: csv_sink, inputs: {in: src.out}, params: {path: out/n.csv}}
+  b:
+    type: jsonl_sink
+    inputs: {in: src.out}
+    params: {path: out/./n.csv}
+)yaml");
+  ExpectOnly(diag, 10, 20, {"node 'b' (jsonl_sink) writes 'out/./n.csv', which node 'a' writes too"}, {"give each a file of its own"});
+}
+
 TEST_F(Validation, UnknownNodeTypeSuggestsNearestType) {
   // Line 7: `    type: throtle`; the value starts at column 11.
   Diagnostics diag = Check(R"yaml(pipeline: p
