@@ -105,26 +105,24 @@ TEST_F(TrainedRules, BayesFilterHoldsAStandingSpeakerThroughOneAmbiguousSecond) 
 }
 
 TEST_F(TrainedRules, BadTablesStopTheRunWithTheFilePosition) {
-  std::ofstream(dir_ / "tables.yaml") << "edges_deg: [0, 90, 180]\naudio: {rows: [[1, 0], [0, -1]]}\nvision: {rows: [[1, 0], [0, 1]]}\n";
-  NodeHarness h("bayes_av", {{"tables", (dir_ / "tables.yaml").string()}});
-  h.feed("audio", kNanosPerSecond, histogram({1, 0}));
-  try {
-    h.run();
-    FAIL() << "a negative likelihood was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_THAT(e.what(), HasSubstr("tables.yaml:2:28: error: entry (1, 1) of the `audio` table is -1"));
-  }
+  // bayes_av on one second, with `yaml` as its tables file: the error the run stops with.
+  auto run_error = [&](const std::string& file, const std::string& yaml) -> std::string {
+    std::ofstream(dir_ / file) << yaml;
+    NodeHarness h("bayes_av", {{"tables", (dir_ / file).string()}});
+    h.feed("audio", kNanosPerSecond, histogram({1, 0}));
+    try {
+      h.run();
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  EXPECT_THAT(run_error("tables.yaml", "edges_deg: [0, 90, 180]\naudio: {rows: [[1, 0], [0, -1]]}\nvision: {rows: [[1, 0], [0, 1]]}\n"),
+              HasSubstr("tables.yaml:2:28: error: entry (1, 1) of the `audio` table is -1"));
   // A row is a distribution: one that sums to 2 is no likelihood table.
-  std::ofstream(dir_ / "unnormalized.yaml")
-      << "edges_deg: [0, 90, 180]\naudio: {rows: [[1, 0], [0, 1]]}\nvision: {rows: [[1, 1], [0, 1]]}\n";
-  NodeHarness unnormalized("bayes_av", {{"tables", (dir_ / "unnormalized.yaml").string()}});
-  unnormalized.feed("audio", kNanosPerSecond, histogram({1, 0}));
-  try {
-    unnormalized.run();
-    FAIL() << "a row summing to 2 was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_THAT(e.what(), HasSubstr("unnormalized.yaml:3:17: error: row 0 of the `vision` table sums to 2, not 1"));
-  }
+  EXPECT_THAT(
+      run_error("unnormalized.yaml", "edges_deg: [0, 90, 180]\naudio: {rows: [[1, 0], [0, 1]]}\nvision: {rows: [[1, 1], [0, 1]]}\n"),
+      HasSubstr("unnormalized.yaml:3:17: error: row 0 of the `vision` table sums to 2, not 1"));
   NodeHarness missing("product_av", {{"tables", (dir_ / "nope.yaml").string()}});
   missing.feed("audio", kNanosPerSecond, histogram({1, 0}));
   EXPECT_THROW(missing.run(), std::exception);
