@@ -490,6 +490,12 @@ struct Executor::State {
           consumed(n);
         }
       }
+      // After a failure at drain_until, a node processes its sets up to that time and is closed at
+      // its first later one (sets come in increasing time): a source that had run ahead is cut there.
+      if (n.pending && !error.empty() && n.pending->timestamp > drain_until) {
+        n.pending.reset();
+        return Task{TaskKind::kClose, v, {}};
+      }
       if (n.pending) {
         Task task{TaskKind::kProcess, v, {}};
         if (complete_back_edges(n, task.set)) return task;
@@ -502,9 +508,8 @@ struct Executor::State {
     for (int i : sources) {
       NodeRuntime& n = nodes[static_cast<std::size_t>(i)];
       if (n.running || n.phase != Phase::kOpen) continue;
-      // After a node failed, every source reads up to the time of the failure and no further, and
-      // the graph drains: each output holds all that the data before the failure gives, whatever
-      // the thread count (a source that raced ahead has read no more than that either way).
+      // After a node failed, every source reads on to the time of the failure and no further, and
+      // the graph drains: each output holds all that the data up to that time gives.
       if (n.stopped || stop_requested.load() || (!error.empty() && (n.failed || source_bound(n) > drain_until))) {
         if (!n.stopped && error.empty()) interrupted = true;
         return Task{TaskKind::kClose, i, {}};

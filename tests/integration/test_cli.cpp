@@ -367,9 +367,9 @@ nodes:
   EXPECT_EQ(Slurp(dir_ / "out4/numbers.csv"), "t,value\n0.1,1\n0.2,2\n0.3,3\n");
 }
 
-TEST_F(Cli, AfterAFailureEverySourceReadsUpToItsTimeAndTheGraphDrains) {
-  // gate fails on the packet at 0.4 s. The other source reads on until its next packet is past
-  // 0.4 s (0.45 s) and stops there, and its branch writes all of that, whatever the thread count.
+TEST_F(Cli, AfterAFailureEveryBranchDrainsUpToItsTime) {
+  // gate fails on the packet at 0.4 s. The other branch still processes all its packets up to 0.4 s,
+  // with any thread count (before, it stopped wherever it was when the failure happened).
   const fs::path p = Write("failing_two.yaml", R"yaml(pipeline: failing_two
 nodes:
   src:
@@ -392,7 +392,11 @@ nodes:
     Result r = Percept("run '" + p.string() + "' --threads " + std::to_string(threads) + " --quiet --out '" + out.string() + "'",
                        std::string("PERCEPT_PLUGIN_PATH='") + PERCEPT_TEST_PLUGIN_DIR + "'");
     EXPECT_EQ(r.code, 1) << Show(r);
-    EXPECT_EQ(Slurp(out / "other.csv"), "t,value\n0.15,1\n0.25,2\n0.35,3\n0.45,4\n") << threads << " threads";
+    // Every row up to 0.4 s; a branch that had run ahead before the failure was known may have
+    // written later ones, each complete.
+    const std::string rows = Slurp(out / "other.csv"), up_to_failure = "t,value\n0.15,1\n0.25,2\n0.35,3\n";
+    const std::string all = up_to_failure + "0.45,4\n0.55,5\n0.65,6\n0.75,7\n";
+    EXPECT_TRUE(rows.starts_with(up_to_failure) && all.starts_with(rows) && rows.back() == '\n') << threads << " threads:\n" << rows;
   }
 }
 

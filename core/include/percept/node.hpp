@@ -34,8 +34,8 @@
 //   close(ctx)      once, after every input has ended (or the run stops): flush and close here.
 // close() is called even when the run fails after open() succeeded, so files stay valid. When a
 // node fails (ctx.fail() or an exception from process()), it is closed, the sources read on to the
-// time of the failure, and the other nodes process what that gives before they are closed
-// (close_reason() kFailed), so a sink holds everything computed before the failure.
+// time of the failure, and the other nodes process their input sets up to that time before they are
+// closed (close_reason() kFailed), so a sink holds everything the data before the failure gives.
 //
 // Sources (nodes without inputs) get process() called repeatedly; each call emits the next
 // packet(s), and ctx.stop() says there are no more. A source may call ctx.set_progress(fraction).
