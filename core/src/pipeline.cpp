@@ -474,11 +474,12 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
       const std::string name = text.substr(open + 2, close - open - 2);
       const auto value = out.variables.find(name);
       if (value == out.variables.end()) continue;
-      const bool from_set = request.variables.count(name) != 0;
-      origin += fmt::format("{}${{{}}} = '{}', from {}", origin.empty() ? "" : "; ", name, value->second,
-                            from_set                                              ? "--set " + name + "=" + value->second
-                            : name == "out" && !parsed.file.defaults.count("out") ? "--out"
-                                                                                  : "defaults:");
+      // ${out} is set by --out (the CLI passes it as a variable), else by defaults: or out/<pipeline>.
+      const bool from_set = request.variables.count(name) != 0, is_out = name == "out";
+      const std::string source = from_set                           ? (is_out ? "--out " : "--set " + name + "=") + value->second
+                                 : parsed.file.defaults.count(name) ? std::string("defaults:")
+                                                                    : std::string("the default out/<pipeline name>");
+      origin += fmt::format("{}${{{}}} = '{}', from {}", origin.empty() ? "" : "; ", name, value->second, source);
     }
     return origin;
   };
