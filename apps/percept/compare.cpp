@@ -209,8 +209,9 @@ int compare_variants(const CompareArgs& args) {
   }
   if (!valid) return kExitInvalid;
 
-  // Conditions, in order of first appearance (read before anything runs, so that a --by typo costs no runs) ("all" first), and the
-  // recordings of each; only the keys asked for make columns (every key of conditions.json would repeat each recording many times).
+  // Conditions, in order of first appearance ("all" first), and the recordings of each; only the
+  // keys asked for make columns (every key of conditions.json would repeat each recording many
+  // times). Read before anything runs, so that a --by typo costs no runs.
   std::set<std::string> keys;
   for (const auto& k : split_names(args.by)) keys.insert(k);
   auto grouped_by = [&](const std::string& label) { return keys.count("*") || keys.count(label.substr(0, label.find('='))); };

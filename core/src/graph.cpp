@@ -219,8 +219,7 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
     if (!contract.inputs().empty() && !contract.has_control_inputs() && attempted.empty() &&
         std::all_of(contract.inputs().begin(), contract.inputs().end(), [](const PortSpec& port) { return port.optional; }) &&
         std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e.has_value(); })) {
-      std::vector<std::string> ports;
-      for (const auto& port : contract.inputs()) ports.push_back(port.name);
+      const std::vector<std::string> ports = names_of(contract.inputs());
       diag.error(spec.where,
                  fmt::format("node {} has none of its inputs connected ({}: each optional, but one is needed), so it would never run",
                              describe_node(node), fmt::join(ports, ", ")),

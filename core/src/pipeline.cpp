@@ -314,6 +314,17 @@ void apply_variant(const ParsedVariant& v, std::vector<NodeSpec>& nodes, Diagnos
   }
 }
 
+// The names of the ${name} references in `text`, in order (an unterminated one ends the list).
+std::vector<std::string> referenced_variables(const std::string& text) {
+  std::vector<std::string> names;
+  for (std::size_t open = text.find("${"); open != std::string::npos; open = text.find("${", open + 2)) {
+    const auto close = text.find('}', open);
+    if (close == std::string::npos) break;
+    names.push_back(text.substr(open + 2, close - open - 2));
+  }
+  return names;
+}
+
 // Replaces ${name} in `text`; reports undefined names at `where`.
 std::string substitute(const std::string& text, const std::map<std::string, std::string>& vars, const SourceLocation& where,
                        Diagnostics& diag, int depth = 0) {
@@ -415,8 +426,7 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
   // is a typo, not a setting: say so rather than run without it.
   std::set<std::string> mentioned{"out"};
   auto mentions_in = [&](const std::string& text) {
-    for (std::size_t open = text.find("${"); open != std::string::npos; open = text.find("${", open + 2))
-      if (auto close = text.find('}', open); close != std::string::npos) mentioned.insert(text.substr(open + 2, close - open - 2));
+    for (const std::string& name : referenced_variables(text)) mentioned.insert(name);
   };
   auto mentions_of = [&](const NodeSpec& node) {
     for (const ParamText& p : node.params) {
@@ -468,10 +478,7 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
   // the value came from, since that is what to change.
   auto origin_of = [&](const std::string& text) {
     std::string origin;
-    for (std::size_t open = text.find("${"); open != std::string::npos; open = text.find("${", open + 2)) {
-      const auto close = text.find('}', open);
-      if (close == std::string::npos) break;
-      const std::string name = text.substr(open + 2, close - open - 2);
+    for (const std::string& name : referenced_variables(text)) {
       const auto value = out.variables.find(name);
       if (value == out.variables.end()) continue;
       // ${out} is set by --out (the CLI passes it as a variable), else by defaults: or out/<pipeline>.
