@@ -190,15 +190,24 @@ void write_detections(const Detections& m, ByteWriter& w) {
     w.f64(d.score);
     w.string(d.label);
   }
+  w.i32(m.image_width);
+  w.i32(m.image_height);
 }
 
-Detections read_detections(ByteReader& r, std::uint32_t) {
+// Version 1 had no image size.
+Detections read_detections(ByteReader& r, std::uint32_t version) {
   Detections m;
   m.items.resize(r.count(44));
   for (auto& d : m.items) {
     d.box = read_box(r);
     d.score = r.f64();
     d.label = r.string();
+  }
+  if (version >= 2) {
+    m.image_width = r.i32();
+    m.image_height = r.i32();
+    if (m.image_width < 0 || m.image_height < 0)
+      throw SerializationError(fmt::format("the image size is {}×{}; sizes are 0 (unknown) or positive", m.image_width, m.image_height));
   }
   return m;
 }
@@ -296,7 +305,7 @@ std::vector<Serializer> standard_serializers() {
   s.push_back(make_serializer<DirectionEstimate>(1, write_direction, read_direction));
   s.push_back(make_serializer<FusedEstimate>(1, write_fused, read_fused));
   s.push_back(make_serializer<TimeDifferences>(1, write_time_differences, read_time_differences));
-  s.push_back(make_serializer<Detections>(1, write_detections, read_detections));
+  s.push_back(make_serializer<Detections>(2, write_detections, read_detections));
   s.push_back(make_serializer<Tracks>(2, write_tracks, read_tracks));
   s.push_back(make_serializer<Pose2D>(1, write_pose, read_pose));
   s.push_back(make_serializer<ParticleSet>(1, write_particles, read_particles));

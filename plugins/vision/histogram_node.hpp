@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "azimuth_histogram.hpp"
+#include "image_checks.hpp"
 #include "percept/node.hpp"
 
 namespace percept::vision {
@@ -35,7 +36,8 @@ class HistogramNode : public Node {
     period_ = seconds_to_ns(ctx.param<double>("period"));
     AngleHistogram empty = AngleHistogram::uniform(ctx.param<int>("bins"), ctx.param<double>("min_deg"), ctx.param<double>("max_deg"));
     if (empty.edges_deg.front() >= empty.edges_deg.back()) ctx.fail("min_deg must be below max_deg");
-    const std::string path = ctx.param<std::string>("camera");
+    camera_path_ = ctx.param<std::string>("camera");
+    const std::string& path = camera_path_;
     try {
       CameraModel camera = CameraModel::load(path);
       if (camera.mounting() != CameraMounting::kHead)
@@ -52,6 +54,10 @@ class HistogramNode : public Node {
     if (const HeadCommand* pan = ctx.get(kHeadPan)) pan_ = pan->pan_deg;
     const Detections* boxes = ctx.get(*boxes_port_);
     if (boxes == nullptr) return;
+    const double scale = boxes->image_width > 0
+                             ? camera_pixels_per_image_pixel(ctx, fmt::format("the image of input '{}'", boxes_port_->name),
+                                                             boxes->image_width, boxes->image_height, builder_->camera(), camera_path_)
+                             : 1.0;
     const Timestamp t = ctx.timestamp();
     if (!started_) period_end_ = t - t % period_ + period_, started_ = true;
     if (period_end_ < t - period_) {  // a gap of more than a period: what can no longer be stamped in order is skipped
@@ -64,7 +70,7 @@ class HistogramNode : public Node {
     builder_->add_view(pan_);
     for (const Detection& d : boxes->items) {
       const double w = weight_of(d);
-      if (w > 0) builder_->add({d.box.x + 0.5 * d.box.width - 0.5, d.box.y + 0.5 * d.box.height - 0.5}, pan_, w);
+      if (w > 0) builder_->add({(d.box.x + 0.5 * d.box.width) * scale - 0.5, (d.box.y + 0.5 * d.box.height) * scale - 0.5}, pan_, w);
     }
   }
 
@@ -84,6 +90,7 @@ class HistogramNode : public Node {
 
   const Input<Detections>* boxes_port_;
   std::unique_ptr<AzimuthHistogramBuilder> builder_;
+  std::string camera_path_;
   Timestamp period_ = kNanosPerSecond, period_end_ = 0;
   bool started_ = false;
   double pan_ = 0;

@@ -4,6 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "percept/camera/camera_model.hpp"
 #include "percept/node.hpp"
 
 namespace percept::vision {
@@ -21,6 +25,22 @@ inline void check_image(Context& ctx, const Image& image, std::string_view port,
         fmt::format("input '{}' at t = {} s is a grey-scale image, and this node needs colour (BGR, 3 channels); "
                     "fix: read the video with video_source color: bgr (a grey video then has no skin colour to find)",
                     port, format_seconds(ctx.timestamp())));
+}
+
+// Camera pixels per image pixel for an image of `width` × `height` seen through `camera` (loaded from
+// parameter `camera`, file `path`): the same lens at another resolution scales, so the image may be a
+// resized one; another aspect ratio means another crop or lens, and fails rather than map to wrong
+// angles.
+inline double camera_pixels_per_image_pixel(const Context& ctx, std::string_view what, int width, int height, const CameraModel& camera,
+                                            std::string_view path) {
+  const double sx = static_cast<double>(camera.width()) / width, sy = static_cast<double>(camera.height()) / height;
+  if (std::abs(sx - sy) > 0.01 * std::max(sx, sy))
+    ctx.fail(
+        fmt::format("{} at t = {} s is {}×{}, but param 'camera' ('{}') is calibrated for {}×{}, another aspect ratio, so its angles "
+                    "would be wrong; fix: give the video source width: {} and height: {}, or a camera file calibrated for {}×{}",
+                    what, format_seconds(ctx.timestamp()), width, height, path, camera.width(), camera.height(), camera.width(),
+                    camera.height(), width, height));
+  return sx;
 }
 
 }  // namespace percept::vision

@@ -48,7 +48,8 @@ class OverlayWriter final : public Node {
                    .defaults_to(0.0)
                    .at_least(0)
                    .in_unit("s"))
-        .param(ParamSpec::existing_path("camera", "the camera calibration, for azimuth → column").defaults_to("config/cameras/head_camera.yaml"));
+        .param(ParamSpec::existing_path("camera", "the camera calibration, for azimuth → column")
+                   .defaults_to("config/cameras/head_camera.yaml"));
   }
 
   void open(Context& ctx) override {
@@ -59,10 +60,13 @@ class OverlayWriter final : public Node {
     fps_ = ctx.param<double>("fps");
     still_every_ = seconds_to_ns(ctx.param<double>("still_every"));
     try {
-      camera_ = CameraModel::load(ctx.param<std::string>("camera"));
+      camera_path_ = ctx.param<std::string>("camera");
+      camera_ = CameraModel::load(camera_path_);
     } catch (const CameraModelError& e) {
       ctx.fail(fmt::format("param 'camera': {}", e.what()));
     }
+    draws_angles_ =
+        ctx.connected(kAudio.name) || ctx.connected(kVisual.name) || ctx.connected(kFused.name) || ctx.connected(kEstimate.name);
     if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
   }
 
@@ -73,6 +77,9 @@ class OverlayWriter final : public Node {
     const Image* image = ctx.get(kImage);
     if (image == nullptr) return;
     check_image(ctx, *image, kImage.name, false);
+    if (draws_angles_)
+      camera_pixels_per_image_pixel(ctx, fmt::format("input '{}'", kImage.name), image->pixels.cols(), image->pixels.rows(), camera_,
+                                    camera_path_);
     cv::Mat frame = image->pixels.clone();
     if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
     draw_overlay(frame, camera_,
@@ -112,6 +119,8 @@ class OverlayWriter final : public Node {
   double fps_ = 30;
   Timestamp still_every_ = 0, next_still_ = kTimestampMin;
   CameraModel camera_ = CameraModel::from_horizontal_fov(640, 480, 60);
+  std::string camera_path_;
+  bool draws_angles_ = false;  // the camera maps angles to columns; boxes and particles are drawn as they come
   cv::VideoWriter writer_;
   cv::Size size_;
   std::optional<Detections> faces_;

@@ -65,14 +65,14 @@ class ProtoObjects final : public Node {
   void process(Context& ctx) override {
     const Image& image = *ctx.get(kImage);
     check_image(ctx, image, kImage.name, true);
-    std::vector<ProtoObject> found = segmenter_.segment(image.pixels.input());
-    if (calibrated_) return emit(ctx, ctx.timestamp(), std::move(found));
+    Frame frame{ctx.timestamp(), {image.pixels.cols(), image.pixels.rows()}, segmenter_.segment(image.pixels.input())};
+    if (calibrated_) return emit(ctx, std::move(frame));
     if (held_.empty()) calibration_end_ = ctx.timestamp() + calibration_;
     if (ctx.timestamp() >= calibration_end_) {
       calibrate(ctx);
-      return emit(ctx, ctx.timestamp(), std::move(found));
+      return emit(ctx, std::move(frame));
     }
-    held_.push_back({ctx.timestamp(), std::move(found)});
+    held_.push_back(std::move(frame));
     map_sum_ += cv::mean(segmenter_.saliency_map())[0];
   }
 
@@ -81,24 +81,31 @@ class ProtoObjects final : public Node {
   }
 
  private:
+  struct Frame {
+    Timestamp t;
+    cv::Size size;
+    std::vector<ProtoObject> objects;
+  };
+
   void calibrate(Context& ctx) {
     double sum = 0;
     std::size_t n = 0;
-    for (const auto& [t, objects] : held_)
-      for (const ProtoObject& o : objects) sum += o.saliency, ++n;
+    for (const Frame& f : held_)
+      for (const ProtoObject& o : f.objects) sum += o.saliency, ++n;
     threshold_ = n > 0 ? sum / static_cast<double>(n) : map_sum_ / static_cast<double>(std::max<std::size_t>(1, held_.size()));
     calibrated_ = true;
-    for (auto& [t, objects] : held_) emit(ctx, t, std::move(objects));
+    for (Frame& f : held_) emit(ctx, std::move(f));
     held_.clear();
   }
-  void emit(Context& ctx, Timestamp t, std::vector<ProtoObject> objects) {
+  void emit(Context& ctx, Frame frame) {
+    std::vector<ProtoObject>& objects = frame.objects;
     std::erase_if(objects, [&](const ProtoObject& o) { return o.saliency < threshold_; });
     // Stable: regions of equal saliency keep the segmenter's (raster) order, so runs are reproducible.
     std::stable_sort(objects.begin(), objects.end(), [](const ProtoObject& a, const ProtoObject& b) { return a.saliency > b.saliency; });
     if (max_objects_ > 0 && objects.size() > max_objects_) objects.resize(max_objects_);
-    Detections out;
+    Detections out{{}, frame.size.width, frame.size.height};
     for (const ProtoObject& o : objects) out.items.push_back({{o.box.x, o.box.y, o.box.width, o.box.height}, o.saliency, "proto_object"});
-    ctx.emit(kObjects, t, std::move(out));
+    ctx.emit(kObjects, frame.t, std::move(out));
   }
 
   ProtoObjectSegmenter segmenter_;
@@ -106,7 +113,7 @@ class ProtoObjects final : public Node {
   bool calibrated_ = false;
   double threshold_ = 0, map_sum_ = 0;
   std::size_t max_objects_ = 1;
-  std::deque<std::pair<Timestamp, std::vector<ProtoObject>>> held_;
+  std::deque<Frame> held_;
 };
 
 PERCEPT_REGISTER_NODE(ProtoObjects);

@@ -121,6 +121,16 @@ std::vector<Golden> goldens() {
                "000000000000f03f000000000000004000000000000008400000000000001040"  // x y width height
                "000000000000e03f"                                                  // score 0.5
                "0400000066616365"});                                               // label "face"
+  Detections sized{{Detection{Box{1, 2, 3, 4}, 0.5, "face"}}};
+  sized.image_width = 640;
+  sized.image_height = 480;
+  g.push_back({Packet::make(0, sized),
+               "01000000"                                                          // u32 1 detection
+               "000000000000f03f000000000000004000000000000008400000000000001040"  // x y width height
+               "000000000000e03f"                                                  // score 0.5
+               "0400000066616365"                                                  // label "face"
+               "80020000e0010000",                                                 // i32 image 640 × 480
+               2});
 
   g.push_back({Packet::make(0, Tracks{{Track{7, Box{1, 2, 3, 4}, 0.5}}}),
                "01000000"                                                          // u32 1 track
@@ -152,6 +162,13 @@ std::vector<Golden> goldens() {
 
   g.push_back({Packet::make(0, Event{"start", "go"}), "05000000737461727402000000676f"});  // name "start", detail "go"
   return g;
+}
+
+Golden golden(std::string_view type, std::uint32_t version) {
+  for (Golden& g : goldens())
+    if (g.packet.type().name == type && g.version == version) return std::move(g);
+  ADD_FAILURE() << "no golden bytes for " << type << " version " << version;
+  return {Packet::make(0, Flag{}), "", version};
 }
 
 TEST(GoldenBytes, EveryStandardTypeIsCovered) {
@@ -188,20 +205,27 @@ TEST(GoldenBytes, TheReaderReadsEveryVersionsBytesBack) {
       EXPECT_EQ(hex(serialize(back)), g.bytes);
     }
   }
-  const auto v1 = deserialize("Tracks", 1, 0, unhex(goldens()[7].bytes)).get<Tracks>();
+  const auto v1 = deserialize("Tracks", 1, 0, unhex(golden("Tracks", 1).bytes)).get<Tracks>();
   ASSERT_EQ(v1.items.size(), 1u);
   EXPECT_EQ(v1.items[0].id, 7);
   EXPECT_FALSE(v1.items[0].floor.has_value());
-  const auto v2 = deserialize("Tracks", 2, 0, unhex(goldens()[8].bytes)).get<Tracks>();
+  const auto v2 = deserialize("Tracks", 2, 0, unhex(golden("Tracks", 2).bytes)).get<Tracks>();
   ASSERT_TRUE(v2.items[0].floor.has_value());
   EXPECT_EQ(v2.items[0].floor->x, 1.5);
   EXPECT_EQ(v2.items[0].floor->y, -2.0);
-  const auto d = deserialize("DirectionEstimate", 1, 0, unhex(goldens()[3].bytes)).get<DirectionEstimate>();
+  const auto unsized = deserialize("Detections", 1, 0, unhex(golden("Detections", 1).bytes)).get<Detections>();
+  EXPECT_EQ(unsized.items.size(), 1u);
+  EXPECT_EQ(unsized.image_width, 0);
+  const auto sized = deserialize("Detections", 2, 0, unhex(golden("Detections", 2).bytes)).get<Detections>();
+  EXPECT_EQ(sized.image_width, 640);
+  EXPECT_EQ(sized.image_height, 480);
+  EXPECT_THROW(deserialize("Detections", 2, 0, unhex("00000000ffffffffe0010000")), SerializationError);  // width −1
+  const auto d = deserialize("DirectionEstimate", 1, 0, unhex(golden("DirectionEstimate", 1).bytes)).get<DirectionEstimate>();
   EXPECT_EQ(d.azimuth_head_deg, 45.5);
   EXPECT_FALSE(d.elevation_head_deg.has_value());
   EXPECT_EQ(d.azimuth_body_deg, 55.5);
   EXPECT_EQ(d.evidence, "both");
-  const auto image = deserialize("Image", 1, 0, unhex(goldens()[1].bytes)).get<Image>();
+  const auto image = deserialize("Image", 1, 0, unhex(golden("Image", 1).bytes)).get<Image>();
   EXPECT_EQ(image.pixels.at<std::uint16_t>(0, 1), 0x0203);
 }
 

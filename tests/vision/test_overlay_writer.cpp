@@ -101,5 +101,21 @@ TEST_F(OverlayWriter, WritesMp4) {
   EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_COUNT), 5);
 }
 
+// The estimate's column comes from the camera: a 16:9 video through a 4:3 calibration would put it in
+// the wrong place, so it is refused; with only boxes to draw, the camera is not used and any size goes.
+TEST_F(OverlayWriter, AnEstimateOnAVideoOfAnotherAspectRatioIsRefused) {
+  const auto dir = testing::fresh_temp_dir("overlay_aspect");
+  NodeHarness h("overlay_writer", {{"path", (dir / "overlay.avi").string()}, {"camera", vision_test::kHeadCamera}});
+  h.feed("image", 0, vision_test::image_of(cv::Mat(360, 640, CV_8UC3, cv::Scalar(128, 128, 128))));
+  h.feed("estimate", 0, DirectionEstimate{});
+  vision_test::expect_run_error(h, "is 640×360, but param 'camera'");
+
+  NodeHarness boxes_only("overlay_writer", {{"path", (dir / "boxes.avi").string()}, {"camera", vision_test::kHeadCamera}});
+  boxes_only.feed("image", 0, vision_test::image_of(cv::Mat(360, 640, CV_8UC3, cv::Scalar(128, 128, 128))));
+  boxes_only.feed("faces", 0, Detections{});
+  boxes_only.run();
+  EXPECT_TRUE(std::filesystem::exists(dir / "boxes.avi"));
+}
+
 }  // namespace
 }  // namespace percept

@@ -142,6 +142,34 @@ nodes:
   EXPECT_THAT(lines[1], ::testing::HasSubstr("000000111111000000"));
 }
 
+// The same lens at half the resolution: the disc's column halves and its angle does not change. A
+// 16:9 crop is another camera and is refused, naming both sizes.
+TEST_F(VisualHistogram, AResizedVideoScalesToTheCalibrationAndAnotherAspectRatioFails) {
+  const double truth = 105;
+  NodeHarness objects("proto_objects", {{"calibration", "0"}, {"min_area", "100"}});
+  for (int k = 0; k < 10; ++k) {
+    cv::Mat half;
+    cv::resize(vision_test::frame_with_skin_disc(vision_test::column_of_azimuth(truth), 240, 28, k), half, cv::Size(320, 240), 0, 0,
+               cv::INTER_AREA);
+    objects.feed("image", seconds_to_ns(0.1 * k), vision_test::image_of(half));
+  }
+  objects.run();
+  ASSERT_EQ(objects.values<Detections>("objects").front().image_width, 320);
+  NodeHarness hist("visual_histogram", {{"camera", vision_test::kHeadCamera}});
+  for (const Packet& p : objects.outputs("objects")) hist.feed("objects", p);
+  hist.run();
+  const auto h = hist.values<AngleHistogram>("histogram");
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_GT(h[0].probability[static_cast<std::size_t>(truth / 10)], 0.9);
+
+  NodeHarness wide("visual_histogram", {{"camera", vision_test::kHeadCamera}});
+  Detections boxes = one_box(320, 180, 100);
+  boxes.image_width = 640, boxes.image_height = 360;
+  wide.feed("objects", 0, boxes);
+  vision_test::expect_run_error(wide, "is 640×360, but param 'camera' ('" + std::string(vision_test::kHeadCamera) +
+                                          "') is calibrated for 640×480, another aspect ratio");
+}
+
 TEST_F(VisualHistogram, AMissingCameraFileIsNamed) {
   NodeHarness h("visual_histogram", {{"camera", "/nonexistent/head_camera.yaml"}});
   h.feed("objects", 0, Detections{});

@@ -1,4 +1,6 @@
-// Boxes found in one image (pixels, top-left origin), with scores and labels.
+// Boxes found in one image (pixels, top-left origin), with scores and labels, and the size of that
+// image: a box means nothing to a camera model calibrated for another resolution, so consumers that
+// map boxes to directions check it.
 #pragma once
 
 #include <string>
@@ -21,6 +23,7 @@ struct Detection {
 struct Detections {
   static constexpr bool kIsList = true;
   std::vector<Detection> items;
+  int image_width = 0, image_height = 0;  // pixels; 0 × 0: the producer did not say
 
   void describe(FieldWriter& w) const {
     for (const auto& d : items) {
