@@ -67,7 +67,10 @@ class OverlayWriter final : public Node {
     }
     draws_angles_ =
         ctx.connected(kAudio.name) || ctx.connected(kVisual.name) || ctx.connected(kFused.name) || ctx.connected(kEstimate.name);
-    if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+    std::error_code error;
+    if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path(), error);
+    if (error)
+      ctx.fail(fmt::format("param 'path': cannot create the folder '{}' for the video: {}", path_.parent_path().string(), error.message()));
   }
 
   void process(Context& ctx) override {

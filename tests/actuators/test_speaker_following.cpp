@@ -1,9 +1,9 @@
 // pipelines/speaker_following.yaml closed loop over the scripted scenes (config/scenes/following_*),
-// asserted against the simulator's truth (truth.csv's body-frame azimuth, which the head's turning
-// does not change): after the speaker's first words at a new position the head points within ±10°
-// of them within 3 s, overshoots by less than 10° and, while the speaker stands still, does not
-// oscillate; a silent walker does not pull the head away from a talking speaker. Then SIGINT during
-// a following run: the last command holds the last measured pan and every output is complete.
+// asserted against the simulator's truth (the recording's truth.csv body-frame azimuth, which the
+// head's turning does not change, against the head's measured pan.csv): after the speaker's first words at a new position the head points
+// within ±10° of them within 3 s, overshoots by less than 10° and, while the speaker stands still, does not oscillate; a silent walker does
+// not pull the head away from a talking speaker. Then SIGINT during a following run: the last command holds the last measured pan and every
+// output is complete.
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -99,7 +100,36 @@ class SpeakerFollowing : public SceneTest {
                             (kRoot / "pipelines" / "speaker_following.yaml").string(), scene.string(), rec.string(), duration,
                             out.string()));
     EXPECT_EQ(r.code, 0) << show(r);
-    return read_pointing(out / "pointing.csv");
+    return scored_against_truth(read_pointing(out / "pointing.csv"), out / "pan.csv", rec / "truth.csv");
+  }
+
+  // The pointing error recomputed from the simulator's truth.csv and the head's own pan.csv (the
+  // latest pan at or before each row: conventions.md, pointing = 90° + pan in the body frame), so the
+  // assertions do not rest on pointing_error; its column must agree.
+  static Pointing scored_against_truth(Pointing p, const fs::path& pan_csv, const fs::path& truth_csv) {
+    auto pan = read_csv_columns(pan_csv), truth = read_csv_columns(truth_csv);
+    std::vector<std::pair<double, double>> pans, speaker;
+    for (std::size_t i = 0; i < pan["t"].size(); ++i) pans.emplace_back(std::stod(pan["t"][i]), std::stod(pan["pan_deg"][i]));
+    for (std::size_t i = 0; i < truth["t"].size(); ++i)
+      speaker.emplace_back(std::stod(truth["t"][i]), cell(truth["speaker_azimuth_body_deg"][i]));
+    const auto at_or_before = [](const std::vector<std::pair<double, double>>& series, double t) {
+      const auto after = std::upper_bound(series.begin(), series.end(), t + 1e-6, [](double x, const auto& e) { return x < e.first; });
+      return after == series.begin() ? NAN : std::prev(after)->second;
+    };
+    int checked = 0;
+    for (std::size_t i = 0; i < p.t.size(); ++i) {
+      const double truth_az = at_or_before(speaker, p.t[i]), head_pan = at_or_before(pans, p.t[i]);
+      double error = std::fmod(90.0 + head_pan - truth_az, 360.0);
+      if (error <= -180.0) error += 360.0;
+      if (error > 180.0) error -= 360.0;
+      if (!std::isnan(error)) {
+        EXPECT_NEAR(p.error[i], error, 1e-3) << "pointing_error at t = " << p.t[i];
+        ++checked;
+      }
+      p.speaker[i] = truth_az, p.pan[i] = head_pan, p.error[i] = error;
+    }
+    EXPECT_GT(checked, 0) << "no pointing row could be scored against truth.csv";
+    return p;
   }
 
   static void report(const std::string& what, const TargetResult& r) {

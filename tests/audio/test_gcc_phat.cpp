@@ -152,6 +152,7 @@ TEST_F(GccPhat, IntegerDelaysOfNoiseAreRecoveredExactly) {
   for (int d : {-6, -3, -1, 0, 2, 5}) {
     Audio a = delayed_pair(noise, -d, 16000);  // channel 1 delayed by −d: channel 0 lags by d
     auto h = run_gcc(a, 1024, 512, {{"interpolation", "1"}, {"max_lag", "8"}});
+    ASSERT_EQ(h.values<TimeDifferences>("tdoa").size(), (noise.size() - 1024) / 512 + 1) << "one estimate per block";
     // The correlation maximum sits on the integer lag; the parabola through it and its neighbours
     // moves it by under 0.01 sample, because the taper makes the windowed overlap slightly unequal.
     for (const auto& s : h.values<TimeDifferences>("tdoa")) {
@@ -163,6 +164,7 @@ TEST_F(GccPhat, IntegerDelaysOfNoiseAreRecoveredExactly) {
 
 double azimuth_error(const Audio& a, double truth_deg) {
   auto h = run_gcc(a, 1024, 512, {{"interpolation", "16"}});
+  EXPECT_EQ(h.values<DirectionEstimate>("direction").size(), (a.samples[0].size() - 1024) / 512 + 1) << "one estimate per block";
   double worst = 0;
   for (const auto& d : h.values<DirectionEstimate>("direction")) worst = std::max(worst, std::fabs(d.azimuth_head_deg - truth_deg));
   return worst;
@@ -176,7 +178,12 @@ TEST_F(GccPhat, FractionalDelaysOfNoiseGiveTheAzimuthAtEveryBinCentre) {
   for (int bin = 0; bin < 18; ++bin) {
     const double theta = 5.0 + 10.0 * bin;
     const double error = azimuth_error(delayed_pair(noise, -lag_for(theta), 16000), theta);
-    const double allowed = (theta >= 35 && theta <= 145) ? 0.5 : (theta >= 15 && theta <= 165 ? 2.0 : 180.0);
+    // Interpolation 16 resolves 1/16 sample, so the lag is off by at most half a step; arccos turns that
+    // into an angle that grows toward the ends of the array's axis (at 5°: up to 5°, clamped at 0°).
+    const double tau_max = 0.135 / 343.0 * 16000.0, half_step = 0.5 / 16.0, c = std::cos(theta * M_PI / 180.0);
+    const auto angle_of = [](double ratio) { return std::acos(std::clamp(ratio, -1.0, 1.0)) * 180.0 / M_PI; };
+    const double allowed =
+        std::max({0.5, std::fabs(angle_of(c + half_step / tau_max) - theta), std::fabs(angle_of(c - half_step / tau_max) - theta)});
     EXPECT_LE(error, allowed) << "θ = " << theta << "°";
   }
 }

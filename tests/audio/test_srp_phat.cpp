@@ -93,6 +93,7 @@ TEST_F(SrpPhat, ALinearArrayReportsTheFrontMirrorOfASourceBehind) {
   const std::vector<std::array<double, 2>> head = {{-0.0675, 0.0}, {0.0675, 0.0}};
   const auto est =
       run_node("srp_phat", plane_wave(testing::gaussian(16384, 0.1, 13), -60.0, head), {{"geometry", kArrays + "robot_head.yaml"}});
+  ASSERT_FALSE(est.empty());
   for (const auto& d : est) EXPECT_NEAR(d.azimuth_head_deg, 60.0, 0.5);
 }
 

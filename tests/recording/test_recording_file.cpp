@@ -171,13 +171,18 @@ TEST_F(RecordingFile, DamageStopsReadingAtTheDamagedRecord) {
   EXPECT_EQ(r.packets.size(), 2u);
   EXPECT_EQ(r.end, RecordingEnd::kDamaged);
   EXPECT_NE(r.problem.find("checksum"), std::string::npos) << r.problem;
-  // Every single-byte change anywhere is either caught or harmless; it never crashes.
+  // Every single-byte change after the preamble is caught (CRC-32 detects every burst of up to 32 bits,
+  // and a changed length cuts the file short or misframes the next record): reading stops before the
+  // record it is in, with the packets before it intact, and never crashes.
+  const Read original = read_all(from_bytes(bytes));
   std::mt19937 rng(7);
   for (std::size_t i = 12; i < bytes.size(); ++i) {
     std::string changed = bytes;
     changed[i] = static_cast<char>(changed[i] ^ static_cast<char>(1 + rng() % 255));
     const Read c = read_all(from_bytes(changed));
-    EXPECT_LE(c.packets.size(), 5u);
+    EXPECT_NE(c.end, RecordingEnd::kEndRecord) << "a change at byte " << i << " went unnoticed";
+    ASSERT_LE(c.packets.size(), original.packets.size());
+    for (std::size_t k = 0; k < c.packets.size(); ++k) EXPECT_EQ(c.packets[k], original.packets[k]) << "byte " << i << ", packet " << k;
   }
 }
 

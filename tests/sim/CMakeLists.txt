@@ -25,6 +25,7 @@ add_dependencies(test_scene_simulation percept_sim)
 # Builds the quick audio data set three times: tens of seconds.
 percept_test(test_audio_dataset accuracy
   test_audio_dataset.cpp)
+target_link_libraries(test_audio_dataset PRIVATE percept_scene)
 add_dependencies(test_audio_dataset percept_sim)
 
 # The head camera: geometry, lighting, occlusion, determinism, scene errors, OpenCV's Haar detector.

@@ -1,17 +1,20 @@
 // `percept simulate --dataset audio --quick`: the splits are kept apart, every T60 × SNR cell is there
 // with speakers at bin-centre azimuths and mouths at microphone height, every recording opens with
 // at least 1 s of the target's silence and meets its SNR, and the files depend only on the seed (not
-// on --jobs). Takes some tens of seconds: labelled `accuracy`.
+// on --jobs); the SNR is measured again on the files of one recording per split. Takes some tens of seconds: labelled `accuracy`.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "scene_test_support.hpp"
+#include "snr_measurement.hpp"
 
 namespace percept::scene {
 namespace {
@@ -87,7 +90,8 @@ TEST_F(AudioDataset, QuickSubsetIsCompleteSeparatedAndReproducible) {
       EXPECT_NEAR(std::stod(truth.at("speaker_elevation_head_deg")[k]), 0.0, 1e-4) << "mouth at the microphones' height";
     }
     EXPECT_TRUE(spoke);
-    // Both channels within 0.5 dB of the cell's SNR (the simulator's own measurement, as conventions.md).
+    // Both channels within 0.5 dB of the cell's SNR as the simulator measured it (conventions.md); for
+    // one recording per split it is measured again below, on the files.
     const auto snr = test_support::json_numbers(conditions, "snr_measured_db");
     ASSERT_EQ(snr.size(), 2u) << conditions;
     EXPECT_NEAR(snr[0], r.snr, 0.5);
@@ -114,6 +118,38 @@ TEST_F(AudioDataset, QuickSubsetIsCompleteSeparatedAndReproducible) {
   for (const auto& [name, bytes] : ta)
     if (name.ends_with("audio.wav") && tc.count(name) && tc.at(name) == bytes) ++same;
   EXPECT_EQ(same, 0u) << "another seed gives other recordings";
+
+  // The SNR measured on the files: the recording against its own scene.yaml simulated again without
+  // its noise sources (written next to it, so that its relative paths still resolve).
+  // Per split, the hardest cell: the lowest SNR in the longest T60.
+  std::map<std::string, Row> hardest;
+  for (const auto& r : rows)
+    if (!hardest.count(r.split) || std::pair(r.snr, -r.t60) < std::pair(hardest.at(r.split).snr, -hardest.at(r.split).t60))
+      hardest.insert_or_assign(r.split, r);
+  ASSERT_EQ(hardest.size(), 3u);
+  for (const auto& [split, r] : hardest) {
+    SCOPED_TRACE(r.split + "/" + r.recording);
+    const fs::path rec = dir_ / "a" / r.split / r.recording, clean = dir_ / "a" / r.split / (r.recording + "_clean");
+    std::istringstream scene(slurp(rec / "scene.yaml"));
+    std::string text, line;
+    bool in_noise = false;
+    while (std::getline(scene, line)) {
+      if (line.rfind("noise:", 0) == 0)
+        in_noise = true;
+      else if (!line.starts_with(" "))
+        in_noise = false;
+      if (!in_noise) text += line + "\n";
+    }
+    ASSERT_NE(text.size(), slurp(rec / "scene.yaml").size()) << "the scene names no noise";
+    fs::create_directories(clean);
+    std::ofstream(clean / "scene.yaml") << text;
+    const CliResult quiet = percept("simulate '" + (clean / "scene.yaml").string() + "' --out '" + clean.string() + "'");
+    ASSERT_EQ(quiet.code, 0) << show(quiet);
+    const auto snr = test_support::measured_snr(rec, clean);
+    ASSERT_EQ(snr.size(), 2u);
+    for (std::size_t ch = 0; ch < 2; ++ch) EXPECT_NEAR(snr[ch], r.snr, 0.5) << "channel " << ch;
+    fmt::print("{}/{}: requested {} dB, measured on the files {:.3f} / {:.3f} dB\n", r.split, r.recording, r.snr, snr[0], snr[1]);
+  }
 }
 
 }  // namespace

@@ -82,13 +82,29 @@ TEST_F(HeadCamera, FaceBoxesInFacesCsvAreWhereThePinholeProjectsThePerson) {
     EXPECT_NEAR(w, e.side, 0.05) << "row " << r;
     EXPECT_NEAR(h, e.side, 0.05) << "row " << r;
   }
-  // The pixels agree: the face's skin is where the box says, not the background's.
+  // The pixels agree: against the same room without alice, her pinhole box (shrunk by 2 px against the
+  // blur at its edges) changed, and a box-sized patch beside it, on the side away from bob, did not.
   cv::VideoCapture cap((dir_ / "rec" / "video.avi").string());
   cv::Mat frame;
   ASSERT_TRUE(cap.read(frame));
   EXPECT_EQ(frame.cols, 640);
   EXPECT_EQ(frame.rows, 480);
   EXPECT_TRUE(fs::exists(dir_ / "rec" / "head_camera.yaml"));
+  const cv::Mat with = HeadCameraRenderer(s, 5).render(0, 0).bgr;
+  const cv::Mat without = HeadCameraRenderer(load(scene_text(person("bob", 100, 2.5, "voc_2008_001009_0"))), 5).render(0, 0).bgr;
+  const Expected e = pinhole(80, 1.5);
+  const cv::Rect box(static_cast<int>(e.u - e.side / 2) + 2, static_cast<int>(e.v - e.side / 2) + 2, static_cast<int>(e.side) - 4,
+                     static_cast<int>(e.side) - 4);
+  const auto mean_change = [&](const cv::Rect& r) {
+    cv::Mat diff;
+    cv::absdiff(with(r), without(r), diff);
+    const cv::Scalar m = cv::mean(diff);
+    return (m[0] + m[1] + m[2]) / 3;
+  };
+  const cv::Rect beside = box + cv::Point(3 * box.width, 0);
+  ASSERT_LE(beside.br().x, with.cols);
+  EXPECT_GT(mean_change(box), 20.0) << "the face is not where faces.csv puts it";
+  EXPECT_LT(mean_change(beside), 3.0) << "the face spills beyond its box";
 }
 
 TEST_F(HeadCamera, InViewFlipsWhereTheFaceCentreLeavesTheImage) {

@@ -17,6 +17,7 @@
 #include "scene/audio_file.hpp"
 #include "scene/espeak.hpp"
 #include "scene_test_support.hpp"
+#include "snr_measurement.hpp"
 
 namespace percept::scene {
 namespace {
@@ -24,6 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using test_support::CliResult;
 
+using test_support::measured_snr;
 using test_support::SceneTest;
 using test_support::show;
 using test_support::slurp;
@@ -110,31 +112,6 @@ duration: 3.0
     fmt::print("azimuth {:5.1f}°: channel 0 lags by {:+.4f} samples, d·cos θ / c = {:+.4f} ({:+.4f})\n", azimuth, lag, expected,
                lag - expected);
   }
-}
-
-// Speech power over the rows where truth.csv says the target speaks, over the noise power on the
-// same rows, per channel: conventions.md's SNR, measured on the written files. The noise is the
-// difference between the recording and the same scene without its noise sources.
-std::vector<double> measured_snr(const fs::path& noisy, const fs::path& clean) {
-  const MultiAudio a = read_channels(noisy / "audio.wav"), b = read_channels(clean / "audio.wav");
-  const auto truth = test_support::read_csv_columns(clean / "truth.csv");
-  std::vector<double> out;
-  for (std::size_t c = 0; c < a.channels.size(); ++c) {
-    double speech = 0, noise = 0;
-    for (std::size_t r = 0; r < truth.at("t").size(); ++r) {
-      if (truth.at("speaking")[r] != "1") continue;
-      const double t = std::stod(truth.at("t")[r]);
-      const auto first = static_cast<std::size_t>(std::lround(t * kRate)),
-                 last = static_cast<std::size_t>(std::lround((t + 1.0 / 30) * kRate));
-      for (std::size_t i = first; i < last && i < a.channels[c].size(); ++i) {
-        const double s = b.channels[c][i], n = static_cast<double>(a.channels[c][i]) - s;
-        speech += s * s;
-        noise += n * n;
-      }
-    }
-    out.push_back(10 * std::log10(speech / noise));
-  }
-  return out;
 }
 
 TEST_F(Simulate, SnrOfTheWrittenFileIsTheRequestedOneWithinHalfADecibel) {

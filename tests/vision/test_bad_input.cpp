@@ -105,9 +105,15 @@ TEST_F(BadVisionInput, AnEmptyFolderOrGlobIsNamed) {
   expect_run_error(h, "param 'path': '" + dir.string() + "' names no image");
 }
 
+TEST_F(BadVisionInput, AnOverlayVideoOfAnotherKindIsNamed) {
+  NodeHarness h("overlay_writer", {{"path", "/tmp/o.txt"}, {"camera", vision_test::kHeadCamera}});
+  expect_run_error(h, "'/tmp/o.txt' must end in .mp4 or .avi");
+}
+
 TEST_F(BadVisionInput, AnUnwritableOverlayVideoIsNamed) {
-  NodeHarness h("overlay_writer", {{"path", "/proc/percept_cannot_write/o.txt"}, {"camera", vision_test::kHeadCamera}});
-  expect_run_error(h, "must end in .mp4 or .avi");
+  NodeHarness h("overlay_writer", {{"path", "/proc/percept_cannot_write/o.avi"}, {"camera", vision_test::kHeadCamera}});
+  h.feed("image", 0, vision_test::image_of(cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128))));
+  expect_run_error(h, "param 'path': cannot create the folder '/proc/percept_cannot_write' for the video");
 }
 
 }  // namespace

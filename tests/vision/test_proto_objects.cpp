@@ -61,6 +61,7 @@ TEST_F(ProtoObjects, TheCalibrationThresholdDropsTheWeakerObject) {
     std::size_t expected = 0;
     for (const auto& d : all[k].items) expected += d.score >= threshold;
     EXPECT_EQ(kept[k].items.size(), expected) << "frame " << k;
+    EXPECT_LT(kept[k].items.size(), all[k].items.size()) << "frame " << k << ": the weaker object is dropped";
     for (const auto& d : kept[k].items) EXPECT_GE(d.score, threshold);
     ASSERT_FALSE(kept[k].items.empty());
     EXPECT_NEAR(kept[k].items[0].box.x + kept[k].items[0].box.width / 2, 200, 6) << "the skin disc stays";

@@ -193,8 +193,10 @@ TEST_F(VisionAccuracy, SkinModelHoldsUnderDaylightAndDimWarmLight) {
 }
 
 // The strongest proto-object "lies on a face" when its box centre is inside a labelled face box grown
-// by a quarter of its size on each side.
-TEST_F(VisionAccuracy, TheStrongestProtoObjectLiesOnAFaceInMostImages) {
+// by a quarter of its size on each side. The claim, "in most images", is asserted for the
+// photographs as taken; under the relit versions it holds in fewer, and their measured counts are
+// floors that a change must not fall below.
+TEST_F(VisionAccuracy, TheStrongestProtoObjectLiesOnAFaceInMostImagesInDaylight) {
   for (const auto& lighting : vision_test::lightings()) {
     int on_face = 0;
     std::string misses;
@@ -221,6 +223,9 @@ TEST_F(VisionAccuracy, TheStrongestProtoObjectLiesOnAFaceInMostImages) {
     // Measured: daylight 5 of 6, warm 3, dim_warm 2, tungsten_raw 2 (README.md says why).
     const std::map<std::string, int> measured{{"daylight", 5}, {"warm", 3}, {"dim_warm", 2}, {"tungsten_raw", 2}};
     EXPECT_GE(on_face, measured.at(lighting.name)) << lighting.name;
+    if (std::string(lighting.name) == "daylight") {
+      EXPECT_GT(2 * on_face, static_cast<int>(images_.size())) << "not in most images";
+    }
   }
 }
 
