@@ -121,6 +121,17 @@ const MetricDef kMetrics[] = {
      }},
 };
 
+// Whether a run of `graph` writes `file`: some node's output path parameter names it.
+bool writes(const Graph& graph, const std::filesystem::path& file) {
+  for (const GraphNode& node : graph.nodes)
+    for (const ParamSpec& ps : node.contract().params()) {
+      if (ps.type != ParamType::kPath || ps.must_exist || !node.params.has(ps.name)) continue;
+      const auto* value = std::get_if<std::string>(&node.params.value(ps.name));
+      if (value != nullptr && std::filesystem::path(*value).lexically_normal() == file.lexically_normal()) return true;
+    }
+  return false;
+}
+
 std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
@@ -205,7 +216,17 @@ int compare_variants(const CompareArgs& args) {
     check.sets.push_back("input=" + recordings->front().string());
     PreparedPipeline p;
     int code = kExitOk;
-    if (!prepare(check, p, code)) valid = false;
+    if (!prepare(check, p, code)) {
+      valid = false;
+    } else if (!writes(p.graph, std::filesystem::path(check.out) / "estimates.csv") &&
+               !writes(p.graph, std::filesystem::path(check.out) / "clear_mot.json")) {
+      fmt::print(
+          stderr,
+          "error: variant '{}' of {} writes neither ${{out}}/estimates.csv nor ${{out}}/clear_mot.json, so its runs cannot be scored\n"
+          "  fix: compare variants that write one of them (a training variant is run by percept train)\n",
+          v, args.pipeline.path);
+      valid = false;
+    }
   }
   if (!valid) return kExitInvalid;
 

@@ -212,6 +212,13 @@ TEST_F(FusionCli, UnknownVariantIsAnErrorListingTheValidNames) {
   EXPECT_THAT(r.err, HasSubstr("base, bayes, train, weighted"));
 }
 
+TEST_F(FusionCli, AVariantThatWritesNothingToScoreIsRefusedBeforeAnyRun) {
+  const Result r = cli("compare pipeline.yaml --variants base,train --dataset data --out out/unscorable");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("variant 'train' of pipeline.yaml writes neither ${out}/estimates.csv nor ${out}/clear_mot.json"));
+  EXPECT_FALSE(fs::exists(*dir_ / "out/unscorable/runs/base")) << "nothing runs";
+}
+
 TEST_F(FusionCli, EvalOfATruthWithoutItsColumnsIsAnInvalidInput) {
   fs::create_directories(*dir_ / "bad/run");
   std::ofstream(*dir_ / "bad/run/estimates.csv") << "t,azimuth_head_deg,azimuth_body_deg,confidence,evidence\n1,40,,0.5,audio\n";
