@@ -46,6 +46,10 @@ percept_test(test_runtime integration
   integration/test_live_execution.cpp)
 percept_test(test_cli integration
   integration/test_cli.cpp)
+# The shipped pipelines on simulated scenes, with 1 and 3 threads: about a minute.
+percept_test(test_pipeline_determinism determinism
+  integration/test_pipeline_determinism.cpp)
+add_dependencies(test_pipeline_determinism percept_sim percept_audio percept_vision percept_fusion percept_tracking)
 
 # One folder of tests per plugin family, using percept_test() above.
 foreach(family tracking sim audio recording vision fusion actuators)
