@@ -22,6 +22,11 @@ const fs::path kRoot = PERCEPT_SOURCE_DIR;
 
 class PipelineDeterminism : public SceneTest {
  protected:
+  // The pipelines name their models and tables relative to the project root, as the README runs them.
+  void SetUp() override {
+    SceneTest::SetUp();
+    fs::current_path(kRoot);
+  }
   // Simulates `scene` (its duration cut to `seconds` unless 0) and runs `pipeline` on it with 1 and 3 threads;
   // every output file but summary.json must be identical, and there must be some.
   void expect_same_outputs_for_any_thread_count(const std::string& pipeline, const std::string& scene, double seconds,
