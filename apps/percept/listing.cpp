@@ -63,7 +63,8 @@ int inspect_node(const std::string& type) {
   fmt::print("{}\n  {}\n\nLibrary: {} {} ({})\n\n", c.type(), c.doc(), n->library->name, n->library->version, n->library->path.string());
   fmt::print("Inputs:\n");
   if (c.inputs().empty()) fmt::print("  none (a source)\n");
-  for (const auto& p : c.inputs()) fmt::print("  {:<16} {:<20} {}{}\n", p.name, p.type, p.doc, p.optional ? " (optional)" : "");
+  for (const auto& p : c.inputs())
+    fmt::print("  {:<16} {:<20} {}{}\n", p.name, p.type, p.doc, c.may_stay_unconnected(p) ? " (optional)" : "");
   fmt::print("\nOutputs:\n");
   if (c.outputs().empty()) fmt::print("  none (a sink)\n");
   for (const auto& p : c.outputs())
@@ -89,7 +90,8 @@ int print_node_docs() {
     fmt::print("\n## `{}` ({})\n\n{}\n\n", type, n->library->name, c.doc());
     if (!c.inputs().empty() || !c.outputs().empty()) {
       fmt::print("| port | direction | type | doc |\n|---|---|---|---|\n");
-      for (const auto& p : c.inputs()) fmt::print("| `{}` | in{} | {} | {} |\n", p.name, p.optional ? " (optional)" : "", p.type, p.doc);
+      for (const auto& p : c.inputs())
+        fmt::print("| `{}` | in{} | {} | {} |\n", p.name, c.may_stay_unconnected(p) ? " (optional)" : "", p.type, p.doc);
       for (const auto& p : c.outputs()) fmt::print("| `{}` | out | {} | {} |\n", p.name, p.type, p.doc);
       fmt::print("\n");
     }

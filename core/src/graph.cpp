@@ -207,9 +207,7 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
     }
     for (std::size_t i = 0; i < contract.inputs().size(); ++i) {
       const PortSpec& port = contract.inputs()[i];
-      // A source's control input with an initial value may stay unconnected: the source then runs on it.
-      const bool may_be_open = port.optional || (contract.has_control_inputs() && port.initial);
-      if (!node.inputs[i] && !may_be_open && !attempted.count(port.name))
+      if (!node.inputs[i] && !contract.may_stay_unconnected(port) && !attempted.count(port.name))
         diag.error(spec.where,
                    fmt::format("required input '{}' ({}) of node {} is not connected", port.name, port.type, describe_node(node)),
                    fmt::format("add `{}: <node>.<port>` under nodes.{}.inputs", port.name, node.name));

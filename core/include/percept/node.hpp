@@ -142,6 +142,9 @@ class NodeContract {
   const ParamSpec* find_param(std::string_view name) const;
   bool is_source() const { return inputs_.empty() || self_clocked_; }
   bool has_control_inputs() const { return self_clocked_ && !inputs_.empty(); }
+  // Whether an input may be left unconnected: declared optional, or a source's control input with an
+  // initial value (the source then runs on that value).
+  bool may_stay_unconnected(const PortSpec& input) const { return input.optional || (has_control_inputs() && input.initial); }
 
  private:
   std::string type_;
