@@ -123,12 +123,10 @@ const MetricDef kMetrics[] = {
 
 // Whether a run of `graph` writes `file`: some node's output path parameter names it.
 bool writes(const Graph& graph, const std::filesystem::path& file) {
+  const std::string wanted = file.lexically_normal().string();
   for (const GraphNode& node : graph.nodes)
-    for (const ParamSpec& ps : node.contract().params()) {
-      if (ps.type != ParamType::kPath || ps.must_exist || !node.params.has(ps.name)) continue;
-      const auto* value = std::get_if<std::string>(&node.params.value(ps.name));
-      if (value != nullptr && std::filesystem::path(*value).lexically_normal() == file.lexically_normal()) return true;
-    }
+    for (const auto& [param, written] : files_written_by(node))
+      if (written == wanted) return true;
   return false;
 }
 

@@ -131,18 +131,17 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
     const NodeContract& contract = node.contract();
     resolve_params(spec, node, diag);
     // Two nodes writing one file would garble it; devices (/dev/null) may be shared.
-    for (const ParamSpec& ps : contract.params()) {
-      if (ps.type != ParamType::kPath || ps.must_exist || !node.params.has(ps.name)) continue;
-      const auto* value = std::get_if<std::string>(&node.params.value(ps.name));
-      if (value == nullptr || value->empty() || value->starts_with("/dev/")) continue;
-      const std::string file = std::filesystem::path(*value).lexically_normal().string();
+    for (const auto& [param, file] : files_written_by(node)) {
+      if (file.starts_with("/dev/")) continue;
       const auto [it, first] = written_by.emplace(file, node.name);
       if (first) continue;
       SourceLocation at = spec.where;
       for (const ParamText& p : spec.params)
-        if (p.name == ps.name) at = p.where;
-      diag.error(at, fmt::format("node {} writes '{}', which node '{}' writes too", describe_node(node), *value, it->second),
-                 fmt::format("give each a file of its own (nodes.{}.params.{})", node.name, ps.name));
+        if (p.name == param) at = p.where;
+      diag.error(at,
+                 fmt::format("node {} writes '{}', which node '{}' writes too", describe_node(node),
+                             std::get<std::string>(node.params.value(param)), it->second),
+                 fmt::format("give each a file of its own (nodes.{}.params.{})", node.name, param));
     }
     std::set<std::string> attempted;  // a broken connection is reported once, not also as missing
     for (const auto& c : spec.inputs) {
@@ -332,6 +331,16 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
     if (state[v] == 0) visit(static_cast<int>(v));
 
   return graph;
+}
+
+std::vector<std::pair<std::string, std::string>> files_written_by(const GraphNode& node) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const ParamSpec& ps : node.contract().params()) {
+    if (ps.type != ParamType::kPath || ps.must_exist || !node.params.has(ps.name)) continue;
+    const auto* value = std::get_if<std::string>(&node.params.value(ps.name));
+    if (value != nullptr && !value->empty()) files.emplace_back(ps.name, std::filesystem::path(*value).lexically_normal().string());
+  }
+  return files;
 }
 
 std::string to_dot(const Graph& graph) {

@@ -95,6 +95,10 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
 // The same, adding problems to `diag`; the graph is usable only when `diag` stays empty.
 Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, const Registry& registry, Diagnostics& diag);
 
+// The files `node` writes: each output path parameter (a path not required to exist) that has a
+// non-empty value, as {parameter name, path made lexically normal}.
+std::vector<std::pair<std::string, std::string>> files_written_by(const GraphNode& node);
+
 // Graphviz DOT of a graph: nodes with their types, edges labelled with ports and types.
 std::string to_dot(const Graph& graph);
 
