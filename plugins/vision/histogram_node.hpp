@@ -37,15 +37,14 @@ class HistogramNode : public Node {
     AngleHistogram empty = AngleHistogram::uniform(ctx.param<int>("bins"), ctx.param<double>("min_deg"), ctx.param<double>("max_deg"));
     if (empty.edges_deg.front() >= empty.edges_deg.back()) ctx.fail("min_deg must be below max_deg");
     camera_path_ = ctx.param<std::string>("camera");
-    const std::string& path = camera_path_;
     try {
-      CameraModel camera = CameraModel::load(path);
+      CameraModel camera = CameraModel::load(camera_path_);
       if (camera.mounting() != CameraMounting::kHead)
-        ctx.fail(fmt::format("param 'camera': '{}' describes a {} camera; azimuth histograms need a head camera", path,
+        ctx.fail(fmt::format("param 'camera': '{}' describes a {} camera; azimuth histograms need a head camera", camera_path_,
                              to_string(camera.mounting())));
       builder_ = std::make_unique<AzimuthHistogramBuilder>(std::move(camera), std::move(empty), ctx.param<std::string>("frame") == "body");
     } catch (const CameraModelError& e) {
-      ctx.fail(fmt::format("param 'camera': cannot use '{}': {}", path, e.what()));
+      ctx.fail(fmt::format("param 'camera': cannot use '{}': {}", camera_path_, e.what()));
     }
     ctx.set_output_lag(period_);
   }
