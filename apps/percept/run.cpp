@@ -5,13 +5,16 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "commands.hpp"
+#include "percept/output_file.hpp"
 #include "percept/runtime/executor.hpp"
 #include "revision.hpp"
 #include "scene/json_writer.hpp"
@@ -20,7 +23,8 @@ namespace percept::cli {
 
 namespace {
 
-Executor* g_executor = nullptr;
+// Read by the signal handler on whichever thread takes the signal.
+std::atomic<Executor*> g_executor{nullptr};
 volatile std::sig_atomic_t g_stopping = 0;
 timespec g_first_signal{};
 
@@ -38,7 +42,7 @@ void on_signal(int) {
   }
   g_first_signal = now;
   g_stopping = 1;
-  if (g_executor != nullptr) g_executor->request_stop();
+  if (Executor* executor = g_executor.load()) executor->request_stop();
 }
 
 class Progress {
@@ -83,7 +87,7 @@ std::string summary_head(const PreparedPipeline& p, const PipelineArgs& args) {
 }
 
 void write_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args, const RunSummary& s) {
-  std::ofstream out(file);
+  std::ostringstream out;
   out << summary_head(p, args) << ",\n  \"interrupted\": " << (s.interrupted ? "true" : "false")
       << ",\n  \"wall_seconds\": " << fmt::format("{:.6f}", s.wall_seconds) << ",\n  \"variables\": {";
   bool first = true;
@@ -108,14 +112,14 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
         << ", \"max_queued\": " << e.max_queued << "}";
   }
   out << "\n  ]\n}\n";
+  write_text_file(file.string(), out.str());
 }
 
 // A failed run's summary says what failed, and has no "interrupted" key, so `compare --resume` never
 // takes it for a finished run.
 void write_failure_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args,
                            const std::string& error) {
-  std::ofstream out(file);
-  out << summary_head(p, args) << ",\n  \"failed\": true,\n  \"error\": " << json_string(error) << "\n}\n";
+  write_text_file(file.string(), summary_head(p, args) + ",\n  \"failed\": true,\n  \"error\": " + json_string(error) + "\n}\n");
 }
 
 }  // namespace

@@ -31,6 +31,14 @@ void Packet::check_type(const MessageType& expected) const {
   if (!is_type(expected)) throw std::logic_error("packet holds " + type_->name + ", read as " + expected.name);
 }
 
+std::string Context::missing_input_message(std::string_view port) const {
+  return fmt::format(
+      "input '{}' has no packet at t = {} s, and this node needs one in every input set. Under the default sync (exact) every input "
+      "must carry a packet at each timestamp: stamp the upstream streams alike, or give the node `sync: {{policy: nearest, tolerance: "
+      "...}}` or `sync: {{policy: latest, primary: ...}}`",
+      port, format_seconds(timestamp()));
+}
+
 namespace {
 template <class Specs>
 auto find_named(const Specs& specs, std::string_view name) -> decltype(&specs.front()) {

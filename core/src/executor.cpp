@@ -15,8 +15,6 @@ namespace percept {
 
 namespace {
 
-Timestamp saturating_sub(Timestamp a, Timestamp b) { return a < kTimestampMin + b ? kTimestampMin : a - b; }
-
 struct Stream {
   std::string type;
   std::vector<std::pair<int, int>> consumers;  // (node, declared input index)
@@ -226,6 +224,7 @@ struct Executor::State {
   std::string error;
   Timestamp drain_until = kTimestampMin;  // after a failure: sources read packets up to this time
   bool interrupted = false;
+  bool aborted = false;  // the scheduler itself failed: every worker stops
   const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
   State(const Graph& g, const ExecutorOptions& o, const std::atomic<bool>& stop) : graph(g), options(o), stop_requested(stop) {
@@ -271,6 +270,7 @@ struct Executor::State {
       }
       SyncSpec sync = spec.sync;
       // The primary names a declared input; the policy indexes the connected, non-back-edge ones.
+      // build_graph refuses a named primary that is a back-edge; an unnamed one is the first forward input.
       int slot = sync.primary < static_cast<int>(n.slot_of_port.size()) ? n.slot_of_port[static_cast<std::size_t>(sync.primary)] : -1;
       sync.primary = slot < 0 ? 0 : slot;
       n.policy = make_sync_policy(sync);
@@ -501,7 +501,7 @@ struct Executor::State {
         if (complete_back_edges(n, task.set)) return task;
         continue;  // marked again when a back-edge's producer advances
       }
-      if (n.policy->exhausted(n.inputs) || n.inputs.empty()) return Task{TaskKind::kClose, v, {}};
+      if (n.inputs.empty() || n.policy->exhausted(n.inputs)) return Task{TaskKind::kClose, v, {}};
     }
     int best = -1;
     bool best_throttled = true;
@@ -694,8 +694,18 @@ struct Executor::State {
   void worker() {
     std::unique_lock<std::mutex> lock(mutex);
     while (true) {
-      if (finished()) break;
-      Task task = pick();
+      if (finished() || aborted) break;
+      Task task;
+      try {
+        task = pick();
+      } catch (const std::exception& e) {
+        // A scheduling fault (a policy asked for a set it cannot form): no thread may end by an
+        // exception, which would terminate the process with every sink unflushed. run() closes the
+        // nodes still open.
+        if (error.empty()) error = fmt::format("the scheduler failed: {}", e.what());
+        aborted = true;
+        break;
+      }
       if (task.kind == TaskKind::kNone) {
         if (running == 0) {
           if (error.empty()) error = stall_report();

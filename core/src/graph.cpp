@@ -222,6 +222,21 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
                              describe_node(node), fmt::join(ports, ", ")),
                  fmt::format("connect one under nodes.{}.inputs (`{}: <node>.<port>`), or remove the node", node.name, ports.front()));
     }
+    // Only forward inputs make input sets; a back-edge holds the latest value for them. A node fed
+    // by back-edges alone would never run, and neither would anything downstream of it.
+    if (!contract.has_control_inputs() &&
+        std::any_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e.has_value(); }) &&
+        std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e && !e->back_edge; })) {
+      std::vector<std::string> ports;
+      for (std::size_t i = 0; i < node.inputs.size(); ++i)
+        if (node.inputs[i]) ports.push_back(contract.inputs()[i].name);
+      diag.error(spec.where,
+                 fmt::format("node {} is fed only through back-edges ({}), so it would never run: a back-edge holds the latest value "
+                             "for the input sets that the node's other inputs make",
+                             describe_node(node), fmt::join(ports, ", ")),
+                 "connect an input of the node without `back_edge: true`; of a cycle, mark as back-edge the connection that feeds a "
+                 "value back to a node with another input");
+    }
     if (spec.sync) {
       const SyncText& s = *spec.sync;
       const auto& policies = sync_policy_names();
@@ -231,10 +246,12 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
       } else {
         node.sync.policy = s.policy;
       }
-      if (s.tolerance_s < 0)
-        diag.error(s.where, fmt::format("sync tolerance of node '{}' is negative ({} s)", node.name, s.tolerance_s),
-                   "give a tolerance >= 0");
-      node.sync.tolerance = seconds_to_ns(s.tolerance_s);
+      // Beyond kLargestSeconds the nanoseconds overflow (and .nan compares false to everything).
+      if (!(s.tolerance_s >= 0 && s.tolerance_s <= kLargestSeconds))
+        diag.error(s.where, fmt::format("sync tolerance of node '{}' is {} s", node.name, s.tolerance_s),
+                   fmt::format("give a finite tolerance in seconds from 0 to {:.3g}", kLargestSeconds));
+      else
+        node.sync.tolerance = seconds_to_ns(s.tolerance_s);
       if (!s.primary.empty()) {
         const PortSpec* p = contract.find_input(s.primary);
         if (p == nullptr)
@@ -242,6 +259,23 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
                      fmt::format("inputs of {} are {}", contract.type(), list_or_none(names_of(contract.inputs()))));
         else
           node.sync.primary = static_cast<int>(p - contract.inputs().data());
+      }
+      // The primary drives the node: one input set per packet of it. A back-edge only ever holds
+      // the latest value before a set, so it cannot drive one, and neither can an unconnected port.
+      if (node.sync.policy != "exact" && !node.inputs.empty()) {
+        const auto primary = static_cast<std::size_t>(node.sync.primary);
+        const auto& driver = node.inputs[primary];
+        if (std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e && !e->back_edge; }))
+          diag.error(s.where,
+                     fmt::format("sync policy '{}' of node {} needs a forward input to drive it, but none is connected", node.sync.policy,
+                                 describe_node(node)),
+                     "connect an input without `back_edge: true`, or use `sync: exact`");
+        else if (!s.primary.empty() && contract.find_input(s.primary) != nullptr && (!driver || driver->back_edge))
+          diag.error(
+              s.where,
+              fmt::format("sync primary '{}' of node {} is {}, so it cannot drive the node", contract.inputs()[primary].name,
+                          describe_node(node), driver ? "a back-edge (it only holds the latest value before each set)" : "not connected"),
+              "name a connected input without `back_edge: true` as `primary`");
       }
     }
   }
@@ -311,15 +345,36 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
         std::string path;
         for (auto it = at; it != stack.end(); ++it) path += graph.nodes[static_cast<std::size_t>(*it)].name + " <- ";
         path += graph.nodes[static_cast<std::size_t>(u)].name;
-        diag.error(
-            graph.nodes[static_cast<std::size_t>(v)].where,
-            fmt::format("cycle without a back-edge: {} (each node reads from the next)", path),
-            fmt::format("mark one connection of the cycle as a back-edge, e.g. `{}: {{from: {}.{}, back_edge: true}}` under "
-                        "nodes.{}.inputs, or remove the cycle",
-                        graph.nodes[static_cast<std::size_t>(v)].contract().inputs()[static_cast<std::size_t>(edge->to_port)].name,
-                        graph.nodes[static_cast<std::size_t>(u)].name,
-                        graph.nodes[static_cast<std::size_t>(u)].contract().outputs()[static_cast<std::size_t>(edge->from_port)].name,
-                        graph.nodes[static_cast<std::size_t>(v)].name));
+        // Which connection to suggest: one into an input declared with an initial value (made to be
+        // a back-edge), else one into a node that keeps another forward input (else that node would be
+        // fed by back-edges alone), else the one that closed the cycle.
+        struct Candidate {
+          int consumer;
+          const GraphEdge* edge;
+        };
+        std::vector<Candidate> cycle{{v, &*edge}};
+        for (auto it = at; it + 1 != stack.end(); ++it)
+          for (const auto& e : graph.nodes[static_cast<std::size_t>(*it)].inputs)
+            if (e && !e->back_edge && e->from_node == *(it + 1)) {
+              cycle.push_back({*it, &*e});
+              break;
+            }
+        auto rank = [&](const Candidate& c) {
+          const GraphNode& consumer = graph.nodes[static_cast<std::size_t>(c.consumer)];
+          if (consumer.contract().inputs()[static_cast<std::size_t>(c.edge->to_port)].initial) return 2;
+          return std::count_if(consumer.inputs.begin(), consumer.inputs.end(), [](const auto& e) { return e && !e->back_edge; }) > 1 ? 1
+                                                                                                                                     : 0;
+        };
+        const Candidate best =
+            *std::max_element(cycle.begin(), cycle.end(), [&](const Candidate& a, const Candidate& b) { return rank(a) < rank(b); });
+        const GraphNode& consumer = graph.nodes[static_cast<std::size_t>(best.consumer)];
+        const GraphNode& producer = graph.nodes[static_cast<std::size_t>(best.edge->from_node)];
+        diag.error(graph.nodes[static_cast<std::size_t>(v)].where,
+                   fmt::format("cycle without a back-edge: {} (each node reads from the next)", path),
+                   fmt::format("mark one connection of the cycle as a back-edge, e.g. `{}: {{from: {}.{}, back_edge: true}}` under "
+                               "nodes.{}.inputs, or remove the cycle",
+                               consumer.contract().inputs()[static_cast<std::size_t>(best.edge->to_port)].name, producer.name,
+                               producer.contract().outputs()[static_cast<std::size_t>(best.edge->from_port)].name, consumer.name));
       }
       if (state[static_cast<std::size_t>(u)] == 0) visit(u);
     }

@@ -115,9 +115,18 @@ void OutputFile::close() {
 }
 
 void write_text_file(const std::string& path, std::string_view content) {
-  OutputFile out(path);
+  // Written beside and renamed over `path`: a process killed mid-write leaves the old file or none,
+  // never half of one.
+  const std::string part = path + ".part";
+  OutputFile out(part);
   out.write(content);
   out.close();
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec) {
+    std::filesystem::remove(part, ec);
+    throw NodeError(fmt::format("cannot write '{}': {}", path, ec.message()));
+  }
 }
 
 }  // namespace percept

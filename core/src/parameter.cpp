@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace percept {
@@ -225,6 +226,18 @@ std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& 
   if (const auto* list = std::get_if<std::vector<double>>(&value))
     for (double v : *list)
       if (auto why = unusable(v)) return why;
+  // Nodes read integers as int (sizes, counts, rates): a wider value would wrap without a word.
+  auto too_wide = [](std::int64_t v) {
+    return v < std::numeric_limits<std::int32_t>::min() || v > std::numeric_limits<std::int32_t>::max();
+  };
+  auto wide = [&](std::int64_t v) {
+    return fmt::format("value {} does not fit a 32-bit integer (-2147483648 to 2147483647){}", v,
+                       spec.min || spec.max ? ": expected " + spec.expectation() : "");
+  };
+  if (const auto* i = std::get_if<std::int64_t>(&value); i && too_wide(*i)) return wide(*i);
+  if (const auto* list = std::get_if<std::vector<std::int64_t>>(&value))
+    for (auto v : *list)
+      if (too_wide(v)) return wide(v);
   if (const auto* d = std::get_if<double>(&value); d && !in_range(*d)) return out_of_range(format_double(*d));
   if (const auto* i = std::get_if<std::int64_t>(&value); i && !in_range(static_cast<double>(*i))) return out_of_range(std::to_string(*i));
   if (const auto* list = std::get_if<std::vector<double>>(&value))

@@ -7,7 +7,9 @@
 #include <boost/dll/shared_library.hpp>
 
 #include <cstdlib>
+#include <optional>
 #include <set>
+#include <stdexcept>
 #include <system_error>
 
 #ifndef PERCEPT_INSTALL_PLUGIN_DIR
@@ -25,6 +27,23 @@ struct Registry::Impl {
   // in "unknown node type" messages, since a plugin built under another name would vanish silently.
   std::vector<fs::path> skipped;
 };
+
+namespace {
+
+// A default outside its own declared range or choices would reach open() unchecked, since defaults
+// are not in any file the user could fix: the plugin's author must, so the library is refused.
+std::optional<std::string> bad_default(const NodeContract& contract) {
+  for (const ParamSpec& p : contract.params())
+    if (p.default_value)
+      if (auto why = check_param(p, *p.default_value))
+        return fmt::format(
+            "node type '{}' declares a default for parameter '{}' that its own declaration refuses ({}); fix the "
+            "default or the range in the node's contract()",
+            contract.type(), p.name, *why);
+  return std::nullopt;
+}
+
+}  // namespace
 
 Registry::Registry() : impl_(std::make_unique<Impl>()) {}
 
@@ -127,6 +146,7 @@ bool Registry::load_library(const fs::path& file) {
   for (const auto& factory : manifest->nodes) {
     const std::string& type = factory.contract.type();
     if (!own.insert(type).second) return refuse(fmt::format("library '{}' declares node type '{}' twice", manifest->library, type));
+    if (auto why = bad_default(factory.contract)) return refuse(*why);
     if (auto it = nodes_.find(type); it != nodes_.end())
       return refuse(
           fmt::format("node type '{}' is already provided by library '{}' ({}); rename one of them, or "
@@ -144,6 +164,7 @@ bool Registry::load_library(const fs::path& file) {
 }
 
 void Registry::add(NodeFactory factory, const std::string& library) {
+  if (auto why = bad_default(factory.contract)) throw std::invalid_argument(*why);
   auto owned = std::make_unique<NodeFactory>(std::move(factory));
   LibraryInfo* info = nullptr;
   for (auto& l : libraries_)

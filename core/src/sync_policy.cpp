@@ -6,8 +6,6 @@ namespace percept {
 
 namespace {
 
-Timestamp saturating_add(Timestamp a, Timestamp b) { return a > kTimestampMax - b ? kTimestampMax : a + b; }
-
 class ExactSync final : public SyncPolicy {
  public:
   std::optional<InputSet> next(std::vector<InputQueue>& inputs) override {
@@ -92,11 +90,11 @@ class NearestSync final : public PrimaryDrivenSync {
   Timestamp horizon(Timestamp t) const override { return saturating_add(t, tolerance_); }
   Packet pick(InputQueue& in, Timestamp t) const override {
     // Packets older than t - tolerance can serve no later primary either.
-    while (!in.queue.empty() && in.queue.front().timestamp() < t - tolerance_) in.queue.pop_front();
+    while (!in.queue.empty() && in.queue.front().timestamp() < saturating_sub(t, tolerance_)) in.queue.pop_front();
     Packet best;
     Timestamp best_distance = kTimestampMax;
     for (const auto& p : in.queue) {
-      if (p.timestamp() > t + tolerance_) break;
+      if (p.timestamp() > saturating_add(t, tolerance_)) break;
       Timestamp d = p.timestamp() > t ? p.timestamp() - t : t - p.timestamp();
       if (d < best_distance) {  // strict: ties keep the earlier packet
         best = p;

@@ -22,7 +22,7 @@ class LevelFlag final : public Node {
   }
   void open(Context& ctx) override { threshold_db_ = ctx.param<double>("threshold_db"); }
   void process(Context& ctx) override {
-    const AudioFrame& frame = *ctx.get(kAudio);
+    const AudioFrame& frame = ctx.require(kAudio);
     double energy = 0;
     for (float s : frame.samples) energy += static_cast<double>(s) * s;
     const double rms = std::sqrt(energy / static_cast<double>(std::max<std::size_t>(1, frame.samples.size())));

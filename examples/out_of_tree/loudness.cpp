@@ -26,7 +26,7 @@ class LoudnessMeter final : public Node {
   }
   void open(Context& ctx) override { floor_db_ = ctx.param<double>("floor_db"); }
   void process(Context& ctx) override {
-    const AudioFrame& frame = *ctx.get(kAudio);
+    const AudioFrame& frame = ctx.require(kAudio);
     double energy = 0, peak = 0;
     for (float s : frame.samples) {
       energy += static_cast<double>(s) * s;

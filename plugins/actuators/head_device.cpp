@@ -41,7 +41,7 @@ class HeadDevice final : public Node {
   }
 
   void process(Context& ctx) override {
-    const HeadCommand& c = *ctx.get(kCommand);
+    const HeadCommand& c = ctx.require(kCommand);
     try {
       device_->move_to(PanTiltTarget{c.pan_deg, c.tilt_deg, c.max_rate_deg_s, max_acceleration_});
     } catch (const DeviceError& e) {

@@ -38,7 +38,7 @@ class EnergyGate final : public Node {
   }
 
   void process(Context& ctx) override {
-    const AudioFrame& f = *ctx.get(kFrames);
+    const AudioFrame& f = ctx.require(kFrames);
     const double db = energy_db(f);
     // One NaN would make the floor NaN and close the gate for good. The squares of finite floats sum
     // to a finite double (at most 2^256 each), so a non-finite energy is exactly a non-finite sample:

@@ -60,7 +60,7 @@ class GccBlock final : public Node {
 
   void process(Context& ctx) override {
     const Timestamp t = ctx.timestamp();
-    const AudioFrame& f = *ctx.get(kFrames);
+    const AudioFrame& f = ctx.require(kFrames);
     if (f.channels < 2) ctx.fail(fmt::format("needs at least 2 channels, got {} (check the source's channel selection)", f.channels));
     format_.check(ctx, f);
     check_finite(ctx, f);

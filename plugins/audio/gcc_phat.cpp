@@ -39,7 +39,7 @@ class GccPhat final : public Node {
   }
 
   void process(Context& ctx) override {
-    const AudioFrame& f = *ctx.get(kFrames);
+    const AudioFrame& f = ctx.require(kFrames);
     if (f.channels < 2) ctx.fail(fmt::format("needs at least 2 channels, got {} (check the source's channel selection)", f.channels));
     format_.check(ctx, f);
     check_finite(ctx, f);

@@ -68,7 +68,7 @@ class SrpPhat final : public Node {
   }
 
   void process(Context& ctx) override {
-    const AudioFrame& f = *ctx.get(kFrames);
+    const AudioFrame& f = ctx.require(kFrames);
     if (f.channels != geometry_.size())
       ctx.fail(fmt::format("frames have {} channels, the geometry '{}' has {} microphones (channel c is microphone c)", f.channels,
                            geometry_.name, geometry_.size()));

@@ -19,7 +19,7 @@ class SplitEstimate final : public Node {
         .output(kDirection);
   }
   void process(Context& ctx) override {
-    const FusedEstimate& e = *ctx.get(kEstimate);
+    const FusedEstimate& e = ctx.require(kEstimate);
     ctx.emit(kPosterior, ctx.timestamp(), e.posterior);
     if (!e.has_estimate()) return;
     DirectionEstimate d;

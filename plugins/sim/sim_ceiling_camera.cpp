@@ -62,7 +62,7 @@ class SimCeilingCamera final : public Node {
     if (next_ >= frames_) return ctx.stop();
     std::optional<scene::RobotCommand> command;
     if (steered_) {
-      const BaseVelocity& v = *ctx.get(kVelocity);
+      const BaseVelocity& v = ctx.require(kVelocity);
       command = scene::RobotCommand{0.0, v.speed, v.turn_rate, {}};
     }
     scene::CeilingFrame f = renderer_->render(next_, command);

@@ -54,7 +54,7 @@ class SimHeadCamera final : public Node {
 
   void process(Context& ctx) override {
     if (next_ >= frames_) return ctx.stop();
-    scene::HeadFrame f = renderer_->render(next_, pan_ + ctx.get(kPan)->pan_deg);
+    scene::HeadFrame f = renderer_->render(next_, pan_ + ctx.require(kPan).pan_deg);
     Image image;
     image.capture_time = renderer_->frame_time(next_);
     image.camera_id = "head";

@@ -99,7 +99,7 @@ class SimMicrophones final : public Node {
     f.first_sample = next_first_;
     f.channel_names = names_;
     f.samples.resize(window * sim_.audio.size());
-    if (!people_.empty()) render_following(first + window, pan_offset_ + ctx.get(kPan)->pan_deg);
+    if (!people_.empty()) render_following(first + window, pan_offset_ + ctx.require(kPan).pan_deg);
     for (std::size_t c = 0; c < sim_.audio.size(); ++c)
       for (std::size_t i = 0; i < window; ++i) f.samples[c * window + i] = sample(c, first + i);
     const Timestamp t = time_of(next_first_);

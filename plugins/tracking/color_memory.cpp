@@ -61,7 +61,7 @@ class ColorMemoryCue final : public Node, MemoryCuePorts {
     if (const auto at = confident_estimate(ctx, kEstimate, previous_time_))
       memory_->learn(patch_histogram(previous_bins_, checked_patch(ctx, *at, patch_, previous_bins_.size()), bins_.count()));
     const cv::Mat bins = hs_bin_image(bgr_of(ctx, kImage), bins_);
-    const ParticleSet& particles = *ctx.get(kParticles);
+    const ParticleSet& particles = ctx.require(kParticles);
     ParticleSet scores = particles;
     double best = 0;
     for (Particle& p : scores.particles) {

@@ -111,14 +111,14 @@ class FootPoint final : public Node {
 
   void process(Context& ctx) override {
     if (!camera_) {
-      ctx.emit(kTracks, ctx.timestamp(), *ctx.get(kTracksIn));
+      ctx.emit(kTracks, ctx.timestamp(), ctx.require(kTracksIn));
       return;
     }
-    const cv::Mat mask = ctx.get(kForeground)->pixels.input().getMat();
+    const cv::Mat mask = ctx.require(kForeground).pixels.input().getMat();
     if (mask.type() != CV_8U || mask.cols != camera_->width() || mask.rows != camera_->height())
       ctx.fail(fmt::format("input 'foreground' must be an 8-bit mask of the camera's {}x{} image, got {}x{} of type {}", camera_->width(),
                            camera_->height(), mask.cols, mask.rows, mask.type()));
-    Tracks out = *ctx.get(kTracksIn);
+    Tracks out = ctx.require(kTracksIn);
     for (Track& t : out.items)
       if (const std::optional<Silhouette> s = silhouette_of(ctx, mask, t.box)) {
         const bool walking = is_walking(ctx, t);

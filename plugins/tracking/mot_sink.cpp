@@ -37,7 +37,7 @@ class MotSink final : public Node {
                            fps_, format_seconds(ctx.timestamp())));
     last_frame_ = frame;
     std::string lines;
-    for (const Track& t : ctx.get(kTracks)->items) lines += format_mot_row(mot_row_of(frame, t)) + "\n";
+    for (const Track& t : ctx.require(kTracks).items) lines += format_mot_row(mot_row_of(frame, t)) + "\n";
     file_.write(lines);
   }
   void close(Context&) override { file_.close(); }

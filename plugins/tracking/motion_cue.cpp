@@ -131,7 +131,7 @@ class MotionCue final : public Node, CuePorts {
     cv::Mat mask = foreground(ctx, frame);
     cv::Mat integral;
     cv::integral(mask, integral, CV_32S);
-    ParticleSet scores = *ctx.get(kParticles);
+    ParticleSet scores = ctx.require(kParticles);
     const double full = ctx.param<double>("full_fraction");
     double best = 0, expected = 0;
     for (Particle& p : scores.particles) {
@@ -146,7 +146,7 @@ class MotionCue final : public Node, CuePorts {
         !scores.particles.empty() && expected / static_cast<double>(scores.particles.size()) >= ctx.param<double>("moving_fraction");
     ctx.emit(kScores, ctx.timestamp(), std::move(scores));
     ctx.emit(kMoving, ctx.timestamp(), Flag{moving});
-    ctx.emit(kForeground, ctx.timestamp(), Image{ReadOnlyMat(std::move(mask)), ctx.get(kImage)->capture_time, "foreground"});
+    ctx.emit(kForeground, ctx.timestamp(), Image{ReadOnlyMat(std::move(mask)), ctx.require(kImage).capture_time, "foreground"});
   }
 
  private:

@@ -68,9 +68,9 @@ class PfPredict final : public Node {
   }
 
   void process(Context& ctx) override {
-    const Image& image = *ctx.get(kImage);
+    const Image& image = ctx.require(kImage);
     const ImageArea area{image.pixels.cols(), image.pixels.rows()};
-    const ParticleSet& posterior = *ctx.get(kPosterior);
+    const ParticleSet& posterior = ctx.require(kPosterior);
     ParticleSet set = posterior.particles.empty() ? uniform_particles(count_, area, robot_, rng_) : posterior;
     const double dt = previous_ ? ns_to_seconds(ctx.timestamp() - *previous_) : 0.0;
     previous_ = ctx.timestamp();

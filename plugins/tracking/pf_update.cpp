@@ -74,8 +74,8 @@ class PfUpdate final : public Node {
   }
 
   void process(Context& ctx) override {
-    const ParticleSet& predicted = *ctx.get(kPredicted);
-    const ParticleSet& scored = *ctx.get(kWeights);
+    const ParticleSet& predicted = ctx.require(kPredicted);
+    const ParticleSet& scored = ctx.require(kWeights);
     if (predicted.particles.empty()) ctx.fail("the predicted particle set is empty: pf_predict needs `particles` >= 1");
     if (scored.particles.size() != predicted.particles.size())
       ctx.fail(fmt::format("'weights' has {} particles but 'predicted' has {}: connect the cue or sigma_pi that scored these particles",

@@ -54,7 +54,7 @@ class ShapeMemoryCue final : public Node, MemoryCuePorts {
       memory_->learn(previous_, checked_patch(ctx, *at, patch_, frame.size()));
     FrameKeypoints keypoints = detect_keypoints(*orb_, gray);
     memory_->match(keypoints, frame.size());
-    ParticleSet scores = *ctx.get(kParticles);
+    ParticleSet scores = ctx.require(kParticles);
     const double full = ctx.param<double>("full_matches");
     double best = 0;
     for (Particle& p : scores.particles) {

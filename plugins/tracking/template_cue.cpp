@@ -58,7 +58,7 @@ class TemplateCue final : public Node, CuePorts {
     if (frame.cols != camera_->width() || frame.rows != camera_->height())
       ctx.fail(fmt::format("the frame is {}x{}, but parameter 'camera' is calibrated for {}x{}", frame.cols, frame.rows, camera_->width(),
                            camera_->height()));
-    ParticleSet scores = *ctx.get(kParticles);
+    ParticleSet scores = ctx.require(kParticles);
     const double height = ctx.param<double>("plane_height");
     double best = 0;
     for (Particle& p : scores.particles) {

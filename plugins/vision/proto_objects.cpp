@@ -63,7 +63,7 @@ class ProtoObjects final : public Node {
   }
 
   void process(Context& ctx) override {
-    const Image& image = *ctx.get(kImage);
+    const Image& image = ctx.require(kImage);
     check_image(ctx, image, kImage.name, true);
     Frame frame{ctx.timestamp(), {image.pixels.cols(), image.pixels.rows()}, segmenter_.segment(image.pixels.input())};
     if (calibrated_) return emit(ctx, std::move(frame));

@@ -65,6 +65,22 @@ TEST(Registry, OneBrokenLibraryDoesNotStopTheOthers) {
   EXPECT_NE(r.find("accumulate"), nullptr);
 }
 
+// A default its own declaration refuses would reach open() unchecked: the node is refused at
+// registration, naming the node type, the parameter and why.
+TEST(Registry, RefusesANodeWhoseDefaultBreaksItsOwnRange) {
+  Registry r;
+  const NodeContract contract = NodeContract("bad_default", "declares a period of 0 s that must be > 0")
+                                    .param(ParamSpec::real("period", "").defaults_to(0.0).greater_than(0).in_unit("s"));
+  try {
+    r.add(NodeFactory{contract, [] { return std::unique_ptr<Node>(); }});
+    FAIL() << "a default outside its range was registered";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("node type 'bad_default' declares a default for parameter 'period'"));
+    EXPECT_THAT(e.what(), HasSubstr("value 0 is out of range: expected a number > 0 (s)"));
+  }
+  EXPECT_EQ(r.find("bad_default"), nullptr);
+}
+
 TEST(Registry, MissingFileIsReportedWithTheLoaderMessage) {
   Registry r;
   EXPECT_FALSE(r.load_library("/nonexistent/libpercept_nothing.so"));

@@ -412,6 +412,21 @@ TEST(PfNodes, EmptyPredictedSetIsAnError) {
   }
 }
 
+// Under the default `exact` sync, inputs stamped differently give input sets with one of them
+// missing: the run fails naming the port and the time (it crashed before `require`).
+TEST(PfNodes, WeightsStampedDifferentlyFromThePredictionAreAnError) {
+  NodeHarness h("pf_update");
+  h.feed("predicted", seconds_to_ns(0.5), particles_at({{1, 1}, {2, 2}}));
+  h.feed("weights", seconds_to_ns(0.6), particles_at({{1, 1}, {2, 2}}));
+  try {
+    h.run();
+    FAIL() << "a set without weights was accepted";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("input 'weights' has no packet at t = 0.5 s"));
+    EXPECT_THAT(e.what(), HasSubstr("policy: nearest"));
+  }
+}
+
 // Two frames of pf_update. First 16 particles on A and 4 on B, those on B weighing a quarter: a
 // track on A with 16/17 of the weight in its box. Then half the particles on A and half on B, equally
 // weighted, while another filter's track of the given confidence covers A. Returns the second estimate.

@@ -35,6 +35,19 @@ TEST(Parameters, RangesAreCheckedIncludingExclusiveLowerBounds) {
   EXPECT_THAT(check_param(list, std::vector<double>{0.5, 2.0}).value_or(""), HasSubstr("value 2 is out of range"));
 }
 
+// Nodes read integers as int: 2^32 + 16000 would otherwise arrive as 16000.
+TEST(Parameters, IntegersBeyond32BitsAreRefused) {
+  auto rate = ParamSpec::integer("expect_rate", "").at_least(0);
+  EXPECT_FALSE(check_param(rate, std::int64_t{2147483647}).has_value());
+  EXPECT_THAT(check_param(rate, std::int64_t{4294983296}).value_or(""),
+              HasSubstr("value 4294983296 does not fit a 32-bit integer (-2147483648 to 2147483647): expected an integer >= 0"));
+  auto unbounded = ParamSpec::integer("n", "");
+  EXPECT_THAT(check_param(unbounded, std::int64_t{-2147483649}).value_or(""), HasSubstr("value -2147483649 does not fit a 32-bit integer"));
+  auto list = ParamSpec::integer_list("channels", "");
+  EXPECT_THAT(check_param(list, std::vector<std::int64_t>{0, 1, std::int64_t{1} << 40}).value_or(""),
+              HasSubstr("does not fit a 32-bit integer"));
+}
+
 TEST(Parameters, ChoicesAndBooleans) {
   auto window = ParamSpec::choice("window", {"hann", "hamming", "rect"}, "window function");
   EXPECT_FALSE(check_param(window, std::string("hann")).has_value());

@@ -437,6 +437,8 @@ nodes:
 TEST_F(Validation, UndeclaredCyclePrintsTheCycle) {
   // acc reads jit, jit reads acc, and neither connection is a back-edge. The search enters the cycle
   // at acc (the first node of it in file order) and closes it at jit, whose key is line 9, column 3.
+  // The fix marks acc's `previous`, which declares an initial value; marking jit's only input would
+  // leave jit fed by a back-edge alone.
   Diagnostics diag = Check(R"yaml(pipeline: p
 nodes:
   src:
@@ -450,7 +452,56 @@ nodes:
     inputs: {in: acc.sum}
 )yaml");
   ExpectOnly(diag, 9, 3, {"cycle without a back-edge: acc <- jit <- acc"},
-             {"`in: {from: acc.sum, back_edge: true}` under nodes.jit.inputs", "or remove the cycle"});
+             {"`previous: {from: jit.out, back_edge: true}` under nodes.acc.inputs", "or remove the cycle"});
+}
+
+TEST_F(Validation, ASyncPrimaryOnABackEdgeCannotDriveTheNode) {
+  // Line 9: `    sync: {policy: latest, primary: previous}`; the map starts at column 11. A back-edge
+  // holds only the latest value before each set, so no set would ever form.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  acc:
+    type: accumulate
+    inputs: {x: src.out, previous: {from: acc.sum, back_edge: true}}
+    sync: {policy: latest, primary: previous}
+)yaml");
+  ExpectOnly(diag, 9, 11, {"sync primary 'previous' of node 'acc' (accumulate) is a back-edge", "cannot drive the node"},
+             {"name a connected input without `back_edge: true` as `primary`"});
+}
+
+TEST_F(Validation, AnInfiniteSyncToleranceIsRefused) {
+  // Line 8: `    sync: {policy: nearest, tolerance: .inf}`; the map starts at column 11.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  both:
+    type: pair
+    sync: {policy: nearest, tolerance: .inf}
+    inputs: {a: src.out}
+)yaml");
+  ExpectOnly(diag, 8, 11, {"sync tolerance of node 'both' is inf s"}, {"give a finite tolerance in seconds from 0 to 9.2e+09"});
+}
+
+TEST_F(Validation, ANodeFedOnlyThroughBackEdgesWouldNeverRun) {
+  // Line 6 is thin's key (column 3). Its one input is a back-edge that closes no cycle: no input set
+  // would ever form, and every output downstream would stay empty.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: {from: src.out, back_edge: true}}
+    params: {period: 0.5}
+)yaml");
+  ExpectOnly(diag, 6, 3, {"node 'thin' (throttle) is fed only through back-edges (in), so it would never run"},
+             {"connect an input of the node without `back_edge: true`"});
 }
 
 TEST_F(Validation, UndefinedVariableSuggestsNearestVariable) {

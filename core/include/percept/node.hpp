@@ -53,8 +53,8 @@
 // Input sets. Which packets of several inputs belong together is the pipeline's choice of sync
 // policy (`sync:` in YAML, see runtime/sync_policy.hpp): exact timestamps, nearest within a
 // tolerance, or the latest value held. ctx.get(kPort) is nullptr when a port has no packet in
-// the current set. An input on a back-edge always sees the latest value strictly before the
-// current timestamp, or its declared initial value.
+// the current set; ctx.require(kPort) is the payload, or a clear failure when there is none. An input on a back-edge always sees the latest
+// value strictly before the current timestamp, or its declared initial value.
 //
 // Threading. A node's methods are never called concurrently with each other; different nodes may
 // run on different threads. Payloads are immutable and shared: never cast away const.
@@ -191,6 +191,13 @@ class Context {
     const Packet& p = input(port.name);
     return p.empty() ? nullptr : &p.get<T>();
   }
+  // The payload on `port` when the node cannot go on without it: a failure naming the port and the
+  // time when the set has none (streams stamped differently under the default `exact` sync).
+  template <class T>
+  const T& require(const Input<T>& port) const {
+    if (const T* value = get(port)) return *value;
+    fail(missing_input_message(port.name));
+  }
 
   virtual void emit(std::string_view port, Packet packet) = 0;
   template <class T>
@@ -214,6 +221,9 @@ class Context {
   virtual CloseReason close_reason() const = 0;
 
   [[noreturn]] void fail(const std::string& message) const { throw NodeError(message); }
+
+ private:
+  std::string missing_input_message(std::string_view port) const;
 };
 
 class Node {

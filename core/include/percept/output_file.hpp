@@ -42,7 +42,8 @@ class OutputFile {
   std::chrono::steady_clock::time_point stored_at_{};
 };
 
-// Writes `content` as the whole of `path` (folder created); throws NodeError naming the path.
+// Writes `content` as the whole of `path` (folder created), all at once: a reader sees the old file
+// or the new one, never part of it. Throws NodeError naming the path.
 void write_text_file(const std::string& path, std::string_view content);
 
 }  // namespace percept

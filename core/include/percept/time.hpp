@@ -22,6 +22,10 @@ inline constexpr double kLargestSeconds = 9.2e9;
 constexpr Timestamp seconds_to_ns(double s) { return static_cast<Timestamp>(s * 1e9 + (s >= 0 ? 0.5 : -0.5)); }
 constexpr double ns_to_seconds(Timestamp t) { return static_cast<double>(t) * 1e-9; }
 
+// a + b and a - b for a span b >= 0, held at the ends of the range instead of overflowing.
+constexpr Timestamp saturating_add(Timestamp a, Timestamp b) { return a > kTimestampMax - b ? kTimestampMax : a + b; }
+constexpr Timestamp saturating_sub(Timestamp a, Timestamp b) { return a < kTimestampMin + b ? kTimestampMin : a - b; }
+
 // Exact decimal seconds ("1.25", "0.000000001"): no rounding, so text outputs are reproducible.
 std::string format_seconds(Timestamp t);
 
