@@ -17,6 +17,9 @@ namespace percept::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitInvalid = 2;
+// A run on files stopped by a signal before its inputs ended (128 + SIGINT, as shells report it):
+// its outputs are complete up to the stop, but they are not the whole run's.
+inline constexpr int kExitInterrupted = 130;
 
 struct PipelineArgs {
   std::string path;

@@ -8,46 +8,11 @@
 #include <thread>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "percept/runtime/diagnostics.hpp"
 #include "recording.hpp"
 #include "simulate.hpp"
-
-namespace {
-
-// CLI11's NonNegativeNumber names the range up to DBL_MAX in 309 digits; this says what is wanted.
-const CLI::Validator kWholeNumberAtLeastZero(
-    [](std::string& text) {
-      std::size_t used = 0;
-      long long value = -1;
-      try {
-        value = std::stoll(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      return used == text.size() && value >= 0 ? std::string() : "'" + text + "' is not a whole number of 0 or more";
-    },
-    "INT>=0");
-
-// CLI11's PositiveNumber has the same 309-digit bound.
-const CLI::Validator kGreaterThanZero(
-    [](std::string& text) {
-      std::size_t used = 0;
-      double value = 0;
-      try {
-        value = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      return used == text.size() && value > 0 && std::isfinite(value) ? std::string() : "'" + text + "' is not a number greater than 0";
-    },
-    "NUMBER>0");
-
-// An empty folder name would silently mean the default one.
-const CLI::Validator kNotEmpty([](std::string& text) { return text.empty() ? std::string("an empty name; give a folder") : std::string(); },
-                               "FOLDER");
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace percept::cli;
@@ -128,7 +93,7 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--set", compare.pipeline.sets, "name=value or node.param=value for every run")->take_all();
   compare_cmd->add_option("--out", compare.pipeline.out, "the output folder (default out/compare-<pipeline name>)")->check(kNotEmpty);
   compare_cmd->add_option("--resamples", compare.resamples, "bootstrap resamples")->check(CLI::Range(100, 1000000))->capture_default_str();
-  compare_cmd->add_option("--seed", compare.seed, "bootstrap seed")->capture_default_str();
+  compare_cmd->add_option("--seed", compare.seed, "bootstrap seed")->check(kWholeNumberAtLeastZero)->capture_default_str();
   compare_cmd
       ->add_option("--seed-offsets", compare.seed_offsets,
                    "run every variant once per offset (percept run --seed-offset), pooling the runs of each recording, e.g. 0,10,20")

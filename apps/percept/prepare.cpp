@@ -27,25 +27,37 @@ bool request_of(const PipelineArgs& args, PipelineRequest& request) {
   return true;
 }
 
-// The files the nodes will read (parameters declared with ParamSpec::existing_path, and sources
-// whose value names a file) that are not there, each at the YAML position of its value (of its node when the value is the default).
+// The files the nodes will read (parameters declared with ParamSpec::existing_file, and sources
+// whose value names a file) that are not there or are folders, each at the YAML position of
+// its value (of its node when the value is the default), with where a substituted value came from.
 Diagnostics missing_inputs(const PreparedPipeline& p) {
   Diagnostics missing;
   for (const GraphNode& node : p.graph.nodes)
     for (const ParamSpec& spec : node.contract().params()) {
       if (!spec.must_exist) continue;
       const auto* path = std::get_if<std::string>(&node.params.value(spec.name));
+      if (path == nullptr || path->empty() || (spec.names_a_file && !spec.names_a_file(*path))) continue;
       std::error_code ec;
-      if (path == nullptr || path->empty() || (spec.names_a_file && !spec.names_a_file(*path)) || std::filesystem::exists(*path, ec))
-        continue;
+      const auto status = std::filesystem::status(*path, ec);
+      std::string problem;
+      if (!std::filesystem::exists(status))
+        problem = "does not exist";
+      else if (std::filesystem::is_directory(status) && !spec.may_be_folder)
+        problem = "is a folder, not a file";
+      if (problem.empty()) continue;
       SourceLocation where = node.where;
+      std::string origin;
       for (const NodeSpec& n : p.loaded.nodes)
         if (n.name == node.name)
           for (const ParamText& t : n.params)
-            if (t.name == spec.name) where = t.where;
-      missing.error(
-          where, fmt::format("parameter '{}' of node '{}' ({}): '{}' does not exist", spec.name, node.name, node.contract().type(), *path),
-          fmt::format("{}: {} (relative paths are taken from the folder percept runs in)", spec.name, spec.doc));
+            if (t.name == spec.name) {
+              where = t.where;
+              origin = t.origin;
+            }
+      missing.error(where,
+                    fmt::format("parameter '{}' of node '{}' ({}): '{}' {}{}", spec.name, node.name, node.contract().type(), *path, problem,
+                                origin.empty() ? "" : " (" + origin + ")"),
+                    fmt::format("{}: {} (relative paths are taken from the folder percept runs in)", spec.name, spec.doc));
     }
   return missing;
 }

@@ -1,7 +1,9 @@
 // `percept run`: loads, validates and runs a pipeline; progress on stderr, a per-node table at the
-// end and summary.json in the output folder. SIGINT/SIGTERM/SIGHUP stop the sources and let the graph drain
-// so every sink closes its files (exit 0, summary.json says "interrupted": true: a graceful stop is how
-// a live pipeline ends); a second signal more than a second later aborts at once (exit 130).
+// end and summary.json in the output folder. SIGINT/SIGTERM/SIGHUP stop the sources (on files each
+// reads on to where the furthest had got, so all streams end at one time) and let the graph drain so
+// every sink closes its files; summary.json says "interrupted": true. The exit code is then 130 on
+// files (the outputs are complete up to the stop, not the whole run's) and 0 with --live (a stop is
+// how a live pipeline ends). A second signal more than a second later aborts at once (exit 130).
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -42,6 +44,8 @@ void on_signal(int) {
   }
   g_first_signal = now;
   g_stopping = 1;
+  static constexpr char kNotice[] = "\nstopping: the nodes are closing their outputs (a second Ctrl-C aborts at once)\n";
+  [[maybe_unused]] const auto written = write(STDERR_FILENO, kNotice, sizeof kNotice - 1);  // async-signal-safe
   if (Executor* executor = g_executor.load()) executor->request_stop();
 }
 
@@ -184,7 +188,7 @@ int run_pipeline(const RunArgs& args) {
     fmt::print("{} in {:.2f} s{}; outputs in {}\n", p.loaded.file.name, summary.wall_seconds, summary.interrupted ? " (interrupted)" : "",
                out_dir.string());
   }
-  return kExitOk;
+  return summary.interrupted && !args.live ? kExitInterrupted : kExitOk;
 }
 
 }  // namespace percept::cli

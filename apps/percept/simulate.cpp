@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "scene/audio_dataset.hpp"
 #include "scene/ksera_dataset.hpp"
@@ -26,7 +27,8 @@ SimulateCommand::SimulateCommand(CLI::App& app) {
   cmd_ = app.add_subcommand("simulate", "simulate a scene file into a recording folder, or build a data set of them");
   cmd_->add_option("scene", scene_, "the scene file (docs/scenes.md)");
   cmd_->add_option("--out", out_, "the recording folder (or the data set's folder) to write")->required();
-  seed_option_ = cmd_->add_option("--seed", seed_, "random seed (default: the scene's `seed`; data sets: 1)");
+  seed_option_ =
+      cmd_->add_option("--seed", seed_, "random seed (default: the scene's `seed`; data sets: 1)")->check(kWholeNumberAtLeastZero);
   cmd_->add_option("--dataset", dataset_, "build a data set instead of one scene")->check(CLI::IsMember({"audio", "speaker", "ksera"}));
   cmd_->add_flag("--quick", quick_, "with --dataset: a small subset of every cell, for CI tests");
   jobs_ = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -2,7 +2,9 @@
 // runs the pipeline exactly as `percept run` does, once per recording folder of DIR/train (sorted by
 // name, so the tables are reproducible), with `--set input=<recording>`. Every likelihood_trainer
 // node of the pipeline writes the same table file, starting afresh on the first recording and
-// accumulating on the others, and records the data set, the code revision and this command.
+// accumulating on the others, and records the data set, the code revision and this command. The
+// tables grow in the output folder and replace `--tables` (and its heat maps) only once every
+// recording has run: an interrupted or failed training leaves the tables it would replace as they were.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -44,6 +46,20 @@ std::optional<std::vector<std::filesystem::path>> dataset_recordings(const std::
 }
 
 namespace {
+
+// The files a likelihood_trainer writes for the table file `tables`: it and its two heat maps.
+std::vector<std::filesystem::path> table_files(const std::filesystem::path& tables) {
+  const std::filesystem::path stem = std::filesystem::path(tables).replace_extension();
+  return {tables, stem.string() + "_audio.png", stem.string() + "_vision.png"};
+}
+
+// Copies `from` over `to` all at once (beside it, then renamed), across file systems too.
+void replace_file(const std::filesystem::path& from, const std::filesystem::path& to) {
+  if (to.has_parent_path()) std::filesystem::create_directories(to.parent_path());
+  const std::filesystem::path part = to.string() + ".part";
+  std::filesystem::copy_file(from, part, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::rename(part, to);
+}
 
 // A row without samples is a true bin the training never saw the speaker in: the rules then read it
 // as flat (their smoothing), which is a table of less use than it looks.
@@ -99,6 +115,9 @@ int train_pipeline(const TrainArgs& args) {
       fmt::format("percept train {}{} --dataset {}{}", base.path, base.variant.empty() ? "" : " --variant " + base.variant, args.dataset,
                   args.split == "train" ? "" : " --split " + args.split);
 
+  const std::filesystem::path working = std::filesystem::path(base.out) / "training" / std::filesystem::path(tables).filename();
+  std::error_code ec;
+  for (const auto& f : table_files(working)) std::filesystem::remove(f, ec);
   for (std::size_t i = 0; i < recordings->size(); ++i) {
     const std::filesystem::path& rec = (*recordings)[i];
     RunArgs run;
@@ -106,7 +125,7 @@ int train_pipeline(const TrainArgs& args) {
     run.pipeline.out = (std::filesystem::path(base.out) / "runs" / rec.filename()).string();
     run.pipeline.sets.push_back("input=" + rec.string());
     for (const auto& t : trainers) {
-      run.pipeline.sets.push_back(t + ".path=" + tables);
+      run.pipeline.sets.push_back(t + ".path=" + working.string());
       run.pipeline.sets.push_back(t + ".accumulate=" + std::string(i == 0 ? "false" : "true"));
       run.pipeline.sets.push_back(t + ".dataset=" + args.dataset);
       run.pipeline.sets.push_back(t + ".recording=" + args.split + "/" + rec.filename().string());
@@ -116,7 +135,20 @@ int train_pipeline(const TrainArgs& args) {
     run.threads = args.threads;
     run.quiet = true;
     fmt::print(stderr, "[{}/{}] {}\n", i + 1, recordings->size(), rec.string());
-    if (const int code = run_pipeline(run); code != kExitOk) return code;
+    if (const int code = run_pipeline(run); code != kExitOk) {
+      fmt::print(stderr, "training stopped at recording {} of {}{}: {} was not changed\n", i + 1, recordings->size(),
+                 code == kExitInterrupted ? " (interrupted)" : "", tables);
+      return code;
+    }
+  }
+  try {
+    const auto from = table_files(working), to = table_files(tables);
+    for (std::size_t k = 0; k < from.size(); ++k)
+      if (std::filesystem::exists(from[k])) replace_file(from[k], to[k]);
+  } catch (const std::filesystem::filesystem_error& e) {
+    fmt::print(stderr, "error: cannot write the trained tables to '{}': {}; they are in '{}'\n", tables, e.code().message(),
+               working.string());
+    return kExitFailure;
   }
   fmt::print("trained on {} recording{} of {}: {} (heat maps next to it)\n", recordings->size(), recordings->size() == 1 ? "" : "s",
              (std::filesystem::path(args.dataset) / args.split).string(), tables);

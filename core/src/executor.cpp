@@ -104,6 +104,7 @@ struct NodeRuntime {
   std::vector<Emission> emissions;
   std::vector<std::pair<int, Timestamp>> advances;
   std::vector<Packet> spare_packets;
+  std::vector<Timestamp> output_bounds;  // each output's bound when the current task began (earliest_stamp)
 };
 
 // Port names are a few characters long: a byte loop is cheaper than a call to memcmp.
@@ -123,6 +124,9 @@ class TaskContext final : public Context {
       : emissions(n.emissions), advances(n.advances), n_(n), timestamp_(t), inputs_(std::move(inputs)), opening_(opening) {
     emissions.clear();
     advances.clear();
+    // Made under the executor's lock: the node may read it unlocked.
+    n.output_bounds.resize(n.outputs.size());
+    for (std::size_t i = 0; i < n.outputs.size(); ++i) n.output_bounds[i] = n.outputs[i].bound;
   }
   ~TaskContext() override {
     emissions.clear();
@@ -143,6 +147,13 @@ class TaskContext final : public Context {
   bool connected(std::string_view port) const override { return n_.spec->inputs[static_cast<std::size_t>(input_index(port))].has_value(); }
   void emit(std::string_view port, Packet packet) override { emissions.push_back(Emission{output_index(port), std::move(packet)}); }
   void advance_bound(std::string_view port, Timestamp next) override { advances.emplace_back(output_index(port), next); }
+  Timestamp earliest_stamp(std::string_view port) const override {
+    const auto i = static_cast<std::size_t>(output_index(port));
+    Timestamp earliest = n_.output_bounds[i];
+    for (const auto& e : emissions)
+      if (static_cast<std::size_t>(e.port) == i) earliest = std::max(earliest, saturating_add(e.packet.timestamp(), 1));
+    return earliest;
+  }
   void set_output_lag(Timestamp lag) override {
     if (!opening_) throw std::logic_error("set_output_lag() may only be called in open()");
     if (lag < 0) throw std::logic_error("set_output_lag() takes a lag >= 0");
@@ -224,7 +235,8 @@ struct Executor::State {
   std::string error;
   Timestamp drain_until = kTimestampMin;  // after a failure: sources read packets up to this time
   bool interrupted = false;
-  bool aborted = false;  // the scheduler itself failed: every worker stops
+  Timestamp stop_at = kTimestampMin;  // after a stop request: sources read packets up to this time
+  bool aborted = false;               // the scheduler itself failed: every worker stops
   const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
   State(const Graph& g, const ExecutorOptions& o, const std::atomic<bool>& stop) : graph(g), options(o), stop_requested(stop) {
@@ -363,6 +375,21 @@ struct Executor::State {
   }
 
   // The earliest timestamp a source may still emit.
+  bool any_source_open() const {
+    return std::any_of(sources.begin(), sources.end(), [&](int i) { return nodes[static_cast<std::size_t>(i)].phase == Phase::kOpen; });
+  }
+
+  // Where the furthest open source has got (kTimestampMin when none has emitted).
+  Timestamp furthest_source_time() const {
+    Timestamp furthest = kTimestampMin;
+    for (int i : sources) {
+      const NodeRuntime& n = nodes[static_cast<std::size_t>(i)];
+      const Timestamp bound = source_bound(n);
+      if (n.phase == Phase::kOpen && bound != kTimestampMax) furthest = std::max(furthest, bound);
+    }
+    return furthest;
+  }
+
   static Timestamp source_bound(const NodeRuntime& n) {
     if (n.outputs.empty()) return kTimestampMin;
     Timestamp bound = kTimestampMax;
@@ -503,17 +530,21 @@ struct Executor::State {
       }
       if (n.inputs.empty() || n.policy->exhausted(n.inputs)) return Task{TaskKind::kClose, v, {}};
     }
+    if (stop_requested.load() && !interrupted && error.empty() && any_source_open()) {
+      interrupted = true;
+      stop_at = options.live ? kTimestampMin : furthest_source_time();
+    }
     int best = -1;
     bool best_throttled = true;
     for (int i : sources) {
       NodeRuntime& n = nodes[static_cast<std::size_t>(i)];
       if (n.running || n.phase != Phase::kOpen) continue;
       // After a node failed, every source reads on to the time of the failure and no further, and
-      // the graph drains: each output holds all that the data up to that time gives.
-      if (n.stopped || stop_requested.load() || (!error.empty() && (n.failed || source_bound(n) > drain_until))) {
-        if (!n.stopped && error.empty()) interrupted = true;
+      // the graph drains: each output holds all that the data up to that time gives. When a run on
+      // files is stopped, every source reads on to where the furthest one had got, so that all
+      // streams end at one time (a device stops at once: it may never reach that time).
+      if (n.stopped || (interrupted && source_bound(n) >= stop_at) || (!error.empty() && (n.failed || source_bound(n) > drain_until)))
         return Task{TaskKind::kClose, i, {}};
-      }
       if (blocked(n)) continue;
       if (!back_edges_complete(n, source_bound(n))) continue;  // its controls are not settled yet
       const bool throttled = source_throttled(n);

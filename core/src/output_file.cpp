@@ -118,10 +118,15 @@ void write_text_file(const std::string& path, std::string_view content) {
   // Written beside and renamed over `path`: a process killed mid-write leaves the old file or none,
   // never half of one.
   const std::string part = path + ".part";
-  OutputFile out(part);
-  out.write(content);
-  out.close();
   std::error_code ec;
+  try {
+    OutputFile out(part);
+    out.write(content);
+    out.close();
+  } catch (const NodeError&) {
+    std::filesystem::remove(part, ec);  // a full disk leaves no stray half file
+    throw;
+  }
   std::filesystem::rename(part, path, ec);
   if (ec) {
     std::filesystem::remove(part, ec);

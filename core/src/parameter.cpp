@@ -116,7 +116,7 @@ std::string ParamSpec::expectation() const {
     case ParamType::kString:
       return "a string";
     case ParamType::kPath:
-      return must_exist ? "an existing file or folder" : "a file or folder path";
+      return must_exist ? (may_be_folder ? "an existing file or folder" : "an existing file") : "a file or folder path";
     case ParamType::kStringList:
       return "a list of strings";
     case ParamType::kInt:

@@ -222,7 +222,10 @@ class Parser : public YamlReader {
     Yaml nodes = root["nodes"];
     if (!nodes)
       diag_.error(at(root, ""), "the pipeline has no `nodes`", "add a `nodes:` map naming each node, its type, params and inputs");
-    else if (check_map(nodes, "nodes", {}, "`nodes`"))
+    else if (check_map(nodes, "nodes", {}, "`nodes`") && nodes.size() == 0)
+      diag_.error(at(nodes, "nodes"), "the pipeline's `nodes` map is empty, so it would do nothing",
+                  "name each node under `nodes:` with its type, params and inputs");
+    else if (nodes.IsMap())
       for (auto it = nodes.begin(); it != nodes.end(); ++it) {
         const std::string name = it->first.Scalar();
         if (std::any_of(out.nodes.begin(), out.nodes.end(), [&](const NodeSpec& s) { return s.name == name; })) continue;

@@ -121,8 +121,10 @@ class HeadController final : public Node {
     HeadCommand hold;
     hold.pan_deg = *pan_;
     hold.max_rate_deg_s = max_rate_;
-    ctx.emit(kCommand, std::max({next_command_, next_estimate_ + latency_, last_pan_time_ + 1}), hold);
-    ctx.emit(kDecision, std::max(last_decision_ + 1, last_pan_time_ + 1), Event{"hold", fmt::format("final hold at {:.2f}°", *pan_)});
+    // After a stop the inputs may have moved on past the last set: no earlier than promised downstream.
+    ctx.emit(kCommand, std::max({next_command_, next_estimate_ + latency_, last_pan_time_ + 1, ctx.earliest_stamp(kCommand)}), hold);
+    ctx.emit(kDecision, std::max({last_decision_ + 1, last_pan_time_ + 1, ctx.earliest_stamp(kDecision)}),
+             Event{"hold", fmt::format("final hold at {:.2f}°", *pan_)});
   }
 
  private:

@@ -31,7 +31,7 @@ NodeContract AlsaSource::contract() {
       .output(kFrames)
       .output(kEvents)
       .param(ParamSpec::text("device", "ALSA PCM name (`arecord -L` lists them)").defaults_to("default"))
-      .param(ParamSpec::existing_path("alsa_config", "an ALSA configuration file defining the device; empty: the system's").defaults_to(""))
+      .param(ParamSpec::existing_file("alsa_config", "an ALSA configuration file defining the device; empty: the system's").defaults_to(""))
       .param(ParamSpec::integer("rate", "sample rate, exactly").defaults_to(16000).range(1000, 384000).in_unit("Hz"))
       .param(ParamSpec::integer("channels", "channels to capture, exactly").defaults_to(2).range(1, 64))
       .param(ParamSpec::choice("format", {"s16", "s32", "float"}, "sample format on the device (little-endian)").defaults_to("s16"))

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "percept/node.hpp"
+#include "percept/period_clock.hpp"
 #include "percept/plugin.hpp"
 
 namespace percept::audio {
@@ -30,29 +31,25 @@ class DoaHistogram final : public Node {
   }
 
   void open(Context& ctx) override {
-    period_ = seconds_to_ns(ctx.param<double>("period"));
+    clock_ = PeriodClock(seconds_to_ns(ctx.param<double>("period")));
     empty_ = AngleHistogram::uniform(ctx.param<int>("bins"), ctx.param<double>("min_deg"), ctx.param<double>("max_deg"));
     if (empty_.edges_deg.front() >= empty_.edges_deg.back()) ctx.fail("min_deg must be below max_deg");
     by_confidence_ = ctx.param<std::string>("weighting") == "confidence";
     current_ = empty_;
     // A period's histogram is emitted when the first window of a later period arrives, up to one
     // period after the period's end.
-    ctx.set_output_lag(period_);
+    ctx.set_output_lag(clock_.period());
   }
 
   void process(Context& ctx) override {
     const Timestamp t = ctx.timestamp();
-    const Timestamp start = t - t % period_;
-    if (!started_) {
-      period_end_ = start + period_;
-      started_ = true;
-    }
-    if (t >= period_end_ + period_)
+    clock_.start_at(t);
+    if (clock_.skips_periods(t))
       ctx.fail(
           fmt::format("no estimate for more than one period before t = {} s: the histogram of the period ending at {} s can no "
                       "longer be stamped in order (the input must carry one estimate per window)",
-                      format_seconds(t), format_seconds(period_end_)));
-    while (t >= period_end_) flush(ctx);
+                      format_seconds(t), format_seconds(clock_.end())));
+    while (clock_.ended_by(t)) flush(ctx);
     const DirectionEstimate* d = ctx.get(kDirection);
     const Flag* voice = ctx.get(kVoice);
     const bool accepted = d != nullptr && (!ctx.connected(kVoice.name) || (voice != nullptr && voice->value));
@@ -69,7 +66,7 @@ class DoaHistogram final : public Node {
   }
 
   void close(Context& ctx) override {
-    if (started_) flush(ctx);
+    if (clock_.started() && PeriodClock::may_emit_partial(ctx)) flush(ctx);
   }
 
  private:
@@ -82,14 +79,14 @@ class DoaHistogram final : public Node {
     } else {
       current_ = empty_;  // explicit "no evidence"
     }
-    ctx.emit(kHistogram, period_end_, current_);
+    ctx.emit(kHistogram, clock_.end(), current_);
     current_ = empty_;
     seen_any_ = false;
-    period_end_ += period_;
+    clock_.advance();
   }
 
-  Timestamp period_ = kNanosPerSecond, period_end_ = 0;
-  bool started_ = false, seen_any_ = false, by_confidence_ = false;
+  PeriodClock clock_;
+  bool seen_any_ = false, by_confidence_ = false;
   AngleHistogram empty_, current_;
 };
 

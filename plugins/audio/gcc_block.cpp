@@ -20,6 +20,7 @@
 #include "gcc.hpp"
 #include "gcc_params.hpp"
 #include "percept/node.hpp"
+#include "percept/period_clock.hpp"
 #include "percept/plugin.hpp"
 
 namespace percept::audio {
@@ -46,7 +47,7 @@ class GccBlock final : public Node {
   void open(Context& ctx) override {
     options_ = gcc_options_from(ctx);
     pair_ = pair_geometry_from(ctx);
-    period_ = seconds_to_ns(ctx.param<double>("period"));
+    clock_ = PeriodClock(seconds_to_ns(ctx.param<double>("period")));
     likelihood_ = ctx.param<std::string>("histogram") == "likelihood";
     empty_ = AngleHistogram::uniform(ctx.param<int>("bins"), ctx.param<double>("min_deg"), ctx.param<double>("max_deg"));
     if (empty_.edges_deg.front() >= empty_.edges_deg.back()) ctx.fail("min_deg must be below max_deg");
@@ -55,7 +56,7 @@ class GccBlock final : public Node {
       empty_.observed[static_cast<std::size_t>(b)] =
           empty_.edges_deg[static_cast<std::size_t>(b) + 1] > 0.0 && empty_.edges_deg[static_cast<std::size_t>(b)] < 180.0 ? 1 : 0;
     // A block is emitted when the first window of a later block arrives, up to one period after its end.
-    ctx.set_output_lag(period_);
+    ctx.set_output_lag(clock_.period());
   }
 
   void process(Context& ctx) override {
@@ -73,14 +74,14 @@ class GccBlock final : public Node {
         ctx.fail(e.what());
       }
       sum_.assign(gcc_->bins(), {0.0, 0.0});
-      block_end_ = t - t % period_ + period_;
+      clock_.start_at(t);
     }
-    if (t >= block_end_ + period_)
+    if (clock_.skips_periods(t))
       ctx.fail(
           fmt::format("no window for more than one block before t = {} s: the block ending at {} s can no longer be stamped in order "
                       "(the input must carry one frame per window)",
-                      format_seconds(t), format_seconds(block_end_)));
-    while (t >= block_end_) flush(ctx);
+                      format_seconds(t), format_seconds(clock_.end())));
+    while (clock_.ended_by(t)) flush(ctx);
     const Flag* voice = ctx.get(kVoice);
     if (ctx.connected(kVoice.name) && (voice == nullptr || !voice->value)) return;
     gcc_->analyze({f.channel(0), f.channel(1)}, ns_to_seconds(t));
@@ -90,7 +91,7 @@ class GccBlock final : public Node {
   }
 
   void close(Context& ctx) override {
-    if (gcc_) flush(ctx);
+    if (gcc_ && PeriodClock::may_emit_partial(ctx)) flush(ctx);
   }
 
  private:
@@ -109,14 +110,14 @@ class GccBlock final : public Node {
       d.confidence = std::clamp(e.peak, 0.0, 1.0) * e.sharpness;
       d.evidence = "audio";
       AngleHistogram h = likelihood_ ? likelihood() : peak_histogram(d.azimuth_head_deg);
-      if (h.has_evidence) ctx.emit(kDirection, block_end_, d);
-      ctx.emit(kHistogram, block_end_, std::move(h));
+      if (h.has_evidence) ctx.emit(kDirection, clock_.end(), d);
+      ctx.emit(kHistogram, clock_.end(), std::move(h));
     } else {
-      ctx.emit(kHistogram, block_end_, empty_);  // explicit "no evidence"
+      ctx.emit(kHistogram, clock_.end(), empty_);  // explicit "no evidence"
     }
     std::fill(sum_.begin(), sum_.end(), std::complex<double>(0.0, 0.0));
     windows_ = 0;
-    block_end_ += period_;
+    clock_.advance();
   }
 
   // Each bin's value is the largest positive correlation at any lag its angles map to (the exact
@@ -158,7 +159,7 @@ class GccBlock final : public Node {
 
   GccOptions options_;
   PairGeometry pair_;
-  Timestamp period_ = kNanosPerSecond, block_end_ = 0;
+  PeriodClock clock_;
   bool likelihood_ = true;
   int rate_ = 0;
   std::int64_t windows_ = 0;

@@ -47,7 +47,7 @@ inline NodeContract& declare_gcc_params(NodeContract& c) {
                  .in_unit("s"))
       .param(ParamSpec::real("mic_distance", "distance between microphones 0 and 1").defaults_to(0.135).greater_than(0).in_unit("m"))
       .param(
-          ParamSpec::existing_path("geometry",
+          ParamSpec::existing_file("geometry",
                                    "microphone positions (a recording's microphones.yaml or config/arrays/*.yaml): when set, the distance "
                                    "between microphones 0 and 1 comes from it and mic_distance is ignored")
               .defaults_to(std::string()))

@@ -25,7 +25,7 @@ class SrpPhat final : public Node {
     return NodeContract("srp_phat", "direction of arrival by steered response power (SRP-PHAT) for any microphone array")
         .input(kFrames)
         .output(kDirection)
-        .param(ParamSpec::existing_path("geometry", "microphone positions in the head frame (YAML, e.g. config/arrays/robot_head.yaml)"))
+        .param(ParamSpec::existing_file("geometry", "microphone positions in the head frame (YAML, e.g. config/arrays/robot_head.yaml)"))
         .param(ParamSpec::choice("azimuth_range", {"auto", "front", "full"},
                                  "search 0–180° (front) or 0–360° (full); auto: front for a linear array along x, else full")
                    .defaults_to("auto"))

@@ -6,6 +6,7 @@
 #include <sndfile.h>
 
 #include <cmath>
+#include <filesystem>
 #include <regex>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@ class WavSource final : public Node {
   static NodeContract contract() {
     return NodeContract("wav_source", "reads an audio file (libsndfile) as overlapping windows")
         .output(kFrames)
-        .param(ParamSpec::existing_path("path", "the audio file (WAV, FLAC, ...)"))
+        .param(ParamSpec::existing_file("path", "the audio file (WAV, FLAC, ...)"))
         .param(ParamSpec::integer("window", "samples per frame").defaults_to(1024).range(1, 1 << 22))
         .param(ParamSpec::integer("hop", "samples between frame starts; 0: the window").defaults_to(512).range(0, 1 << 22))
         .param(ParamSpec::integer_list("channels", "file channels to emit, in order (e.g. [1, 0] swaps); empty: all")
@@ -36,6 +37,9 @@ class WavSource final : public Node {
     window_ = ctx.param<int>("window");
     hop_ = ctx.param<int>("hop");
     if (hop_ == 0) hop_ = window_;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path_, ec) && std::filesystem::file_size(path_, ec) == 0 && !ec)
+      ctx.fail(fmt::format("'{}' is empty (0 bytes): parameter 'path' must name an audio file (WAV, FLAC, ...)", path_));
     SF_INFO info{};
     file_ = sf_open(path_.c_str(), SFM_READ, &info);
     if (file_ == nullptr) ctx.fail(fmt::format("cannot read '{}' as audio: {}", path_, sf_strerror(nullptr)));
@@ -45,11 +49,13 @@ class WavSource final : public Node {
     warn_if_cut_short(ctx);
     const int expect_channels = ctx.param<int>("expect_channels"), expect_rate = ctx.param<int>("expect_rate");
     if (expect_channels != 0 && expect_channels != file_channels_)
-      ctx.fail(fmt::format("'{}' has {} channels, the pipeline expects {}", path_, file_channels_, expect_channels));
+      ctx.fail(fmt::format("'{}' has {} channels, but parameter 'expect_channels' is {} (0 accepts any)", path_, file_channels_,
+                           expect_channels));
     if (expect_rate != 0 && expect_rate != rate_)
-      ctx.fail(fmt::format("'{}' is sampled at {} Hz, the pipeline expects {} Hz", path_, rate_, expect_rate));
+      ctx.fail(fmt::format("'{}' is sampled at {} Hz, but parameter 'expect_rate' is {} Hz (0 accepts any)", path_, rate_, expect_rate));
     for (auto c : ctx.param<std::vector<std::int64_t>>("channels")) {
-      if (c >= file_channels_) ctx.fail(fmt::format("channel {} was asked for, but '{}' has channels 0-{}", c, path_, file_channels_ - 1));
+      if (c < 0 || c >= file_channels_)
+        ctx.fail(fmt::format("parameter 'channels' asks for channel {}, but '{}' has channels 0-{}", c, path_, file_channels_ - 1));
       selection_.push_back(static_cast<int>(c));
     }
     if (selection_.empty())
@@ -75,8 +81,11 @@ class WavSource final : public Node {
       }
       // Whole hops, and at least kChunk frames per read: one system call per 16384 frames, not per hop.
       const sf_count_t want = hop_ * std::max<sf_count_t>(1, kChunk / hop_);
-      const sf_count_t got = read_chunk(ctx, want);
-      if (got <= 0) return ctx.stop();
+      const sf_count_t got = read_chunk(want);
+      if (got <= 0) {
+        if (!bad_sample_.empty()) ctx.fail(bad_sample_);  // every whole window before it has been emitted
+        return ctx.stop();
+      }
       read_ += got;
       const auto skipped = std::min<std::size_t>(skip_, static_cast<std::size_t>(got));  // a hop longer than the window
       start_ += skipped;
@@ -132,7 +141,9 @@ class WavSource final : public Node {
   }
 
   // Up to `want` frames appended to every planar buffer; the count read (0 at the end, < 0 on error).
-  sf_count_t read_chunk(Context& ctx, sf_count_t want) {
+  // A non-finite sample ends the reading before its frame (bad_sample_ says where).
+  sf_count_t read_chunk(sf_count_t want) {
+    if (!bad_sample_.empty()) return 0;
     const auto fc = static_cast<std::size_t>(file_channels_);
     const std::size_t old = planar_.front().size();
     sf_count_t got = 0;
@@ -142,7 +153,7 @@ class WavSource final : public Node {
     } else {
       interleaved_.resize(static_cast<std::size_t>(want) * fc);
       got = sf_readf_float(file_, interleaved_.data(), want);
-      if (got > 0) check_chunk(ctx, interleaved_.data(), static_cast<std::size_t>(got) * fc);
+      if (got > 0) got = finite_frames(interleaved_.data(), got);
     }
     if (got <= 0) return got;
     const auto n = static_cast<std::size_t>(got);
@@ -167,8 +178,10 @@ class WavSource final : public Node {
     return got;
   }
 
-  // Fails on a NaN or infinite sample, naming it; x − x is 0 exactly for finite x (see frame_checks.hpp).
-  void check_chunk(Context& ctx, const float* x, std::size_t n) const {
+  // The frames before the first NaN or infinite sample (all `frames` when there is none, the common
+  // case, found at once: x − x is 0 exactly for finite x, see frame_checks.hpp); a bad one is named in bad_sample_.
+  sf_count_t finite_frames(const float* x, sf_count_t frames) {
+    const std::size_t n = static_cast<std::size_t>(frames) * static_cast<std::size_t>(file_channels_);
     constexpr std::size_t kLanes = 8;
     float lane[kLanes] = {};
     std::size_t i = 0;
@@ -177,11 +190,13 @@ class WavSource final : public Node {
     float sum = 0.0f;
     for (; i < n; ++i) sum += x[i] - x[i];
     for (float v : lane) sum += v;
-    if (sum == 0.0f) return;
-    for (i = 0; i < n; ++i)
-      if (!std::isfinite(x[i]))
-        ctx.fail(fmt::format("'{}' holds a non-finite sample (channel {}, sample {})", path_, i % static_cast<std::size_t>(file_channels_),
-                             read_ + static_cast<std::int64_t>(i / static_cast<std::size_t>(file_channels_))));
+    if (sum == 0.0f) return frames;
+    i = 0;
+    while (i < n && std::isfinite(x[i])) ++i;
+    const auto frame = static_cast<sf_count_t>(i / static_cast<std::size_t>(file_channels_));
+    bad_sample_ = fmt::format("'{}' holds a non-finite sample (channel {}, sample {})", path_, i % static_cast<std::size_t>(file_channels_),
+                              read_ + frame);
+    return frame;
   }
 
   std::string path_;
@@ -190,6 +205,7 @@ class WavSource final : public Node {
   std::int64_t total_ = 0, read_ = 0, next_first_ = 0;
   std::vector<int> selection_;
   bool pcm16_ = false;                      // read as 16-bit integers (read_chunk)
+  std::string bad_sample_;                  // the first non-finite sample, once read
   std::vector<short> pcm_;                  // one chunk as the file stores it, interleaved
   std::vector<float> interleaved_;          // the same for other formats, as floats
   std::vector<std::vector<float>> planar_;  // per selected channel; frames before start_ are used up

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "estimate.hpp"
@@ -34,10 +35,24 @@ void FusionNode::open(Context& ctx) {
   configure(ctx);
 }
 
+void FusionNode::Spacing::add(Timestamp t) {
+  if (last) shortest = std::min(shortest, t - *last);
+  last = t;
+  ++seen;
+}
+
 void FusionNode::process(Context& ctx) {
   if (const HeadCommand* pan = ctx.get(kPan)) pan_deg_ = pan->pan_deg;
   const AngleHistogram* audio = ctx.get(kAudio);
   const AngleHistogram* vision = ctx.get(kVision);
+  if (audio) audio_spacing_.add(ctx.timestamp());
+  if (vision) vision_spacing_.add(ctx.timestamp());
+  // Three histograms each: a skipped period (a camera gap) lengthens one spacing, not the shortest.
+  if (audio_spacing_.seen >= 3 && vision_spacing_.seen >= 3 && audio_spacing_.shortest != vision_spacing_.shortest)
+    ctx.fail(
+        fmt::format("the audio histograms come every {} s and the visual ones every {} s: fusion pairs one of each per period, so "
+                    "give the nodes that make them the same `period`",
+                    format_seconds(audio_spacing_.shortest), format_seconds(vision_spacing_.shortest)));
   if (audio != nullptr || vision != nullptr) {
     try {
       if (audio && vision) require_same_edges(audio->edges_deg, "audio histogram", vision->edges_deg, "visual histogram");

@@ -16,7 +16,8 @@
 // flagged fewer than `min_voice_fraction` of the period's windows; each modality drops out when its
 // histogram says "no evidence" or is missing at that stamp. With `audio_hold` the last audio
 // evidence stands in for that many silent periods after it. Different bin edges on the two
-// histograms (or against a rule's tables) stop the run with both edge lists.
+// histograms (or against a rule's tables) stop the run with both edge lists, and so do histograms
+// of different periods (which would pair up only at some stamps).
 #pragma once
 
 #include <optional>
@@ -65,6 +66,14 @@ class FusionNode : public Node {
   std::optional<Evidence> last_audio_;
   std::int64_t voiced_ = 0, windows_ = 0;
   std::optional<double> pan_deg_;
+  // The shortest time between two histograms of one input: its period, once a few have come.
+  struct Spacing {
+    std::optional<Timestamp> last;
+    Timestamp shortest = kTimestampMax;
+    int seen = 0;
+    void add(Timestamp t);
+  };
+  Spacing audio_spacing_, vision_spacing_;
 };
 
 }  // namespace percept::fusion

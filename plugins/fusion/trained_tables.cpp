@@ -8,7 +8,7 @@ namespace percept::fusion {
 
 NodeContract& TrainedTables::declare(NodeContract& c) {
   return c
-      .param(ParamSpec::existing_path("tables", "the likelihood tables P(A|S), P(V|S) (YAML, written by likelihood_trainer)")
+      .param(ParamSpec::existing_file("tables", "the likelihood tables P(A|S), P(V|S) (YAML, written by likelihood_trainer)")
                  .defaults_to(std::string("config/fusion/likelihood_tables.yaml")))
       .param(ParamSpec::real("smoothing",
                              "additive smoothing α of every table entry before its row is renormalized: untrained rows become flat, "

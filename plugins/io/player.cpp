@@ -42,7 +42,7 @@ class Player final : public Node {
   static NodeContract contract() {
     NodeContract c("player", "replays a recording written by recorder, one stream per output out0..out7, with its timestamps");
     for (const auto& port : kOut) c.output(port);
-    c.param(ParamSpec::existing_path("path", "the recording to replay"));
+    c.param(ParamSpec::existing_file("path", "the recording to replay"));
     c.param(ParamSpec::text_list("streams", "stream names for out0, out1, ... (empty: the first eight streams in file order)")
                 .defaults_to(std::vector<std::string>{}));
     c.param(ParamSpec::text_list("types", "expected message type of out0, out1, ..., checked against the file (empty entry: any)")

@@ -35,7 +35,7 @@ class SimCeilingCamera final : public Node {
         .input(kVelocity, BaseVelocity{})
         .output(kImage)
         .output(kPose)
-        .param(ParamSpec::existing_path("scene", "the scene file (docs/scenes.md); it must have a `ceiling_camera`"))
+        .param(ParamSpec::existing_file("scene", "the scene file (docs/scenes.md); it must have a `ceiling_camera`"))
         .param(ParamSpec::integer("seed", "random seed of the appearance and sensor noise; -1: the scene's own `seed`")
                    .defaults_to(-1)
                    .at_least(-1))

@@ -26,7 +26,7 @@ class SimHeadCamera final : public Node {
         .source()
         .input(kPan, HeadCommand{})
         .output(kImage)
-        .param(ParamSpec::existing_path("scene", "the scene file (docs/scenes.md); it must have a `camera`"))
+        .param(ParamSpec::existing_file("scene", "the scene file (docs/scenes.md); it must have a `camera`"))
         .param(ParamSpec::integer("seed", "random seed of the appearance and sensor noise; -1: the scene's own `seed`")
                    .defaults_to(-1)
                    .at_least(-1))

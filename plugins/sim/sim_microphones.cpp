@@ -62,7 +62,7 @@ class SimMicrophones final : public Node {
         .source()
         .add_input(optional_control(kPan))
         .output(kFrames)
-        .param(ParamSpec::existing_path("scene", "the scene file (docs/scenes.md)"))
+        .param(ParamSpec::existing_file("scene", "the scene file (docs/scenes.md)"))
         .param(ParamSpec::integer("seed", "random seed of the noise; -1: the scene's own `seed`").defaults_to(-1).at_least(-1))
         .param(ParamSpec::integer("window", "samples per frame").defaults_to(1024).range(1, 1 << 22))
         .param(ParamSpec::integer("hop", "samples between frame starts; 0: the window").defaults_to(512).range(0, 1 << 22))

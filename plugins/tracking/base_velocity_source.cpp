@@ -18,7 +18,7 @@ class BaseVelocitySource final : public Node {
   static NodeContract contract() {
     return NodeContract("base_velocity_source", "streams robot_commands.csv (t, speed, turn_rate) as BaseVelocity")
         .output(kVelocity)
-        .param(ParamSpec::existing_path("path", "the CSV file: t (s), speed (m/s), turn_rate (rad/s); an optional header line"));
+        .param(ParamSpec::existing_file("path", "the CSV file: t (s), speed (m/s), turn_rate (rad/s); an optional header line"));
   }
   void open(Context& ctx) override {
     const std::string path = ctx.param<std::string>("path");

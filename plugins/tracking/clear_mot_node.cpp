@@ -45,7 +45,7 @@ class ClearMot final : public Node {
   static NodeContract contract() {
     return NodeContract("clear_mot", "scores tracks against MOTChallenge ground truth (CLEAR MOT, IDF1) and writes the metrics as JSON")
         .input(kTracks)
-        .param(ParamSpec::existing_path("ground_truth", "the MOTChallenge gt.txt to score against"))
+        .param(ParamSpec::existing_file("ground_truth", "the MOTChallenge gt.txt to score against"))
         .param(
             ParamSpec::real("fps", "frame rate of the ground truth's video: frame f is at t = (f - 1)/fps").greater_than(0).in_unit("Hz"))
         .param(ParamSpec::choice("rule", {"iou", "floor_distance"},

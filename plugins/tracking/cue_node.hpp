@@ -78,7 +78,7 @@ inline cv::Mat bgr_of(const Context& ctx, const Input<Image>& port) {
 // The shape network's `camera` parameter: a ceiling calibration, whose lens's nadir patches are
 // turned about; empty: the image centre (what nadir_or_centre then gives).
 inline ParamSpec nadir_camera_param() {
-  return ParamSpec::existing_path("camera", "ceiling camera calibration, for the nadir patches are turned about; empty: the image centre")
+  return ParamSpec::existing_file("camera", "ceiling camera calibration, for the nadir patches are turned about; empty: the image centre")
       .defaults_to("");
 }
 // The ceiling calibration that parameter `camera` names, or a failure saying it is not one.

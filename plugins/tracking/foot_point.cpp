@@ -66,7 +66,7 @@ class FootPoint final : public Node {
         .input(kTracksIn)
         .input(kForeground)
         .output(kTracks)
-        .param(ParamSpec::existing_path("camera", "ceiling camera calibration; empty: the tracks pass unchanged (as pf_update without one)")
+        .param(ParamSpec::existing_file("camera", "ceiling camera calibration; empty: the tracks pass unchanged (as pf_update without one)")
                    .defaults_to(""))
         .param(ParamSpec::integer("window", "side of the square around the box centre searched for the silhouette")
                    .defaults_to(120)

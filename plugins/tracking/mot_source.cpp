@@ -13,7 +13,7 @@ class MotSource final : public Node {
   static NodeContract contract() {
     return NodeContract("mot_source", "streams a MOTChallenge text file (frame,id,left,top,width,height,conf,...) as Tracks")
         .output(kTracks)
-        .param(ParamSpec::existing_path("path", "the MOTChallenge file to read"))
+        .param(ParamSpec::existing_file("path", "the MOTChallenge file to read"))
         .param(ParamSpec::real("fps", "frame rate of the file's video").greater_than(0).in_unit("Hz"));
   }
   void open(Context& ctx) override {

@@ -43,7 +43,7 @@ class PfPredict final : public Node {
         .param(ParamSpec::real("sigma_moving", "person: random-walk step while moving").defaults_to(8.0).at_least(0).in_unit("px"))
         .param(ParamSpec::real("position_noise", "robot: position noise per frame").defaults_to(1.5).at_least(0).in_unit("px"))
         .param(ParamSpec::real("heading_noise", "robot: heading noise per frame").defaults_to(0.05).at_least(0).in_unit("rad"))
-        .param(ParamSpec::existing_path("camera", "robot: ceiling camera calibration (speed in m/s); empty: speed in px/s").defaults_to(""))
+        .param(ParamSpec::existing_file("camera", "robot: ceiling camera calibration (speed in m/s); empty: speed in px/s").defaults_to(""))
         .param(
             ParamSpec::real("plane_height", "robot: height of the tracked top above the floor").defaults_to(0.58).at_least(0).in_unit("m"))
         .param(

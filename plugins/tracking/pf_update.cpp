@@ -52,7 +52,7 @@ class PfUpdate final : public Node {
         .param(
             ParamSpec::real("min_confidence", "emit a track when this share of the weight is inside its box").defaults_to(0.5).range(0, 1))
         .param(ParamSpec::integer("seed", "random seed of the resampling").defaults_to(2).at_least(0))
-        .param(ParamSpec::existing_path("camera", "ceiling camera calibration for the box's geometry; empty: box centred on the estimate")
+        .param(ParamSpec::existing_file("camera", "ceiling camera calibration for the box's geometry; empty: box centred on the estimate")
                    .defaults_to(""))
         .param(ParamSpec::real("tracked_height", "with camera: height above the floor of what the cues track")
                    .defaults_to(1.4)

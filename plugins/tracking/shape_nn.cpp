@@ -20,7 +20,7 @@ class ShapeNnCue final : public Node, CuePorts {
             .input(kImage)
             .input(kParticles)
             .output(kScores)
-            .param(ParamSpec::existing_path("model", "the trained network (shape_nn_trainer; config/ksera/README.md)"))
+            .param(ParamSpec::existing_file("model", "the trained network (shape_nn_trainer; config/ksera/README.md)"))
             .param(ParamSpec::integer("patch", "side of the square patch at a particle (as it was trained)")
                        .defaults_to(80)
                        .range(8, 4096)

@@ -23,7 +23,7 @@ class FaceDetector final : public Node {
         .input(kImage)
         .optional_input(kRegions)
         .output(kFaces)
-        .param(ParamSpec::existing_path("cascade", "the cascade XML file")
+        .param(ParamSpec::existing_file("cascade", "the cascade XML file")
                    .defaults_to("/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml"))
         .param(ParamSpec::real("scale_factor", "scale step between detection windows").defaults_to(1.1).range(1.01, 2.0))
         .param(ParamSpec::integer("min_neighbors", "raw detections a face needs").defaults_to(4).range(0, 100))

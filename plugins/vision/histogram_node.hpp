@@ -12,6 +12,7 @@
 #include "azimuth_histogram.hpp"
 #include "image_checks.hpp"
 #include "percept/node.hpp"
+#include "percept/period_clock.hpp"
 
 namespace percept::vision {
 
@@ -22,7 +23,7 @@ class HistogramNode : public Node {
   static NodeContract with_common(NodeContract c) {
     return c.optional_input(kHeadPan)
         .output(kHistogram)
-        .param(ParamSpec::existing_path("camera", "the camera calibration (percept::CameraModel YAML)")
+        .param(ParamSpec::existing_file("camera", "the camera calibration (percept::CameraModel YAML)")
                    .defaults_to("config/cameras/head_camera.yaml"))
         .param(ParamSpec::real("period", "length of one histogram").defaults_to(1.0).greater_than(0).in_unit("s"))
         .param(ParamSpec::choice("frame", {"head", "body"}, "head: the head frame at the period's end; body: head azimuth + pan")
@@ -33,7 +34,7 @@ class HistogramNode : public Node {
   }
 
   void open(Context& ctx) override {
-    period_ = seconds_to_ns(ctx.param<double>("period"));
+    clock_ = PeriodClock(seconds_to_ns(ctx.param<double>("period")));
     AngleHistogram empty = AngleHistogram::uniform(ctx.param<int>("bins"), ctx.param<double>("min_deg"), ctx.param<double>("max_deg"));
     if (empty.edges_deg.front() >= empty.edges_deg.back()) ctx.fail("min_deg must be below max_deg");
     camera_path_ = ctx.param<std::string>("camera");
@@ -46,7 +47,7 @@ class HistogramNode : public Node {
     } catch (const CameraModelError& e) {
       ctx.fail(fmt::format("param 'camera': cannot use '{}': {}", camera_path_, e.what()));
     }
-    ctx.set_output_lag(period_);
+    ctx.set_output_lag(clock_.period());
   }
 
   void process(Context& ctx) override {
@@ -58,14 +59,15 @@ class HistogramNode : public Node {
                                                              boxes->image_width, boxes->image_height, builder_->camera(), camera_path_)
                              : 1.0;
     const Timestamp t = ctx.timestamp();
-    if (!started_) period_end_ = t - t % period_ + period_, started_ = true;
-    if (period_end_ < t - period_) {  // a gap of more than a period: what can no longer be stamped in order is skipped
+    clock_.start_at(t);
+    if (clock_.skips_periods(t)) {  // a gap of more than a period: what can no longer be stamped in order is skipped
+      const Timestamp gap_start = clock_.end() - clock_.period();
+      clock_.skip_to(t);
       ctx.warn(fmt::format("no image between {} s and {} s: the histograms of the periods ending before {} s are skipped",
-                           format_seconds(period_end_ - period_), format_seconds(t), format_seconds(t - t % period_)));
+                           format_seconds(gap_start), format_seconds(t), format_seconds(clock_.end())));
       builder_->take(pan_);
-      period_end_ = t - t % period_;
     }
-    while (t >= period_end_) flush(ctx);
+    while (clock_.ended_by(t)) flush(ctx);
     builder_->add_view(pan_);
     for (const Detection& d : boxes->items) {
       const double w = weight_of(d);
@@ -74,7 +76,7 @@ class HistogramNode : public Node {
   }
 
   void close(Context& ctx) override {
-    if (started_ && ctx.close_reason() == CloseReason::kEndOfStream) flush(ctx);
+    if (clock_.started() && PeriodClock::may_emit_partial(ctx)) flush(ctx);
   }
 
  protected:
@@ -83,15 +85,14 @@ class HistogramNode : public Node {
 
  private:
   void flush(Context& ctx) {
-    ctx.emit(kHistogram, period_end_, builder_->take(pan_));
-    period_end_ += period_;
+    ctx.emit(kHistogram, clock_.end(), builder_->take(pan_));
+    clock_.advance();
   }
 
   const Input<Detections>* boxes_port_;
   std::unique_ptr<AzimuthHistogramBuilder> builder_;
   std::string camera_path_;
-  Timestamp period_ = kNanosPerSecond, period_end_ = 0;
-  bool started_ = false;
+  PeriodClock clock_;
   double pan_ = 0;
 };
 

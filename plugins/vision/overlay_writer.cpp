@@ -48,7 +48,7 @@ class OverlayWriter final : public Node {
                    .defaults_to(0.0)
                    .at_least(0)
                    .in_unit("s"))
-        .param(ParamSpec::existing_path("camera", "the camera calibration, for azimuth → column")
+        .param(ParamSpec::existing_file("camera", "the camera calibration, for azimuth → column")
                    .defaults_to("config/cameras/head_camera.yaml"));
   }
 

@@ -197,7 +197,7 @@ TEST_F(SpeakerFollowing, SigintHoldsTheCurrentPanAndLeavesCompleteOutputs) {
   ::waitpid(child, &status, 0);
   const std::string log = test_support::slurp(dir_ / "run.log");
   ASSERT_TRUE(WIFEXITED(status)) << log;
-  EXPECT_EQ(WEXITSTATUS(status), 0) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << log;  // a run on files stopped before its end
   EXPECT_THAT(log, ::testing::HasSubstr("(interrupted)"));
 
   // Every file is a complete table: each row has the header's number of cells and ends with a newline.

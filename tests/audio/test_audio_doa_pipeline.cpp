@@ -187,7 +187,7 @@ TEST(AudioDoaPipeline, AMonoRecordingOrAMissingFolderIsAClearError) {
     run_pipeline("", {{"input", (root / "mono").string()}});
     FAIL() << "a mono recording must be refused";
   } catch (const RunError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("has 1 channels, the pipeline expects 2"));
+    EXPECT_THAT(e.what(), HasSubstr("has 1 channels, but parameter 'expect_channels' is 2"));
   }
   try {
     run_pipeline("", {{"input", (root / "absent").string()}});

@@ -148,14 +148,27 @@ TEST_F(AudioNodes, WavSourceRefusesBadFilesWithClearErrors) {
   expect_error({{"path", (dir / "not_audio.wav").string()}}, "cannot read");
   expect_error({{"path", (dir / "missing.wav").string()}}, "cannot read");
   auto mono = write_wav("mono.wav", 1, 16000, std::vector<float>(3000, 0.0f));
-  expect_error({{"path", mono.string()}, {"expect_channels", "2"}}, "has 1 channels, the pipeline expects 2");
-  expect_error({{"path", mono.string()}, {"expect_rate", "48000"}}, "sampled at 16000 Hz, the pipeline expects 48000 Hz");
+  expect_error({{"path", mono.string()}, {"expect_channels", "2"}}, "has 1 channels, but parameter 'expect_channels' is 2");
+  expect_error({{"path", mono.string()}, {"expect_rate", "48000"}}, "sampled at 16000 Hz, but parameter 'expect_rate' is 48000 Hz");
   expect_error({{"path", mono.string()}, {"window", "4096"}}, "fewer than one window of 4096");
-  expect_error({{"path", mono.string()}, {"channels", "[1]"}}, "channel 1 was asked for");
+  expect_error({{"path", mono.string()}, {"channels", "[1]"}}, "parameter 'channels' asks for channel 1");
   std::vector<float> with_nan(3000, 0.0f);
   with_nan[2000] = NAN;
   auto nan = write_wav("nan.wav", 1, 16000, with_nan);
   expect_error({{"path", nan.string()}, {"hop", "1024"}}, "non-finite sample (channel 0, sample 2000)");
+}
+
+// A bad sample fails the run only where it lies: every whole window before it has been emitted
+// (libsndfile is read 16384 samples at a time, so a whole chunk was lost before).
+TEST_F(AudioNodes, WavSourceEmitsEveryWindowBeforeANonFiniteSample) {
+  std::vector<float> samples(30000, 0.25f);
+  samples[20000] = NAN;
+  auto path = write_wav("late_nan.wav", 1, 16000, samples);
+  NodeHarness h(std::string("wav_source"), {{"path", path.string()}, {"window", "1024"}, {"hop", "1024"}});
+  EXPECT_THROW(h.run(), RunError);
+  // Windows [0, 1024), ..., [18432, 19456) end before sample 20000; [19456, 20480) holds it.
+  ASSERT_EQ(h.outputs("frames").size(), 19u);
+  EXPECT_EQ(h.values<AudioFrame>("frames").back().first_sample, 18432);
 }
 
 AudioFrame noise_frame(std::mt19937& rng, double sigma, std::int64_t first) {

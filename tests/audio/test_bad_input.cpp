@@ -86,6 +86,21 @@ TEST_F(BadAudioInput, ANonFiniteAzimuthIsRefusedByTheHistogram) {
   expect_run_error(h, "the direction estimate at t = 0.5 s has a non-finite azimuth");
 }
 
+// The period a failure cuts short is not emitted: its histogram would look like a whole second's.
+TEST_F(BadAudioInput, APeriodCutShortByAFailureIsNotEmitted) {
+  NodeHarness h("doa_histogram");
+  DirectionEstimate d;
+  d.azimuth_head_deg = 40;
+  h.feed("direction", seconds_to_ns(0.5), d);
+  h.feed("direction", seconds_to_ns(1.2), d);
+  d.azimuth_head_deg = NAN;
+  h.feed("direction", seconds_to_ns(1.5), d);
+  expect_run_error(h, "non-finite azimuth");
+  const auto histograms = h.outputs("histogram");
+  ASSERT_EQ(histograms.size(), 1u);  // [0, 1) only; [1, 2) saw 1.2 s but not its end
+  EXPECT_EQ(histograms.front().timestamp(), kNanosPerSecond);
+}
+
 TEST_F(BadAudioInput, InfinityInAFileIsRefusedLikeNan) {
   Audio a;
   a.channels.assign(2, std::vector<float>(3000, 0.0f));
@@ -130,10 +145,12 @@ TEST_F(BadAudioInput, AFileCutInsideItsHeaderOrEmptyIsNotAudio) {
   std::ofstream(dir / "cut.wav", std::ios::binary) << file_bytes(dir / "full.wav").substr(0, 20);
   std::ofstream(dir / "empty.wav", std::ios::binary);
   std::ofstream(dir / "image.wav", std::ios::binary) << "\x89PNG\r\n\x1a\n" << std::string(200, '\0');
-  for (const std::string name : {"cut.wav", "empty.wav", "image.wav"}) {
+  for (const std::string name : {"cut.wav", "image.wav"}) {
     NodeHarness h("wav_source", {{"path", (dir / name).string()}});
     expect_run_error(h, "cannot read '" + (dir / name).string() + "' as audio");
   }
+  NodeHarness h("wav_source", {{"path", (dir / "empty.wav").string()}});
+  expect_run_error(h, "'" + (dir / "empty.wav").string() + "' is empty (0 bytes): parameter 'path' must name an audio file");
 }
 
 TEST_F(BadAudioInput, AWindowLargerThanTheFileIsRefusedBeforeAnyFrame) {

@@ -179,6 +179,28 @@ TEST_F(FusionRules, DifferentBinEdgesStopTheRunNamingBoth) {
   }
 }
 
+// A visual branch at `period: 0.5` beside audio at 1 s would pair up only on whole seconds.
+TEST_F(FusionRules, HistogramsOfDifferentPeriodsStopTheRunNamingBoth) {
+  NodeHarness h("weighted_sum");
+  for (int i = 1; i <= 4; ++i) h.feed("audio", i * kNanosPerSecond, one_hot(3));
+  for (int i = 1; i <= 8; ++i) h.feed("vision", i * kNanosPerSecond / 2, one_hot(3));
+  try {
+    h.run();
+    FAIL() << "histograms of 1 s and 0.5 s were fused";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the audio histograms come every 1 s and the visual ones every 0.5 s"));
+  }
+}
+
+// A camera gap skips visual periods; it is not a different period.
+TEST_F(FusionRules, ASkippedVisualPeriodIsNotADifferentPeriod) {
+  NodeHarness h("weighted_sum");
+  for (int i = 1; i <= 5; ++i) h.feed("audio", i * kNanosPerSecond, one_hot(3));
+  for (int i : {1, 2, 4, 5}) h.feed("vision", i * kNanosPerSecond, one_hot(3));
+  h.run();
+  EXPECT_EQ(h.outputs("estimate").size(), 5u);
+}
+
 TEST_F(FusionRules, AFusionRuleWithoutAnyHistogramInputIsAnError) {
   NodeHarness h("max");
   h.feed("voice", 0, Flag{true});

@@ -504,6 +504,12 @@ nodes:
              {"connect an input of the node without `back_edge: true`"});
 }
 
+TEST_F(Validation, AnEmptyNodesMapIsRefused) {
+  // Line 2: `nodes: {}`; the map starts at column 8.
+  Diagnostics diag = Check("pipeline: p\nnodes: {}\n");
+  ExpectOnly(diag, 2, 8, {"the pipeline's `nodes` map is empty"}, {"name each node under `nodes:`"});
+}
+
 TEST_F(Validation, UndefinedVariableSuggestsNearestVariable) {
   // Line 11: `    params: {period: "${perod}"}`; the quoted value starts at column 22.
   Diagnostics diag = Check(R"yaml(pipeline: p

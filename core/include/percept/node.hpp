@@ -36,6 +36,9 @@
 // node fails (ctx.fail() or an exception from process()), it is closed, the sources read on to the
 // time of the failure, and the other nodes process their input sets up to that time before they are
 // closed (close_reason() kFailed), so a sink holds everything the data before the failure gives.
+// A stopped run on files (SIGINT) ends the same way: every source reads on to where the furthest
+// had got, so all streams end at one time (close_reason() kStopped). A node that gathers inputs
+// over a period emits a period left open only at kEndOfStream (percept/period_clock.hpp).
 //
 // Sources (nodes without inputs) get process() called repeatedly; each call emits the next
 // packet(s), and ctx.stop() says there are no more. A source may call ctx.set_progress(fraction).
@@ -211,6 +214,13 @@ class Context {
 
   // Promises that nothing will be emitted on `port` before `next` (lets waiting consumers go on).
   virtual void advance_bound(std::string_view port, Timestamp next) = 0;
+  // The earliest stamp `port` may still carry: after its last packet and at or after what the runtime
+  // has promised downstream. For a last packet emitted in close(), when the inputs have moved on.
+  virtual Timestamp earliest_stamp(std::string_view port) const = 0;
+  template <class T>
+  Timestamp earliest_stamp(const Output<T>& port) const {
+    return earliest_stamp(port.name);
+  }
   // Outputs may be stamped up to `lag` ns before the input that produced them; call in open().
   virtual void set_output_lag(Timestamp lag) = 0;
   // A source has nothing more to emit; its outputs end after this call.

@@ -30,7 +30,8 @@ struct ParamSpec {
   bool min_exclusive = false;
   std::vector<std::string> choices;  // for kChoice
   std::string unit;
-  bool must_exist = false;  // a kPath the node reads: `percept run` checks it exists before anything runs
+  bool must_exist = false;     // a kPath the node reads: `percept run` checks it exists before anything runs
+  bool may_be_folder = false;  // ... and may be a folder (else a folder is refused as well)
   // A source (ParamSpec::source) may name a file or something else the node opens: a camera index,
   // a GStreamer pipeline. This tells which values are files, the ones `percept run` checks.
   bool (*names_a_file)(const std::string& value) = nullptr;
@@ -40,13 +41,20 @@ struct ParamSpec {
   static ParamSpec real(std::string name, std::string doc) { return make(std::move(name), ParamType::kDouble, std::move(doc)); }
   static ParamSpec text(std::string name, std::string doc) { return make(std::move(name), ParamType::kString, std::move(doc)); }
   static ParamSpec path(std::string name, std::string doc) { return make(std::move(name), ParamType::kPath, std::move(doc)); }
-  // A file or folder the node reads (empty, when that is the default, means none).
-  static ParamSpec existing_path(std::string name, std::string doc) {
+  // A file the node reads (empty, when that is the default, means none): `percept run` refuses a
+  // value that is missing or a folder before anything runs.
+  static ParamSpec existing_file(std::string name, std::string doc) {
     ParamSpec s = make(std::move(name), ParamType::kPath, std::move(doc));
     s.must_exist = true;
     return s;
   }
-  // What a source node reads: a file (checked like an existing_path) or, where `names_a_file` says
+  // A file or a folder the node reads (a recording folder, or one file of it).
+  static ParamSpec existing_path(std::string name, std::string doc) {
+    ParamSpec s = existing_file(std::move(name), std::move(doc));
+    s.may_be_folder = true;
+    return s;
+  }
+  // What a source node reads: a file (checked like an existing_file) or, where `names_a_file` says
   // the value is not one, a device or pipeline the node opens itself.
   static ParamSpec source(std::string name, std::string doc, bool (*names_a_file)(const std::string&)) {
     ParamSpec s = make(std::move(name), ParamType::kString, std::move(doc));

@@ -67,7 +67,8 @@ class Executor {
   ~Executor();
   // Opens every node, runs until every stream has ended, closes every node.
   RunSummary run();
-  // Asks the sources to stop (SIGINT): queued packets drain and every node closes. Signal-safe.
+  // Asks the sources to stop (SIGINT): on files every source reads on to where the furthest one had
+  // got (live: stops at once), queued packets drain and every node closes. Signal-safe.
   void request_stop() { stop_requested_.store(true); }
 
  private:
