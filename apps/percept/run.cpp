@@ -5,19 +5,24 @@
 // files (the outputs are complete up to the stop, not the whole run's) and 0 with --live (a stop is
 // how a live pipeline ends). A second signal more than a second later aborts at once (exit 130).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "commands.hpp"
 #include "percept/output_file.hpp"
 #include "percept/runtime/executor.hpp"
+#include "percept/runtime/graph.hpp"
 #include "revision.hpp"
 #include "scene/json_writer.hpp"
 
@@ -126,6 +131,33 @@ void write_failure_summary(const std::filesystem::path& file, const PreparedPipe
   write_text_file(file.string(), summary_head(p, args) + ",\n  \"failed\": true,\n  \"error\": " + json_string(error) + "\n}\n");
 }
 
+// Files of an earlier run (another variant, say) that this one will not overwrite would sit beside
+// its outputs as if they were this run's (`percept eval` scores a detections.csv it finds): say so.
+// They are not deleted: the folder may hold the user's own files.
+void warn_about_earlier_outputs(const Graph& graph, const std::filesystem::path& out_dir) {
+  std::set<std::filesystem::path> written;
+  for (const GraphNode& node : graph.nodes)
+    for (const auto& [param, file] : files_written_by(node)) written.insert(std::filesystem::path(file).lexically_normal());
+  static const std::set<std::string> kRunFiles{"summary.json", "run.log"};
+  std::vector<std::string> earlier;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(out_dir, ec)) {
+    static const std::set<std::string> kOutputKinds{".csv", ".jsonl", ".json", ".txt", ".mp4", ".avi", ".png", ".prec", ".yaml"};
+    const auto& path = entry.path();
+    if (!entry.is_regular_file() || kRunFiles.count(path.filename().string()) || !kOutputKinds.count(path.extension().string())) continue;
+    // Beside its file a node may write more of its own (an overlay's stills overlay_*.png, a trainer's heat maps).
+    const bool ours = std::any_of(written.begin(), written.end(), [&](const std::filesystem::path& w) {
+      return w.parent_path() == path.lexically_normal().parent_path() && path.filename().string().starts_with(w.stem().string());
+    });
+    if (!ours) earlier.push_back(path.filename().string());
+  }
+  std::sort(earlier.begin(), earlier.end());
+  if (!earlier.empty())
+    fmt::print(stderr,
+               "warning: {} holds files this run does not write, left from an earlier one: {}; use another --out to keep runs apart\n",
+               out_dir.string(), fmt::join(earlier, ", "));
+}
+
 }  // namespace
 
 std::string run_request_json(const std::vector<std::string>& sets, const std::filesystem::path& pipeline) {
@@ -150,6 +182,7 @@ int run_pipeline(const RunArgs& args) {
   }
 
   std::filesystem::remove(out_dir / "summary.json", ec);  // an earlier run's summary must not outlive this run
+  warn_about_earlier_outputs(p.graph, out_dir);
 
   Progress progress(args.quiet);
   ExecutorOptions options;

@@ -3,6 +3,7 @@
 #include "percept/time.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <charconv>
@@ -116,6 +117,7 @@ std::string ParamSpec::expectation() const {
     case ParamType::kString:
       return "a string";
     case ParamType::kPath:
+      if (!endings.empty()) return fmt::format("a path ending in {}", fmt::join(endings, " or "));
       return must_exist ? (may_be_folder ? "an existing file or folder" : "an existing file") : "a file or folder path";
     case ParamType::kStringList:
       return "a list of strings";
@@ -246,6 +248,14 @@ std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& 
   if (const auto* list = std::get_if<std::vector<std::int64_t>>(&value))
     for (auto v : *list)
       if (!in_range(static_cast<double>(v))) return out_of_range(std::to_string(v));
+  if (spec.type == ParamType::kPath && !spec.endings.empty()) {
+    const auto& s = std::get<std::string>(value);
+    const bool ends_well = std::any_of(spec.endings.begin(), spec.endings.end(), [&](const std::string& e) {
+      return s.size() > e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+    });
+    if (!s.empty() && !ends_well)
+      return fmt::format("'{}' does not end in {}: expected {}", s, fmt::join(spec.endings, " or "), spec.expectation());
+  }
   if (spec.type == ParamType::kChoice) {
     const auto& s = std::get<std::string>(value);
     if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())

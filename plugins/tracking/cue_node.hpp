@@ -67,12 +67,12 @@ inline std::optional<cv::Point2d> confident_estimate(const Context& ctx, const I
 }
 
 // The frame's pixels (a read-only header) as an 8-bit BGR image, or a failure naming what came.
-inline cv::Mat bgr_of(const Context& ctx, const Input<Image>& port) {
+inline const cv::Mat& bgr_of(const Context& ctx, const Input<Image>& port) {
   const Image& image = ctx.require(port);
   if (image.pixels.type() != CV_8UC3)
     ctx.fail(fmt::format("input '{}' must carry 8-bit BGR images, got {} channel(s) of type {}", port.name, image.pixels.channels(),
                          image.pixels.type()));
-  return image.pixels.input().getMat();
+  return image.pixels.view();
 }
 
 // The shape network's `camera` parameter: a ceiling calibration, whose lens's nadir patches are

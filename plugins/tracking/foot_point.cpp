@@ -47,6 +47,7 @@
 #include <optional>
 #include <vector>
 
+#include "cue_node.hpp"
 #include "particle_filter.hpp"
 #include "percept/camera/camera_model.hpp"
 #include "percept/messages/image.hpp"
@@ -102,10 +103,7 @@ class FootPoint final : public Node {
 
   void open(Context& ctx) override {
     if (ctx.param<std::string>("camera").empty()) return;
-    camera_.emplace(CameraModel::load(ctx.param<std::string>("camera")));
-    if (camera_->mounting() != CameraMounting::kCeiling)
-      ctx.fail(fmt::format("parameter 'camera': '{}' is not a ceiling camera (mounting: ceiling with a height)",
-                           ctx.param<std::string>("camera")));
+    camera_.emplace(ceiling_camera_of(ctx));
     nadir_ = camera_->pixel_of_floor(camera_->below_lens(), 0.0);
   }
 
@@ -114,7 +112,7 @@ class FootPoint final : public Node {
       ctx.emit(kTracks, ctx.timestamp(), ctx.require(kTracksIn));
       return;
     }
-    const cv::Mat mask = ctx.require(kForeground).pixels.input().getMat();
+    const cv::Mat& mask = ctx.require(kForeground).pixels.view();
     if (mask.type() != CV_8U || mask.cols != camera_->width() || mask.rows != camera_->height())
       ctx.fail(fmt::format("input 'foreground' must be an 8-bit mask of the camera's {}x{} image, got {}x{} of type {}", camera_->width(),
                            camera_->height(), mask.cols, mask.rows, mask.type()));

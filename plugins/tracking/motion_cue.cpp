@@ -127,7 +127,7 @@ class MotionCue final : public Node, CuePorts {
     }
   }
   void process(Context& ctx) override {
-    const cv::Mat frame = bgr_of(ctx, kImage);
+    const cv::Mat& frame = bgr_of(ctx, kImage);
     cv::Mat mask = foreground(ctx, frame);
     cv::Mat integral;
     cv::integral(mask, integral, CV_32S);

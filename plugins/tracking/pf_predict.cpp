@@ -10,6 +10,7 @@
 
 #include <optional>
 
+#include "cue_node.hpp"
 #include "particle_filter.hpp"
 #include "percept/messages/actuator_commands.hpp"
 #include "percept/messages/flag.hpp"
@@ -62,7 +63,7 @@ class PfPredict final : public Node {
     robot_ = ctx.param<std::string>("model") == "robot";
     count_ = static_cast<int>(ctx.param<std::int64_t>("particles"));
     rng_.seed(static_cast<std::uint64_t>(ctx.param<std::int64_t>("seed")));
-    if (const std::string path = ctx.param<std::string>("camera"); robot_ && !path.empty()) camera_ = CameraModel::load(path);
+    if (robot_ && !ctx.param<std::string>("camera").empty()) camera_ = ceiling_camera_of(ctx);
     floor_ = {camera_ ? &*camera_ : nullptr, ctx.param<double>("plane_height")};
     noise_ = {ctx.param<double>("position_noise"), ctx.param<double>("heading_noise")};
   }

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <optional>
 
+#include "cue_node.hpp"
 #include "particle_filter.hpp"
 #include "percept/messages/tracks.hpp"
 #include "percept/node.hpp"
@@ -70,7 +71,7 @@ class PfUpdate final : public Node {
     if (box_.size() != 2 || box_[0] <= 0 || box_[1] <= 0)
       ctx.fail(fmt::format("parameter 'box_size' must be [width, height] with both > 0, got {} values", box_.size()));
     rng_.seed(static_cast<std::uint64_t>(ctx.param<std::int64_t>("seed")));
-    if (const std::string path = ctx.param<std::string>("camera"); !path.empty()) camera_ = CameraModel::load(path);
+    if (!ctx.param<std::string>("camera").empty()) camera_ = ceiling_camera_of(ctx);
   }
 
   void process(Context& ctx) override {

@@ -47,7 +47,7 @@ class ShapeMemoryCue final : public Node, MemoryCuePorts {
     orb_ = cv::ORB::create(static_cast<int>(ctx.param<std::int64_t>("features")), 1.2f, 4, 15, 0, 2, cv::ORB::HARRIS_SCORE, 15, 10);
   }
   void process(Context& ctx) override {
-    const cv::Mat frame = bgr_of(ctx, kImage);
+    const cv::Mat& frame = bgr_of(ctx, kImage);
     cv::Mat gray;
     cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
     if (const auto at = confident_estimate(ctx, kEstimate, previous_time_))

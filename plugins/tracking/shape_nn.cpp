@@ -39,7 +39,7 @@ class ShapeNnCue final : public Node, CuePorts {
     }
   }
   void process(Context& ctx) override {
-    const cv::Mat frame = bgr_of(ctx, kImage);
+    const cv::Mat& frame = bgr_of(ctx, kImage);
     check_patch_fits(ctx, patch_, frame.size());  // a patch larger than the frame is a mistake, not a border
     ParticleSet scores = ctx.require(kParticles);
     std::vector<cv::Point2d> centres;

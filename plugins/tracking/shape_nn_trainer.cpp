@@ -52,7 +52,7 @@ class ShapeNnTrainer final : public Node {
   void process(Context& ctx) override {
     const Tracks* truth = ctx.get(kTruth);
     if (!truth || !ctx.get(kImage) || frame_++ % ctx.param<std::int64_t>("every") != 0) return;
-    const cv::Mat frame = bgr_of(ctx, kImage);
+    const cv::Mat& frame = bgr_of(ctx, kImage);
     check_patch_fits(ctx, patch_, frame.size());  // a patch larger than the frame is a mistake, not a border
     std::vector<cv::Point2d> centres, people;
     for (const Track& t : truth->items) {

@@ -54,7 +54,7 @@ class TemplateCue final : public Node, CuePorts {
     level_.emplace(detection_level(ctx));
   }
   void process(Context& ctx) override {
-    const cv::Mat frame = bgr_of(ctx, kImage);
+    const cv::Mat& frame = bgr_of(ctx, kImage);
     if (frame.cols != camera_->width() || frame.rows != camera_->height())
       ctx.fail(fmt::format("the frame is {}x{}, but parameter 'camera' is calibrated for {}x{}", frame.cols, frame.rows, camera_->width(),
                            camera_->height()));

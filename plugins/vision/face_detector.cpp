@@ -53,7 +53,7 @@ class FaceDetector final : public Node {
     const Image* image = ctx.get(kImage);
     if (image == nullptr) return;  // regions of a frame this node does not see (a throttle before `image`)
     check_image(ctx, *image, kImage.name, false);
-    const cv::Mat pixels = image->pixels.input().getMat();
+    const cv::Mat& pixels = image->pixels.view();
     Detections out{{}, pixels.cols, pixels.rows};
     for (const Face& f : gated_ ? detection_->detect_in(pixels, search_regions(ctx, pixels.size())) : detection_->detect(pixels))
       out.items.push_back({{f.box.x, f.box.y, f.box.width, f.box.height}, static_cast<double>(f.neighbours), "face"});

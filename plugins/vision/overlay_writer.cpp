@@ -42,7 +42,7 @@ class OverlayWriter final : public Node {
         .optional_input(kRobotTracks)
         .optional_input(kParticles)
         .optional_input(kRobotParticles)
-        .param(ParamSpec::path("path", "the video to write: .mp4 (mp4v) or .avi (MJPG); its folder is created"))
+        .param(ParamSpec::path("path", "the video to write: .mp4 (mp4v) or .avi (MJPG); its folder is created").ending_in({".mp4", ".avi"}))
         .param(ParamSpec::real("fps", "frame rate written into the video").defaults_to(30.0).greater_than(0).in_unit("Hz"))
         .param(ParamSpec::real("still_every", "a PNG still every this many seconds (next to the video); 0: none")
                    .defaults_to(0.0)
@@ -54,8 +54,7 @@ class OverlayWriter final : public Node {
 
   void open(Context& ctx) override {
     path_ = ctx.param<std::string>("path");
-    const std::string ext = path_.extension().string();
-    if (ext != ".mp4" && ext != ".avi") ctx.fail(fmt::format("param 'path': '{}' must end in .mp4 or .avi", path_.string()));
+    const std::string ext = path_.extension().string();  // .mp4 or .avi (the contract says so)
     fourcc_ = ext == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v') : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
     fps_ = ctx.param<double>("fps");
     still_every_ = seconds_to_ns(ctx.param<double>("still_every"));

@@ -400,6 +400,20 @@ TEST(PfNodes, WeightsForADifferentParticleSetAreAnError) {
   }
 }
 
+// A head camera's calibration would put the floor positions anywhere: refused at open.
+TEST(PfNodes, AHeadCameraIsRefusedWhereACeilingCameraIsNeeded) {
+  const std::string head = std::string(PERCEPT_SOURCE_DIR) + "/config/cameras/head_camera.yaml";
+  NodeHarness h("pf_update", {{"camera", head}});
+  h.feed("predicted", 0, particles_at({{1, 1}}));
+  h.feed("weights", 0, particles_at({{1, 1}}));
+  try {
+    h.run();
+    FAIL() << "a head camera was accepted";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("parameter 'camera': '" + head + "' is not a ceiling camera"));
+  }
+}
+
 TEST(PfNodes, EmptyPredictedSetIsAnError) {
   NodeHarness h("pf_update");
   h.feed("predicted", 0, ParticleSet{});

@@ -105,9 +105,15 @@ TEST_F(BadVisionInput, AnEmptyFolderOrGlobIsNamed) {
   expect_run_error(h, "param 'path': '" + dir.string() + "' names no image");
 }
 
-TEST_F(BadVisionInput, AnOverlayVideoOfAnotherKindIsNamed) {
+// Refused with the other parameters, before any node opens (and truncates its outputs).
+TEST_F(BadVisionInput, AnOverlayVideoOfAnotherKindIsRefusedBeforeTheRun) {
   NodeHarness h("overlay_writer", {{"path", "/tmp/o.txt"}, {"camera", vision_test::kHeadCamera}});
-  expect_run_error(h, "'/tmp/o.txt' must end in .mp4 or .avi");
+  try {
+    h.run();
+    FAIL() << "an overlay path ending in .txt was accepted";
+  } catch (const InvalidPipeline& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("'/tmp/o.txt' does not end in .mp4 or .avi: expected a path ending in .mp4 or .avi"));
+  }
 }
 
 TEST_F(BadVisionInput, AnUnwritableOverlayVideoIsNamed) {

@@ -2,7 +2,9 @@
 // closes it, so a run that fails still leaves complete lines behind (write whole lines at a time).
 // Writes are buffered here and reach the file in whole write() calls, at the first write a second or
 // more after the last (or at 64 KiB): a run killed outright (SIGKILL, a crash, a power cut) still
-// leaves whole lines, all but about its last second. close() reports what could not be stored (a full
+// leaves whole lines, all but those written since the last store (about its last second when the sink
+// writes at least once a second; with no timer, a sparse sink's last line waits for the next write).
+// close() reports what could not be stored (a full
 // disk); two OutputFiles open on one path at once (two sinks of a pipeline given the same file) are an
 // error at the second open.
 #pragma once

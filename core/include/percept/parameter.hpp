@@ -30,8 +30,9 @@ struct ParamSpec {
   bool min_exclusive = false;
   std::vector<std::string> choices;  // for kChoice
   std::string unit;
-  bool must_exist = false;     // a kPath the node reads: `percept run` checks it exists before anything runs
-  bool may_be_folder = false;  // ... and may be a folder (else a folder is refused as well)
+  bool must_exist = false;           // a kPath the node reads: `percept run` checks it exists before anything runs
+  bool may_be_folder = false;        // ... and may be a folder (else a folder is refused as well)
+  std::vector<std::string> endings;  // a kPath must end in one of these (".mp4"), when any are given
   // A source (ParamSpec::source) may name a file or something else the node opens: a camera index,
   // a GStreamer pipeline. This tells which values are files, the ones `percept run` checks.
   bool (*names_a_file)(const std::string& value) = nullptr;
@@ -96,6 +97,11 @@ struct ParamSpec {
   ParamSpec& greater_than(double lo) {
     min = lo;
     min_exclusive = true;
+    return *this;
+  }
+  // For a path whose format its ending chooses: any other is refused before the run.
+  ParamSpec& ending_in(std::vector<std::string> allowed) {
+    endings = std::move(allowed);
     return *this;
   }
   ParamSpec& in_unit(std::string u) {

@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include "acoustics/renderer.hpp"
 #include "scene/audio_file.hpp"
@@ -292,8 +294,37 @@ std::string conditions_json(const Scene& scene, const Simulation& sim, std::uint
   return j.str();
 }
 
-void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t seed, const fs::path& dir) {
+namespace {
+
+// The files go to a hidden folder beside `dir` and are moved in only once all are written: a
+// simulation that is interrupted or fails leaves no folder that looks like a recording (truth.csv
+// comes long before video.avi is complete), and `scripts/demo.sh` would reuse it.
+fs::path staging_folder_of(const fs::path& dir) {
+  fs::path d = dir.lexically_normal();
+  if (!d.has_filename()) d = d.parent_path();
+  return d.parent_path() / ("." + d.filename().string() + ".part");
+}
+
+void move_files_into(const fs::path& from, const fs::path& dir) {
   std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create the output folder '{}': {}", dir.string(), ec.message()));
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(from)) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    fs::rename(f, dir / f.filename(), ec);
+    if (ec) throw std::runtime_error(fmt::format("cannot move '{}' into '{}': {}", f.string(), dir.string(), ec.message()));
+  }
+  fs::remove(from, ec);
+}
+
+}  // namespace
+
+void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t seed, const fs::path& out) {
+  const fs::path dir = staging_folder_of(out);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(fmt::format("cannot create the output folder '{}': {}", dir.string(), ec.message()));
   // A scene without sound (a ceiling scene with no head) has no audio.wav, microphones.yaml or
@@ -309,6 +340,7 @@ void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t se
   if (scene.ceiling) ceiling = write_ceiling_video(scene, seed, sim.duration, dir);
   write_file(dir / "conditions.json", conditions_json(scene, sim, seed, video ? &*video : nullptr, ceiling ? &*ceiling : nullptr));
   write_file(dir / "scene.yaml", scene.text);
+  move_files_into(dir, out);
 }
 
 Simulation simulate_recording(const fs::path& scene_file, const fs::path& dir, std::optional<std::uint64_t> seed) {

@@ -33,6 +33,9 @@ class ReadOnlyMat {
   }
   // Read-only view for OpenCV functions taking InputArray.
   cv::_InputArray input() const { return cv::_InputArray(mat_); }
+  // The pixels as a const header, for code that reads a const cv::Mat&. Keep it const: a cv::Mat
+  // copied from it would write into the shared pixels.
+  const cv::Mat& view() const { return mat_; }
   // A deep, writable copy.
   cv::Mat clone() const { return mat_.clone(); }
 
