@@ -1,7 +1,9 @@
 // A synthetic audio source for tests and demos: a sine, white noise, an impulse train or silence on
 // every channel, each channel delayed by its own (fractional, for sines and impulses) delay, in
 // frames of `frame` samples stamped at their first sample.
+#include <algorithm>
 #include <cmath>
+#include <deque>
 #include <random>
 
 #include "percept/node.hpp"
@@ -41,6 +43,8 @@ class SyntheticSource final : public Node {
     if (static_cast<int>(delays_.size()) > channels_) ctx.fail("channel_delays has more entries than there are channels");
     delays_.resize(static_cast<std::size_t>(channels_), 0.0);
     rng_.seed(static_cast<std::uint64_t>(ctx.param<std::int64_t>("seed")));
+    // Noise is delayed by whole samples: only the last `largest delay` samples need be kept.
+    for (double d : delays_) keep_ = std::max<std::size_t>(keep_, static_cast<std::size_t>(std::llround(d * rate_)) + 1);
   }
 
   void process(Context& ctx) override {
@@ -58,10 +62,14 @@ class SyntheticSource final : public Node {
     for (std::size_t i = 0; i < n; ++i) {
       const double noise = signal_ == "noise" ? gauss_(rng_) : 0.0;
       history_.push_back(noise);
+      if (history_.size() > keep_) {
+        history_.pop_front();
+        ++history_first_;
+      }
       for (int c = 0; c < channels_; ++c)
         f.channel(c)[i] = static_cast<float>(sample(next_ + static_cast<std::int64_t>(i), delays_[static_cast<std::size_t>(c)]));
     }
-    const Timestamp t = next_ * kNanosPerSecond / rate_;
+    const Timestamp t = static_cast<Timestamp>((static_cast<__int128>(next_) * kNanosPerSecond) / rate_);  // no overflow in long runs
     next_ += static_cast<std::int64_t>(n);
     ctx.emit(kFrames, t, std::move(f));
     ctx.set_progress(static_cast<double>(next_) / static_cast<double>(total_));
@@ -82,7 +90,7 @@ class SyntheticSource final : public Node {
       const std::int64_t back = std::llround(delay * rate_);
       const std::int64_t i = index - back;
       if (i < 0) return 0.0;
-      return amplitude_ * history_[static_cast<std::size_t>(i)];
+      return amplitude_ * history_[static_cast<std::size_t>(i - history_first_)];
     }
     return 0.0;
   }
@@ -94,7 +102,9 @@ class SyntheticSource final : public Node {
   std::vector<double> delays_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
-  std::vector<double> history_;
+  std::deque<double> history_;  // the noise of samples history_first_, ...: the last keep_ of them
+  std::int64_t history_first_ = 0;
+  std::size_t keep_ = 1;
 };
 
 PERCEPT_REGISTER_NODE(SyntheticSource);
