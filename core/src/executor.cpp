@@ -374,7 +374,6 @@ struct Executor::State {
         [this](int pos) { propagate_bounds(nodes[static_cast<std::size_t>(graph.topological_order[static_cast<std::size_t>(pos)])]); });
   }
 
-  // The earliest timestamp a source may still emit.
   bool any_source_open() const {
     return std::any_of(sources.begin(), sources.end(), [&](int i) { return nodes[static_cast<std::size_t>(i)].phase == Phase::kOpen; });
   }
@@ -390,6 +389,7 @@ struct Executor::State {
     return furthest;
   }
 
+  // The earliest timestamp a source may still emit.
   static Timestamp source_bound(const NodeRuntime& n) {
     if (n.outputs.empty()) return kTimestampMin;
     Timestamp bound = kTimestampMax;
