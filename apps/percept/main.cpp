@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <thread>
 #include <vector>
 
@@ -16,6 +17,10 @@
 
 int main(int argc, char** argv) {
   using namespace percept::cli;
+  // FFmpeg's decoder lines ("[mjpeg @ 0x…] overread 8") would interleave with the nodes' own errors and
+  // warnings, which say the same in terms of the file and the time; OPENCV_FFMPEG_LOGLEVEL=24 shows them.
+  // Set before any thread starts (setenv is not thread-safe) and before OpenCV reads it.
+  setenv("OPENCV_FFMPEG_LOGLEVEL", "8", 0);  // AV_LOG_FATAL
   CLI::App app{"percept: run and inspect perception pipelines of plugins"};
   app.require_subcommand(1);
 

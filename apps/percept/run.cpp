@@ -87,12 +87,35 @@ double latency_mean_ms(const NodeStats& n) {
 
 std::string json_string(const std::string& s) { return scene::JsonWriter::quote(s); }
 
-// What every summary.json opens with: which pipeline, variant, draw, request and code ran.
+// What every summary.json opens with: which pipeline, variant, draw, request and code ran, and the
+// files its nodes write (a tool reading the folder need not know the pipeline's sinks).
 std::string summary_head(const PreparedPipeline& p, const PipelineArgs& args) {
+  std::string outputs;
+  for (const GraphNode& node : p.graph.nodes)
+    for (const auto& [param, file] : files_written_by(node))
+      outputs += fmt::format("{}\n    {{\"node\": {}, \"param\": {}, \"path\": {}}}", outputs.empty() ? "" : ",", json_string(node.name),
+                             json_string(param), json_string(file));
   return "{\n  \"pipeline\": " + json_string(p.loaded.file.name) + ",\n  \"file\": " + json_string(p.loaded.file.path.string()) +
          ",\n  \"variant\": " + json_string(args.variant.empty() ? "base" : args.variant) +
          ",\n  \"seed_offset\": " + std::to_string(args.seed_offset) + ",\n  \"request\": " + run_request_json(args.sets, args.path) +
-         ",\n  \"revision\": " + json_string(code_revision());
+         ",\n  \"revision\": " + json_string(code_revision()) + ",\n  \"outputs\": [" + outputs + (outputs.empty() ? "]" : "\n  ]");
+}
+
+bool lies_within(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  const auto f = std::filesystem::absolute(file).lexically_normal();
+  auto d = std::filesystem::absolute(folder).lexically_normal();
+  if (!d.has_filename()) d = d.parent_path();  // "out/" ends in an empty element
+  return std::mismatch(d.begin(), d.end(), f.begin(), f.end()).first == d.end();
+}
+
+// A sink given a bare file name writes into the working directory, not into --out: the run's last
+// line names such files beside the folder rather than let "outputs in <out>" mislead.
+std::vector<std::string> outputs_elsewhere(const Graph& graph, const std::filesystem::path& out_dir) {
+  std::vector<std::string> elsewhere;
+  for (const GraphNode& node : graph.nodes)
+    for (const auto& [param, file] : files_written_by(node))
+      if (!file.starts_with("/dev/") && !lies_within(file, out_dir)) elsewhere.push_back(file);
+  return elsewhere;
 }
 
 void write_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args, const RunSummary& s) {
@@ -183,6 +206,7 @@ int run_pipeline(const RunArgs& args) {
 
   std::filesystem::remove(out_dir / "summary.json", ec);  // an earlier run's summary must not outlive this run
   warn_about_earlier_outputs(p.graph, out_dir);
+  const std::vector<std::string> elsewhere = outputs_elsewhere(p.graph, out_dir);
 
   Progress progress(args.quiet);
   ExecutorOptions options;
@@ -218,8 +242,8 @@ int run_pipeline(const RunArgs& args) {
                  n.latency_samples ? fmt::format("{:.3f}", latency_mean_ms(n)) : "-");
     for (const auto& e : summary.edges)
       if (e.drops > 0) fmt::print("dropped {} packets on {} -> {} (queue {}, drop_oldest)\n", e.drops, e.from, e.to, e.capacity);
-    fmt::print("{} in {:.2f} s{}; outputs in {}\n", p.loaded.file.name, summary.wall_seconds, summary.interrupted ? " (interrupted)" : "",
-               out_dir.string());
+    fmt::print("{} in {:.2f} s{}; outputs in {}{}\n", p.loaded.file.name, summary.wall_seconds, summary.interrupted ? " (interrupted)" : "",
+               out_dir.string(), elsewhere.empty() ? "" : fmt::format(" and {}", fmt::join(elsewhere, ", ")));
   }
   return summary.interrupted && !args.live ? kExitInterrupted : kExitOk;
 }

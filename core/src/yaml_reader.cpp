@@ -24,6 +24,36 @@ std::optional<std::pair<int, int>> indentation_tab(const std::string& file, int 
   return std::nullopt;
 }
 
+// In a flow collection (`{ … }`, `[ … ]`) `{` and `}` are indicators, so an unquoted `${name}` there
+// ends the value early and yaml-cpp reports a collection never closed. The last such `${` on a line
+// up to `last_line` (0-based), as a 1-based line and column.
+std::optional<std::pair<int, int>> unquoted_variable_in_flow(const std::string& file, int last_line) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  std::optional<std::pair<int, int>> found;
+  for (int n = 0; std::getline(in, line) && n <= last_line; ++n) {
+    char quote = 0;
+    bool in_flow = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '#') {
+        break;
+      } else if (c == '{' || c == '[') {
+        if (c == '{' && i > 0 && line[i - 1] == '$') {
+          if (in_flow) found = std::pair{n + 1, static_cast<int>(i)};
+        } else {
+          in_flow = true;
+        }
+      }
+    }
+  }
+  return found;
+}
+
 }  // namespace
 
 std::optional<YAML::Node> YamlReader::load(const std::string& what) const {
@@ -44,6 +74,11 @@ std::optional<YAML::Node> YamlReader::load(const std::string& what) const {
       diag_.error(SourceLocation{file_, tab->first, tab->second, ""},
                   fmt::format("YAML syntax error: a tab in the indentation ({})", e.msg),
                   "indent with spaces: YAML does not allow tabs there");
+    else if (auto variable = e.msg.find("flow") != std::string::npos && !e.mark.is_null() ? unquoted_variable_in_flow(file_, e.mark.line)
+                                                                                          : std::nullopt)
+      diag_.error(SourceLocation{file_, variable->first, variable->second, ""},
+                  fmt::format("YAML syntax error: an unquoted ${{…}} inside {{ }} or [ ] ({})", e.msg),
+                  "quote the value, as in {path: \"${input}/audio.wav\"}: there a bare { or } is YAML syntax");
     else
       diag_.error(at(e.mark, ""), fmt::format("YAML syntax error: {}", e.msg), "fix the YAML syntax at this position");
   } catch (const std::exception& e) {  // a device or special file that cannot be read as text

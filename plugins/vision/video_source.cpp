@@ -4,8 +4,9 @@
 // millisecond), or frame / `fps` when the container has none, when they stop increasing (a warning), with
 // `timestamps: fps`, and for GStreamer pipelines (whose position OpenCV cannot query reliably); a live
 // source's at capture, on the monotonic clock.
-// A file or pipeline ends cleanly at its end; a live source that stops delivering frames is an error
-// (the run stops, every node is closed, so what was written stays valid).
+// A file or pipeline ends cleanly at its end; a file's damaged frames are skipped with a warning; a live
+// source that stops delivering frames is an error (the run stops, every node is closed, so what was
+// written stays valid).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -91,15 +92,20 @@ class VideoSource final : public Node {
   void process(Context& ctx) override {
     cv::Mat frame;
     if (max_frames_ > 0 && frames_ >= max_frames_) return ctx.stop();
-    if (!capture_.read(frame)) {
+    if (!capture_.read(frame) && !read_past_damage(ctx, frame)) {
       if (live_) ctx.fail(fmt::format("the camera '{}' stopped delivering frames after {} frames (disconnected?)", source_, frames_));
       if (frames_ == 0)
         ctx.fail(fmt::format("'{}' opened, but not one frame could be decoded (unsupported codec or empty video)", source_));
       // A container's count can be an estimate from its duration, off by a frame or so; a file cut
       // short (an interrupted copy or recording) keeps the count of the whole.
-      if (frame_count_ > 0 && static_cast<double>(frames_) + 1 + 0.01 * frame_count_ < frame_count_)
-        ctx.warn(fmt::format("'{}' ended after {} of the {} frames its container announces: the file may be cut short", source_, frames_,
-                             frame_count_));
+      const bool short_of_count = frame_count_ > 0 && static_cast<double>(frames_) + 1 + 0.01 * frame_count_ < frame_count_;
+      const std::string read = short_of_count ? fmt::format("{} of the {} frames its container announces", frames_, frame_count_)
+                                              : fmt::format("{} frames", frames_);
+      if (damaged_ > 0)
+        ctx.warn(fmt::format("'{}' ended after {}; {} damaged stretch{} skipped, the first after {} s", source_, read, damaged_,
+                             damaged_ == 1 ? " was" : "es were", format_seconds(first_damage_)));
+      else if (short_of_count)
+        ctx.warn(fmt::format("'{}' ended after {}: the file may be cut short", source_, read));
       return ctx.stop();
     }
     if (frame.empty() || frame.cols == 0 || frame.rows == 0)
@@ -119,6 +125,25 @@ class VideoSource final : public Node {
   void close(Context&) override { capture_.release(); }
 
  private:
+  // A damaged frame in a file (a bad sector, a torn copy) fails read() while the frames after it still
+  // decode: OpenCV's FFmpeg reader gives up on a frame after its decode attempts but keeps its place,
+  // so reading on recovers the rest of the file, stamped by the container (the lost frames leave a gap
+  // in time, not a shift). At the true end every further read fails at once.
+  bool read_past_damage(Context& ctx, cv::Mat& frame) {
+    if (live_ || capture_.getBackendName() != "FFMPEG") return false;
+    static constexpr int kReadsPastDamage = 64;
+    for (int attempt = 0; attempt < kReadsPastDamage; ++attempt) {
+      if (!capture_.read(frame)) continue;
+      if (damaged_++ == 0) {
+        first_damage_ = last_;
+        ctx.warn(fmt::format("'{}' is damaged after {} s: what could not be decoded was skipped{}", source_, format_seconds(last_),
+                             by_fps_ ? "; with frame / fps stamps the frames after it are stamped early by the frames lost" : ""));
+      }
+      return true;
+    }
+    return false;
+  }
+
   Timestamp stamp(Context& ctx) {
     Timestamp t = 0;
     if (live_) {
@@ -156,7 +181,8 @@ class VideoSource final : public Node {
   double fps_ = 0, frame_count_ = 0, origin_ms_ = 0;
   cv::Size size_;
   std::int64_t frames_ = 0, max_frames_ = 0;
-  Timestamp last_ = 0;
+  Timestamp last_ = 0, first_damage_ = 0;
+  int damaged_ = 0;  // stretches of the file read past
   std::chrono::steady_clock::time_point first_;
 };
 

@@ -166,6 +166,7 @@ TEST_F(Cli, RunToneDemoWritesThrottledFramesAndSummary) {
   EXPECT_THAT(summary, HasSubstr(R"({"name": "tone", "type": "synthetic_source", "packets_in": 0, "packets_out": 47,)"));
   EXPECT_THAT(summary, HasSubstr(R"({"name": "thin", "type": "throttle", "packets_in": 47, "packets_out": 12,)"));
   EXPECT_THAT(summary, HasSubstr(R"({"name": "csv", "type": "csv_sink", "packets_in": 12, "packets_out": 0,)"));
+  EXPECT_THAT(summary, HasSubstr(R"({"node": "csv", "param": "path", "path": ")" + (dir_ / "out/frames.csv").string() + "\"}"));
   // The per-node table on stdout.
   EXPECT_THAT(r.out, HasSubstr("thin"));
   EXPECT_THAT(r.out, HasSubstr("tone_demo in "));
@@ -194,6 +195,18 @@ TEST_F(Cli, RunSetChangesVariablesAndParameters) {
   r = Percept("run '" + kToneDemo + "' --quiet --set thin.period=1 --out '" + (dir_ / "param").string() + "'");
   ASSERT_EQ(r.code, 0) << Show(r);
   ExpectToneCsv(dir_ / "param/frames.csv", {0, 16, 32});
+}
+
+TEST_F(Cli, AnOutputOutsideTheOutputFolderIsNamedWhereTheRunSaysWhereItsOutputsAre) {
+  // A bare file name is relative to the working directory, not to --out.
+  Result r = Percept("run '" + kToneDemo + "' --set csv.path=frames.csv --out '" + (dir_ / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  EXPECT_TRUE(fs::exists(dir_ / "frames.csv"));
+  EXPECT_THAT(r.out, HasSubstr("; outputs in " + (dir_ / "out").string() + " and frames.csv\n")) << Show(r);
+  // Within the folder (given with a trailing slash) nothing is named beside it.
+  r = Percept("run '" + kToneDemo + "' --out '" + (dir_ / "out").string() + "/'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  EXPECT_THAT(r.out, HasSubstr("; outputs in " + (dir_ / "out").string() + "/\n")) << Show(r);
 }
 
 TEST_F(Cli, RunSeedOffsetIsAddedToEverySeed) {

@@ -137,6 +137,23 @@ TEST_F(Validation, ATabInTheIndentationIsNamedWhereItIs) {
   ExpectOnly(diag, 4, 1, {"YAML syntax error: a tab in the indentation"}, {"indent with spaces"});
 }
 
+TEST_F(Validation, AnUnquotedVariableInAFlowMapIsNamedWithTheQuotingThatFixesIt) {
+  // Line 6: `    params: {period: ${period}}`; yaml-cpp reads `$` as the value and the `{` after it as a
+  // new collection, then reports the map never closed. The `$` is column 22.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+defaults: {period: 0.5}
+nodes:
+  thin:
+    type: throttle
+    params: {period: ${period}}
+)yaml");
+  ExpectOnly(diag, 6, 22, {"YAML syntax error: an unquoted ${…} inside { } or [ ]"}, {R"(quote the value, as in {path: "${input})"});
+  // Quoted, it is a variable like any other.
+  EXPECT_TRUE(Check("pipeline: p\ndefaults: {period: 0.5}\nnodes:\n  src:\n    type: number_source\n"
+                    "    params: {times: [\"${period}\"]}\n")
+                  .empty());
+}
+
 TEST_F(Validation, ANodeNameWithADotIsRefused) {
   // Line 3: `  thin.x:`; inputs name ports as <node>.<port>, so this node could never be connected.
   Diagnostics diag = Check(R"yaml(pipeline: p

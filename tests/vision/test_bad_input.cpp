@@ -62,6 +62,41 @@ TEST_F(BadVisionInput, AVideoCutShortGivesTheFramesItHoldsAndSaysSo) {
   EXPECT_EQ(whole.outputs("image").size(), 40u);
 }
 
+// A frame whose data is damaged (a bad sector, a torn copy) fails to decode; the frames after it are
+// still read, stamped by the container, so the damage costs that frame, not the rest of the file.
+TEST_F(BadVisionInput, ADamagedFrameIsSkippedAndTheFramesAfterItKeepTheirTimes) {
+  const auto dir = testing::fresh_temp_dir("damaged_video");
+  {
+    cv::VideoWriter w((dir / "whole.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48));
+    for (int k = 0; k < 40; ++k) w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(5 * k + 20)));
+  }
+  // AVI keeps each MJPG frame in a "00dc" chunk: 4 bytes of id, 4 of size, then the JPEG. Frame 20's
+  // JPEG is zeroed (no start-of-image marker), the chunk structure left intact.
+  std::string bytes = testing::read_file(dir / "whole.avi");
+  std::size_t chunk = bytes.find("movi");
+  for (int k = 0; k <= 20; ++k) chunk = bytes.find("00dc", chunk + 4);
+  ASSERT_NE(chunk, std::string::npos);
+  const std::uint32_t size = static_cast<unsigned char>(bytes[chunk + 4]) | static_cast<unsigned char>(bytes[chunk + 5]) << 8 |
+                             static_cast<unsigned char>(bytes[chunk + 6]) << 16;
+  std::fill_n(bytes.begin() + static_cast<std::ptrdiff_t>(chunk + 8), size, '\0');
+  std::ofstream(dir / "damaged.avi", std::ios::binary) << bytes;
+
+  NodeHarness h("video_source", {{"source", (dir / "damaged.avi").string()}});
+  ::testing::internal::CaptureStderr();
+  h.run();
+  const std::string warnings = ::testing::internal::GetCapturedStderr();
+  const auto& out = h.outputs("image");
+  ASSERT_EQ(out.size(), 39u) << warnings;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double k = static_cast<double>(i < 20 ? i : i + 1);  // frame 20 is the one lost
+    EXPECT_NEAR(static_cast<double>(out[i].timestamp()), k * 1e8, 1e3) << "frame " << k;
+    EXPECT_NEAR(cv::mean(out[i].get<Image>().pixels.input())[0], 5 * k + 20, 4) << "frame " << k;
+  }
+  EXPECT_THAT(warnings, ::testing::HasSubstr("damaged.avi' is damaged after 1.9 s: what could not be decoded was skipped"));
+  EXPECT_THAT(warnings, ::testing::HasSubstr("ended after 39 frames; 1 damaged stretch was skipped, the first after 1.9 s"));
+  EXPECT_THAT(warnings, ::testing::Not(::testing::HasSubstr("cut short")));
+}
+
 TEST_F(BadVisionInput, ACameraIndexThatDoesNotExist) {
   NodeHarness h("video_source", {{"source", "57"}});
   expect_run_error(h, "param 'source': camera index 57 cannot be opened");

@@ -42,7 +42,9 @@ TEST_F(VideoSources, VideosRoundTripWithEveryFrameStampedByTheContainer) {
       FAIL() << "OpenCV cannot write " << c.name;
     }
     NodeHarness h("video_source", {{"source", path.string()}});
+    ::testing::internal::CaptureStderr();
     h.run();
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << "an intact video is neither damaged nor cut short";
     const auto& out = h.outputs("image");
     ASSERT_EQ(out.size(), 45u);
     for (std::size_t k = 0; k < out.size(); ++k) {
