@@ -13,6 +13,7 @@ add_library(percept_core SHARED
   src/serialization.cpp
   src/standard_serializers.cpp
   src/sync_policy.cpp
+  src/text_quoting.cpp
   src/yaml_reader.cpp
 )
 add_library(percept::core ALIAS percept_core)

@@ -23,8 +23,8 @@
 #include "percept/output_file.hpp"
 #include "percept/runtime/executor.hpp"
 #include "percept/runtime/graph.hpp"
+#include "percept/text_quoting.hpp"
 #include "revision.hpp"
-#include "scene/json_writer.hpp"
 
 namespace percept::cli {
 
@@ -85,20 +85,18 @@ double latency_mean_ms(const NodeStats& n) {
   return n.latency_samples ? 1e3 * n.latency_total_seconds / static_cast<double>(n.latency_samples) : 0.0;
 }
 
-std::string json_string(const std::string& s) { return scene::JsonWriter::quote(s); }
-
 // What every summary.json opens with: which pipeline, variant, draw, request and code ran, and the
 // files its nodes write (a tool reading the folder need not know the pipeline's sinks).
 std::string summary_head(const PreparedPipeline& p, const PipelineArgs& args) {
   std::string outputs;
   for (const GraphNode& node : p.graph.nodes)
     for (const auto& [param, file] : files_written_by(node))
-      outputs += fmt::format("{}\n    {{\"node\": {}, \"param\": {}, \"path\": {}}}", outputs.empty() ? "" : ",", json_string(node.name),
-                             json_string(param), json_string(file));
-  return "{\n  \"pipeline\": " + json_string(p.loaded.file.name) + ",\n  \"file\": " + json_string(p.loaded.file.path.string()) +
-         ",\n  \"variant\": " + json_string(args.variant.empty() ? "base" : args.variant) +
+      outputs += fmt::format("{}\n    {{\"node\": {}, \"param\": {}, \"path\": {}}}", outputs.empty() ? "" : ",", json_quote(node.name),
+                             json_quote(param), json_quote(file));
+  return "{\n  \"pipeline\": " + json_quote(p.loaded.file.name) + ",\n  \"file\": " + json_quote(p.loaded.file.path.string()) +
+         ",\n  \"variant\": " + json_quote(args.variant.empty() ? "base" : args.variant) +
          ",\n  \"seed_offset\": " + std::to_string(args.seed_offset) + ",\n  \"request\": " + run_request_json(args.sets, args.path) +
-         ",\n  \"revision\": " + json_string(code_revision()) + ",\n  \"outputs\": [" + outputs + (outputs.empty() ? "]" : "\n  ]");
+         ",\n  \"revision\": " + json_quote(code_revision()) + ",\n  \"outputs\": [" + outputs + (outputs.empty() ? "]" : "\n  ]");
 }
 
 bool lies_within(const std::filesystem::path& file, const std::filesystem::path& folder) {
@@ -124,13 +122,13 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
       << ",\n  \"wall_seconds\": " << fmt::format("{:.6f}", s.wall_seconds) << ",\n  \"variables\": {";
   bool first = true;
   for (const auto& [k, v] : p.loaded.variables) {
-    out << (first ? "" : ",") << "\n    " << json_string(k) << ": " << json_string(v);
+    out << (first ? "" : ",") << "\n    " << json_quote(k) << ": " << json_quote(v);
     first = false;
   }
   out << "\n  },\n  \"nodes\": [";
   for (std::size_t i = 0; i < s.nodes.size(); ++i) {
     const auto& n = s.nodes[i];
-    out << (i ? "," : "") << "\n    {\"name\": " << json_string(n.name) << ", \"type\": " << json_string(n.type)
+    out << (i ? "," : "") << "\n    {\"name\": " << json_quote(n.name) << ", \"type\": " << json_quote(n.type)
         << ", \"packets_in\": " << n.packets_in << ", \"packets_out\": " << n.packets_out << ", \"calls\": " << n.calls
         << fmt::format(", \"mean_ms\": {:.6f}, \"max_ms\": {:.6f}, \"latency_mean_ms\": {:.6f}, \"latency_max_ms\": {:.6f}}}",
                        n.calls ? 1e3 * n.total_seconds / static_cast<double>(n.calls) : 0.0, 1e3 * n.max_seconds, latency_mean_ms(n),
@@ -139,8 +137,8 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
   out << "\n  ],\n  \"edges\": [";
   for (std::size_t i = 0; i < s.edges.size(); ++i) {
     const auto& e = s.edges[i];
-    out << (i ? "," : "") << "\n    {\"from\": " << json_string(e.from) << ", \"to\": " << json_string(e.to)
-        << ", \"capacity\": " << e.capacity << ", \"policy\": " << json_string(e.policy) << ", \"drops\": " << e.drops
+    out << (i ? "," : "") << "\n    {\"from\": " << json_quote(e.from) << ", \"to\": " << json_quote(e.to)
+        << ", \"capacity\": " << e.capacity << ", \"policy\": " << json_quote(e.policy) << ", \"drops\": " << e.drops
         << ", \"max_queued\": " << e.max_queued << "}";
   }
   out << "\n  ]\n}\n";
@@ -151,7 +149,7 @@ void write_summary(const std::filesystem::path& file, const PreparedPipeline& p,
 // takes it for a finished run.
 void write_failure_summary(const std::filesystem::path& file, const PreparedPipeline& p, const PipelineArgs& args,
                            const std::string& error) {
-  write_text_file(file.string(), summary_head(p, args) + ",\n  \"failed\": true,\n  \"error\": " + json_string(error) + "\n}\n");
+  write_text_file(file.string(), summary_head(p, args) + ",\n  \"failed\": true,\n  \"error\": " + json_quote(error) + "\n}\n");
 }
 
 // Files of an earlier run (another variant, say) that this one will not overwrite would sit beside
@@ -188,7 +186,7 @@ std::string run_request_json(const std::vector<std::string>& sets, const std::fi
   std::uint64_t hash = 14695981039346656037ull;
   for (char c; in.get(c);) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   std::string list;
-  for (const auto& s : sets) list += (list.empty() ? "" : ", ") + json_string(s);
+  for (const auto& s : sets) list += (list.empty() ? "" : ", ") + json_quote(s);
   return fmt::format("{{\"sets\": [{}], \"pipeline_fnv1a\": \"{:016x}\"}}", list, hash);
 }
 

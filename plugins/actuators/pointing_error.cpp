@@ -5,6 +5,7 @@
 // pointing.csv, the pan-and-truth table that the following test and the plot read.
 #include <cmath>
 
+#include "percept/angles.hpp"
 #include "percept/node.hpp"
 #include "percept/plugin.hpp"
 
@@ -35,15 +36,6 @@ PERCEPT_MESSAGE_TYPE(percept::actuators::PointingSample, "PointingSample",
                      "measured pan, pointing direction and the speaker's truth (body frame), and their difference");
 
 namespace percept::actuators {
-
-namespace {
-double wrap_deg(double d) {
-  double w = std::fmod(d, 360.0);
-  if (w <= -180.0) w += 360.0;
-  if (w > 180.0) w -= 360.0;
-  return w;
-}
-}  // namespace
 
 class PointingError final : public Node {
  public:

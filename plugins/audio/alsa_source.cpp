@@ -68,9 +68,7 @@ void AlsaSource::open(Context& ctx) {
   period_.resize(static_cast<std::size_t>(config_.period_frames) * static_cast<std::size_t>(config_.channels));
 }
 
-Timestamp AlsaSource::stamp(std::int64_t sample) const {
-  return static_cast<Timestamp>((static_cast<__int128>(sample) * kNanosPerSecond) / config_.rate);
-}
+Timestamp AlsaSource::stamp(std::int64_t sample) const { return sample_time(sample, config_.rate); }
 
 void AlsaSource::read_period(Context& ctx) {
   long want = config_.period_frames;

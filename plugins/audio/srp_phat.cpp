@@ -11,6 +11,7 @@
 
 #include "array_geometry.hpp"
 #include "frame_checks.hpp"
+#include "percept/angles.hpp"
 #include "percept/node.hpp"
 #include "percept/plugin.hpp"
 #include "steered_response.hpp"
@@ -86,7 +87,7 @@ class SrpPhat final : public Node {
     const SrpEstimate e = srp_->locate(channels, ns_to_seconds(ctx.timestamp()));
     DirectionEstimate d;
     // Directions behind the head (full range) read as negative: (−180°, 180°], as body-frame azimuths do.
-    d.azimuth_head_deg = options_.front_only ? e.azimuth_deg : DirectionEstimate::wrap_deg(e.azimuth_deg);
+    d.azimuth_head_deg = options_.front_only ? e.azimuth_deg : wrap_deg(e.azimuth_deg);
     d.confidence = std::clamp(e.power, 0.0, 1.0);
     d.evidence = "audio";
     ctx.emit(kDirection, ctx.timestamp(), d);

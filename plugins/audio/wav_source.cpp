@@ -101,7 +101,7 @@ class WavSource final : public Node {
       const auto first = p.begin() + static_cast<std::ptrdiff_t>(start_);
       f.samples.insert(f.samples.end(), first, first + window_);
     }
-    const Timestamp t = static_cast<Timestamp>((static_cast<__int128>(next_first_) * kNanosPerSecond) / rate_);
+    const Timestamp t = sample_time(next_first_, rate_);
     ctx.emit(kFrames, t, std::move(f));
     const std::size_t used = std::min(buffered(), static_cast<std::size_t>(hop_));
     start_ += used;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "percept/packet.hpp"
+#include "percept/text_quoting.hpp"
 
 namespace percept::io {
 
@@ -17,7 +18,5 @@ struct Cell {
 using Record = std::vector<Cell>;
 
 std::vector<Record> records_of(const Packet& packet);
-std::string json_quote(std::string_view text);
-std::string csv_quote(std::string_view text);
 
 }  // namespace percept::io

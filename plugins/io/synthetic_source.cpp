@@ -69,7 +69,7 @@ class SyntheticSource final : public Node {
       for (int c = 0; c < channels_; ++c)
         f.channel(c)[i] = static_cast<float>(sample(next_ + static_cast<std::int64_t>(i), delays_[static_cast<std::size_t>(c)]));
     }
-    const Timestamp t = static_cast<Timestamp>((static_cast<__int128>(next_) * kNanosPerSecond) / rate_);  // no overflow in long runs
+    const Timestamp t = sample_time(next_, rate_);
     next_ += static_cast<std::int64_t>(n);
     ctx.emit(kFrames, t, std::move(f));
     ctx.set_progress(static_cast<double>(next_) / static_cast<double>(total_));

@@ -102,11 +102,11 @@ class SimMicrophones final : public Node {
     if (!people_.empty()) render_following(first + window, pan_offset_ + ctx.require(kPan).pan_deg);
     for (std::size_t c = 0; c < sim_.audio.size(); ++c)
       for (std::size_t i = 0; i < window; ++i) f.samples[c * window + i] = sample(c, first + i);
-    const Timestamp t = time_of(next_first_);
+    const Timestamp t = sample_time(next_first_, sim_.sample_rate);
     ctx.emit(kFrames, t, std::move(f));
     next_first_ += hop_;
     // The next frame reads the pan reported strictly before its first sample.
-    ctx.advance_bound(kFrames.name, time_of(next_first_));
+    ctx.advance_bound(kFrames.name, sample_time(next_first_, sim_.sample_rate));
     ctx.set_progress(std::min(1.0, static_cast<double>(next_first_) / static_cast<double>(total)));
   }
 
@@ -115,10 +115,6 @@ class SimMicrophones final : public Node {
     acoustics::Trajectory path;
     acoustics::StreamingRender at_scene_pan, turning;
   };
-
-  Timestamp time_of(std::int64_t sample) const {
-    return static_cast<Timestamp>((static_cast<__int128>(sample) * kNanosPerSecond) / sim_.sample_rate);
-  }
 
   void prepare_following() {
     acoustics::RirConfig rir;  // as scene::simulate() configures it

@@ -18,24 +18,13 @@
 #include "percept/node.hpp"
 #include "percept/output_file.hpp"
 #include "percept/plugin.hpp"
+#include "percept/text_quoting.hpp"
 
 namespace percept::tracking {
 
 namespace {
 
 std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
-
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    if (static_cast<unsigned char>(ch) < 0x20)
-      out += fmt::format("\\u{:04x}", static_cast<int>(ch));
-    else
-      out += ch;
-  }
-  return out + "\"";
-}
 
 }  // namespace
 
@@ -139,10 +128,10 @@ class ClearMot final : public Node {
   void write_json(const ClearMotCounts& c) const {
     const MatchRule& rule = accumulator_->rule();
     std::string json = "{\n";
-    auto add = [&json](std::string_view key, const std::string& value) { json += fmt::format("  {}: {},\n", json_string(key), value); };
-    add("ground_truth", json_string(ground_truth_path_));
+    auto add = [&json](std::string_view key, const std::string& value) { json += fmt::format("  {}: {},\n", json_quote(key), value); };
+    add("ground_truth", json_quote(ground_truth_path_));
     add("fps", json_number(fps_));
-    add("rule", json_string(rule.name));
+    add("rule", json_quote(rule.name));
     add(threshold_.first, json_number(threshold_.second));
     add("target_id", std::to_string(accumulator_->target_id()));
     add("num_frames", std::to_string(c.frames));
@@ -159,7 +148,7 @@ class ClearMot final : public Node {
     add("num_fragmentations", std::to_string(c.fragmentations));
     add("mota", json_number(c.mota()));
     add("motp", json_number(c.motp()));
-    add("motp_unit", json_string(rule.unit));
+    add("motp_unit", json_quote(rule.unit));
     // The MOTChallenge devkit reports MOTP as mean IoU in percent.
     if (rule.name == "iou") add("motp_devkit_percent", json_number((1.0 - c.motp()) * 100.0));
     add("recall", json_number(c.recall()));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "percept/angles.hpp"
 #include "percept/messages/direction_estimate.hpp"
 
 namespace percept::vision {
@@ -22,7 +23,7 @@ void AzimuthHistogramBuilder::add(PixelPoint p, double pan_deg, double weight) {
 
 double AzimuthHistogramBuilder::to_output(double head_azimuth_deg, double pan_deg, double end_pan_deg) const {
   const double deg = body_frame_ ? head_azimuth_deg + pan_deg : head_azimuth_deg + pan_deg - end_pan_deg;
-  return body_frame_ ? DirectionEstimate::wrap_deg(deg) : deg;
+  return body_frame_ ? wrap_deg(deg) : deg;
 }
 
 AngleHistogram AzimuthHistogramBuilder::take(double end_pan_deg) {

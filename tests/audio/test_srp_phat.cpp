@@ -9,6 +9,7 @@
 
 #include "array_geometry.hpp"
 #include "audio_test_support.hpp"
+#include "percept/angles.hpp"
 #include "percept/harness.hpp"
 #include "pipeline_runner.hpp"
 
@@ -33,7 +34,7 @@ std::vector<DirectionEstimate> run_node(const std::string& type, const Audio& a,
 }
 
 // Head-frame azimuth difference, wrapped to [0, 180].
-double angular_error(double a, double b) { return std::fabs(DirectionEstimate::wrap_deg(a - b)); }
+double angular_error(double a, double b) { return std::fabs(wrap_deg(a - b)); }
 
 TEST_F(SrpPhat, WithTheHeadsTwoMicrophonesItAgreesWithGccPhatWindowByWindow) {
   const auto noise = testing::gaussian(32768, 0.1, 11);

@@ -4,8 +4,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "percept/angles.hpp"
 #include "percept/messages.hpp"
 #include "percept/packet.hpp"
+#include "percept/text_quoting.hpp"
 
 namespace percept {
 namespace {
@@ -65,7 +67,7 @@ TEST(DirectionEstimate, BodyAzimuthIsHeadAzimuthPlusPanWrapped) {
   EXPECT_DOUBLE_EQ(*d.azimuth_body_deg, -160.0);
   d.set_head_pan(-80);
   EXPECT_DOUBLE_EQ(*d.azimuth_body_deg, 90.0);
-  EXPECT_DOUBLE_EQ(DirectionEstimate::wrap_deg(-180), 180.0);
+  EXPECT_DOUBLE_EQ(wrap_deg(-180), 180.0);
 }
 
 TEST(Time, SecondsAreFormattedExactly) {
@@ -75,6 +77,30 @@ TEST(Time, SecondsAreFormattedExactly) {
   EXPECT_EQ(format_seconds(-500'000'000), "-0.5");
   EXPECT_EQ(seconds_to_ns(0.1), 100'000'000);
   EXPECT_EQ(seconds_to_ns(-0.1), -100'000'000);
+}
+
+TEST(Time, SampleTimesAreRoundedDownAndDoNotOverflow) {
+  EXPECT_EQ(sample_time(0, 16000), 0);
+  EXPECT_EQ(sample_time(1, 16000), 62'500);
+  EXPECT_EQ(sample_time(1, 44100), 22'675);  // 22675.73 ns
+  EXPECT_EQ(sample_time(44100, 44100), kNanosPerSecond);
+  // A year at 48 kHz: 1.5e12 samples, whose product with 1e9 is beyond 64 bits.
+  const std::int64_t year = 365LL * 86'400 * 48'000;
+  EXPECT_EQ(sample_time(year, 48'000), 365LL * 86'400 * kNanosPerSecond);
+}
+
+// RFC 8259 §7: quote, backslash and the control characters below 0x20 must be escaped; RFC 4180 §2:
+// a cell holding a comma, a quote or a line break is enclosed in quotes, its quotes doubled.
+TEST(TextQuoting, JsonAndCsvEscapeWhatTheirStandardsRequire) {
+  EXPECT_EQ(json_quote("plain"), R"("plain")");
+  EXPECT_EQ(json_quote(R"(say "hi" \ bye)"), R"("say \"hi\" \\ bye")");
+  EXPECT_EQ(json_quote("a\tb\nc\rd"), R"("a\tb\nc\rd")");
+  EXPECT_EQ(json_quote(std::string("\x01\x1f", 2)), R"("\u0001\u001f")");
+  EXPECT_EQ(json_quote("héllo"), "\"héllo\"");  // UTF-8 passes through
+  EXPECT_EQ(csv_quote("plain"), "plain");
+  EXPECT_EQ(csv_quote("a,b"), R"("a,b")");
+  EXPECT_EQ(csv_quote(R"(say "hi")"), R"("say ""hi""")");
+  EXPECT_EQ(csv_quote("two\nlines"), "\"two\nlines\"");
 }
 
 TEST(MessageTypes, ListMessagesAreMarkedAndPlainOnesAreNot) {

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "percept/angles.hpp"
 #include "percept/runtime/diagnostics.hpp"
 #include "percept/runtime/yaml_reader.hpp"
 
@@ -206,12 +207,7 @@ std::array<double, 2> CameraModel::azimuth_range_deg() const {
   return {std::min(left, right), std::max(left, right)};
 }
 
-double CameraModel::body_azimuth_deg(double head_azimuth_deg, double head_pan_deg) {
-  double w = std::fmod(head_azimuth_deg + head_pan_deg, 360.0);
-  if (w <= -180.0) w += 360.0;
-  if (w > 180.0) w -= 360.0;
-  return w;
-}
+double CameraModel::body_azimuth_deg(double head_azimuth_deg, double head_pan_deg) { return wrap_deg(head_azimuth_deg + head_pan_deg); }
 
 FloorPoint CameraModel::floor_of(PixelPoint p, double plane_height_m) const {
   const auto n = normalized_of(p);

@@ -22,6 +22,12 @@ inline constexpr double kLargestSeconds = 9.2e9;
 constexpr Timestamp seconds_to_ns(double s) { return static_cast<Timestamp>(s * 1e9 + (s >= 0 ? 0.5 : -0.5)); }
 constexpr double ns_to_seconds(Timestamp t) { return static_cast<double>(t) * 1e-9; }
 
+// The time of sample `index` of a stream of `rate` samples per second (sample 0 at t = 0), rounded
+// down. The product is taken in 128 bits: in 64 it would overflow after 6.4 days at 16 kHz.
+constexpr Timestamp sample_time(std::int64_t index, std::int64_t rate) {
+  return static_cast<Timestamp>(static_cast<__int128>(index) * kNanosPerSecond / rate);
+}
+
 // a + b and a - b for a span b >= 0, held at the ends of the range instead of overflowing.
 constexpr Timestamp saturating_add(Timestamp a, Timestamp b) { return a > kTimestampMax - b ? kTimestampMax : a + b; }
 constexpr Timestamp saturating_sub(Timestamp a, Timestamp b) { return a < kTimestampMin + b ? kTimestampMin : a - b; }

@@ -194,7 +194,7 @@ std::array<double, 3> CeilingCameraRenderer::image_pose(const RobotState& s) con
   constexpr double kStep = 0.01;  // m ahead: the forward direction in the image, where the lens bends it
   const PixelPoint q = camera_.pixel_of_floor({s.x + kStep * std::cos(s.heading), s.y + kStep * std::sin(s.heading)}, h);
   const double image = std::atan2(-(q.v - p.v), q.u - p.u);
-  return {p.u, p.v, s.heading + wrap_angle_deg((image - s.heading) / kDeg) * kDeg};
+  return {p.u, p.v, s.heading + wrap_deg((image - s.heading) / kDeg) * kDeg};
 }
 
 std::vector<cv::Point> CeilingCameraRenderer::project(const std::vector<std::array<double, 2>>& floor, double height) const {

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "acoustics/room.hpp"
+#include "percept/angles.hpp"
 
 namespace percept::scene {
 
@@ -48,13 +49,6 @@ inline double elevation_deg(const Vec3& head_frame_point) {
 inline Vec3 head_point(double azimuth_deg, double distance, double height) {
   const double a = azimuth_deg * std::numbers::pi / 180.0;
   return {distance * std::cos(a), distance * std::sin(a), height};
-}
-// Wraps to (−180°, 180°] (body-frame azimuths).
-inline double wrap_deg(double deg) {
-  double w = std::fmod(deg, 360.0);
-  if (w <= -180.0) w += 360.0;
-  if (w > 180.0) w -= 360.0;
-  return w;
 }
 
 }  // namespace percept::scene

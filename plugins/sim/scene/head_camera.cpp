@@ -275,7 +275,7 @@ void HeadCameraRenderer::update_view(double pan_deg) {
   cv::Mat mx(H, W, CV_32F), my(H, W, CV_32F);
   for (int v = 0; v < H; ++v)
     for (int u = 0; u < W; ++u) {
-      const double col = photo.cols / 2.0 + wrap_angle_deg(bg.azimuth_deg - az.at<float>(v, u)) * ppd;
+      const double col = photo.cols / 2.0 + wrap_deg(bg.azimuth_deg - az.at<float>(v, u)) * ppd;
       const double row = photo.rows / 2.0 - el.at<float>(v, u) * ppd;
       mx.at<float>(v, u) = mirror(col, photo.cols);
       my.at<float>(v, u) = mirror(row, photo.rows);

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "percept/text_quoting.hpp"
+
 namespace percept::scene {
 
 class JsonWriter {
@@ -45,20 +47,7 @@ class JsonWriter {
     if (v == 0) return "0";
     return fmt::format("{}", v);
   }
-  static std::string quote(std::string_view s) {
-    std::string out = "\"";
-    for (char c : s) {
-      if (c == '"' || c == '\\')
-        out += std::string("\\") + c;
-      else if (c == '\n')
-        out += "\\n";
-      else if (static_cast<unsigned char>(c) < 0x20)
-        out += fmt::format("\\u{:04x}", static_cast<int>(c));
-      else
-        out += c;
-    }
-    return out + "\"";
-  }
+  static std::string quote(std::string_view s) { return json_quote(s); }
 
  private:
   JsonWriter& open(std::string_view key, char bracket) {

@@ -57,13 +57,6 @@ std::array<double, 3> colour_temperature_gains(double kelvin) {
   return g;
 }
 
-double wrap_angle_deg(double deg) {
-  double w = std::fmod(deg, 360.0);
-  if (w <= -180.0) w += 360.0;
-  if (w > 180.0) w -= 360.0;
-  return w;
-}
-
 cv::Mat illumination_map(const LightingSpec& l, const cv::Mat& body_azimuth_deg) {
   const auto colour = colour_temperature_gains(l.colour_temperature_k);
   const double base = l.illumination * l.gain;
@@ -74,7 +67,7 @@ cv::Mat illumination_map(const LightingSpec& l, const cv::Mat& body_azimuth_deg)
     for (int c = 0; c < out.cols; ++c) {
       double light = base;
       if (l.window) {
-        const double d = wrap_angle_deg(az[c] - l.window->azimuth_deg);
+        const double d = wrap_deg(az[c] - l.window->azimuth_deg);
         light *= 1.0 + l.window->strength * std::exp(-d * d / (2 * l.window->spread_deg * l.window->spread_deg));
       }
       o[c] = cv::Vec3f(static_cast<float>(light * colour[0]), static_cast<float>(light * colour[1]), static_cast<float>(light * colour[2]));
@@ -86,7 +79,7 @@ cv::Mat illumination_map(const LightingSpec& l, const cv::Mat& body_azimuth_deg)
 bool in_window(const LightingSpec& l, double body_azimuth_deg, double elevation_deg) {
   if (!l.window) return false;
   const WindowSpec& w = *l.window;
-  return std::fabs(wrap_angle_deg(body_azimuth_deg - w.azimuth_deg)) <= w.width_deg / 2 && elevation_deg >= w.elevation_low_deg &&
+  return std::fabs(wrap_deg(body_azimuth_deg - w.azimuth_deg)) <= w.width_deg / 2 && elevation_deg >= w.elevation_low_deg &&
          elevation_deg <= w.elevation_high_deg;
 }
 

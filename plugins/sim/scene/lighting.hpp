@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "percept/angles.hpp"
 #include "scene/visual.hpp"
 
 namespace percept::scene {
@@ -32,6 +33,5 @@ bool in_window(const LightingSpec& l, double body_azimuth_deg, double elevation_
 void expose(const cv::Mat& scene, const cv::Mat& light, const LightingSpec& l, cv::RNG& rng, cv::Mat& work, cv::Mat& out);
 
 // Wraps to (−180°, 180°].
-double wrap_angle_deg(double deg);
 
 }  // namespace percept::scene

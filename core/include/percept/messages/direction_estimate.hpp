@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "percept/angles.hpp"
 #include "percept/message_type.hpp"
 
 namespace percept {
@@ -18,12 +19,6 @@ struct DirectionEstimate {
   std::optional<double> azimuth_body_deg;  // head azimuth + pan, wrapped to (−180°, 180°]
   std::string evidence = "audio";          // audio, vision, both, none
 
-  static double wrap_deg(double deg) {
-    double w = std::fmod(deg, 360.0);
-    if (w <= -180.0) w += 360.0;
-    if (w > 180.0) w -= 360.0;
-    return w;
-  }
   void set_head_pan(double pan_deg) {
     head_pan_deg = pan_deg;
     azimuth_body_deg = wrap_deg(azimuth_head_deg + pan_deg);

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "percept/angles.hpp"
 #include "percept/message_type.hpp"
 #include "percept/messages/angle_histogram.hpp"
 
@@ -27,10 +28,7 @@ struct FusedEstimate {
   void set_head_pan(double pan_deg) {
     head_pan_deg = pan_deg;
     if (!has_estimate()) return;
-    double w = std::fmod(azimuth_head_deg + pan_deg, 360.0);
-    if (w <= -180.0) w += 360.0;
-    if (w > 180.0) w -= 360.0;
-    azimuth_body_deg = w;
+    azimuth_body_deg = wrap_deg(azimuth_head_deg + pan_deg);
   }
 
   // The columns of estimates.csv (conventions.md "Run folders"), then the bin, the pan and p(S).

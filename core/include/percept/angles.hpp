@@ -1,0 +1,18 @@
+// Angles in Percept (docs/conventions.md, "The robot head"): degrees, counter-clockwise from the
+// frame's +x axis (the robot's right). A body-frame azimuth is the head-frame azimuth plus the head's
+// pan, wrapped to (−180°, 180°]; so is a signed difference of two azimuths.
+#pragma once
+
+#include <cmath>
+
+namespace percept {
+
+// `deg` wrapped to (−180°, 180°].
+inline double wrap_deg(double deg) {
+  double w = std::fmod(deg, 360.0);
+  if (w <= -180.0) w += 360.0;
+  if (w > 180.0) w -= 360.0;
+  return w;
+}
+
+}  // namespace percept
