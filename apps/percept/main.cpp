@@ -15,6 +15,37 @@
 #include "recording.hpp"
 #include "simulate.hpp"
 
+namespace {
+
+// CLI11 reports a misspelled option as "arguments not expected: x --varaint", its value first: name
+// each unknown option of the command with the nearest one it has. False when there is none to name.
+bool name_unknown_options(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* command = nullptr;
+  for (const CLI::App* sub : app.get_subcommands({}))
+    if (argc > 1 && sub->get_name() == argv[1]) command = sub;
+  if (command == nullptr) return false;
+  std::vector<std::string> known;  // without the leading "--", which would make every name look near
+  for (const CLI::Option* option : command->get_options())
+    for (const std::string& name : option->get_lnames()) known.push_back(name);
+  bool named = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;  // what follows is positional
+    if (!arg.starts_with("--")) continue;
+    const std::string word = arg.substr(2, arg.find('=') - 2);
+    if (std::find(known.begin(), known.end(), word) != known.end()) continue;
+    std::vector<std::string> near = percept::nearest_names(word, known);
+    for (std::string& n : near) n = "'--" + n + "'";
+    fmt::print(stderr, "error: unknown option '--{}' for `percept {}`{}\n", word, command->get_name(),
+               near.empty() ? "" : fmt::format("; did you mean {}?", fmt::join(near, " or ")));
+    named = true;
+  }
+  if (named) fmt::print(stderr, "  fix: `percept {} --help` lists its options\n", command->get_name());
+  return named;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace percept::cli;
   // FFmpeg's decoder lines ("[mjpeg @ 0x…] overread 8") would interleave with the nodes' own errors and
@@ -139,6 +170,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    if (!name_unknown_options(app, argc, argv)) app.exit(e);
+    return kExitInvalid;
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kExitInvalid;

@@ -536,10 +536,18 @@ TEST_F(Cli, UnknownVariantExitsTwo) {
 TEST_F(Cli, UnknownFlagExitsTwo) {
   Result r = Percept("run '" + kToneDemo + "' --bogus");
   EXPECT_EQ(r.code, 2) << Show(r);
-  EXPECT_THAT(r.err, HasSubstr("--bogus"));
+  EXPECT_THAT(r.err, HasSubstr("error: unknown option '--bogus' for `percept run`\n"));
+  EXPECT_THAT(r.err, HasSubstr("fix: `percept run --help` lists its options"));
   EXPECT_FALSE(fs::exists(dir_ / "out")) << "bad usage ran the pipeline";
   r = Percept("frobnicate");
   EXPECT_EQ(r.code, 2) << Show(r);
+  // A misspelled option is named with the nearest, its value (which CLI11 lists first) left alone.
+  r = Percept("run '" + kToneDemo + "' --varaint noise --thread=2");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("unknown option '--varaint' for `percept run`; did you mean '--variant'?"));
+  EXPECT_THAT(r.err, HasSubstr("unknown option '--thread' for `percept run`; did you mean '--threads'?"));
+  EXPECT_THAT(r.err, Not(HasSubstr("'noise'")));
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "bad usage ran the pipeline";
 }
 
 TEST_F(Cli, SetWithoutEqualsExitsTwo) {
