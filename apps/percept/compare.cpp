@@ -23,6 +23,7 @@
 #include <atomic>
 #include <csignal>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <mutex>
@@ -38,6 +39,7 @@
 #include "eval_plots.hpp"
 #include "eval_report.hpp"
 #include "percept/output_file.hpp"
+#include "percept/text_quoting.hpp"
 
 extern char** environ;
 
@@ -149,41 +151,65 @@ std::vector<std::string> split_names(const std::string& text) {
   return out;
 }
 
-}  // namespace
-
-int compare_variants(const CompareArgs& args) {
+// One comparison: what was asked, checked; the recordings and their columns; a run per variant,
+// recording and seed offset.
+struct Comparison {
+  explicit Comparison(const CompareArgs& a) : args(a) {}
+  const CompareArgs& args;
+  std::vector<std::string> variants;
+  std::string pipeline_name;
   ScoredSeconds scored = ScoredSeconds::kPresent;
+  std::vector<std::filesystem::path> recordings;
+  std::filesystem::path out;
+  // Conditions, in order of first appearance ("all" first), and the recordings of each; only the keys
+  // asked for (--by) make columns.
+  std::set<std::string> keys;
+  std::vector<std::string> conditions;
+  std::map<std::string, std::vector<std::size_t>> members;  // condition -> recording indices
+  std::vector<Job> jobs;                                    // jobs[job_index(r, v, s)]
+
+  const std::vector<std::int64_t>& offsets() const { return args.seed_offsets; }
+  bool several_draws() const { return offsets().size() > 1 || offsets().front() != 0; }
+  std::size_t job_index(std::size_t r, std::size_t v, std::size_t s) const { return (r * variants.size() + v) * offsets().size() + s; }
+  // With one key the columns read better as its values alone.
+  std::string column(const std::string& c) const {
+    return keys.size() == 1 && !keys.count("*") && c != "all" ? c.substr(c.find('=') + 1) : c;
+  }
+};
+
+// --seconds, --seed-offsets and --variants, and every variant named against the pipeline's.
+bool check_request(Comparison& cmp) {
+  const CompareArgs& args = cmp.args;
   try {
-    scored = parse_scored_seconds(args.seconds);
+    cmp.scored = parse_scored_seconds(args.seconds);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "error: {}\n", e.what());
-    return kExitInvalid;
+    return false;
   }
   if (std::set<std::int64_t>(args.seed_offsets.begin(), args.seed_offsets.end()).size() != args.seed_offsets.size()) {
     fmt::print(stderr, "error: --seed-offsets {} names an offset twice; give each once, e.g. --seed-offsets 0,10,20\n",
                fmt::join(args.seed_offsets, ","));
-    return kExitInvalid;
+    return false;
   }
-  const std::vector<std::string> variants = split_names(args.variants);
-  if (variants.empty()) {
+  cmp.variants = split_names(args.variants);
+  if (cmp.variants.empty()) {
     fmt::print(stderr, "error: --variants names no variant; give a comma-separated list, e.g. --variants bayes_av,audio_only\n");
-    return kExitInvalid;
+    return false;
   }
-  if (std::set<std::string>(variants.begin(), variants.end()).size() != variants.size()) {
+  if (std::set<std::string>(cmp.variants.begin(), cmp.variants.end()).size() != cmp.variants.size()) {
     fmt::print(stderr, "error: --variants {} names a variant twice (its runs would share one folder); give each once\n", args.variants);
-    return kExitInvalid;
+    return false;
   }
   std::set<std::string> defined{"base"};
-  std::string pipeline_name;
   try {
     const PipelineFile header = read_pipeline_header(args.pipeline.path);
-    pipeline_name = header.name;
+    cmp.pipeline_name = header.name;
     for (const auto& v : header.variants) defined.insert(v.name);
   } catch (const InvalidPipeline& e) {
     fmt::print(stderr, "{}", e.diagnostics().format());
-    return kExitInvalid;
+    return false;
   }
-  for (const auto& v : variants) {
+  for (const auto& v : cmp.variants) {
     std::string rest = v;
     for (auto& c : rest) c = c == '+' ? ',' : c;  // a+b composes variants
     for (const auto& name : split_names(rest))
@@ -192,26 +218,21 @@ int compare_variants(const CompareArgs& args) {
         const std::string hint = did_you_mean(name, names);
         fmt::print(stderr, "error: unknown variant '{}' of {}{}\n  fix: variants of this pipeline: {}\n", name, args.pipeline.path,
                    hint.empty() ? "" : "; " + hint, fmt::join(names, ", "));
-        return kExitInvalid;
+        return false;
       }
   }
-  const auto recordings = dataset_recordings(args.dataset, args.split);
-  if (!recordings) return kExitInvalid;
-  const std::filesystem::path out =
-      args.pipeline.out.empty() ? std::filesystem::path("out") / ("compare-" + pipeline_name) : std::filesystem::path(args.pipeline.out);
-  if (std::error_code ec; std::filesystem::create_directories(out / "runs", ec), ec) {
-    fmt::print(stderr, "error: cannot create the output folder '{}': {}\n  fix: give --out a folder you can write\n",
-               (out / "runs").string(), ec.message());
-    return kExitInvalid;
-  }
+  return true;
+}
 
-  // Every variant must build before anything runs (every problem of every variant at once).
+// Every variant must build, and write something compare can score, before anything runs (every
+// problem of every variant at once).
+bool every_variant_builds(const Comparison& cmp) {
   bool valid = true;
-  for (const auto& v : variants) {
-    PipelineArgs check = args.pipeline;
+  for (const auto& v : cmp.variants) {
+    PipelineArgs check = cmp.args.pipeline;
     check.variant = v;
-    check.out = (out / "runs" / v).string();
-    check.sets.push_back("input=" + recordings->front().string());
+    check.out = (cmp.out / "runs" / v).string();
+    check.sets.push_back("input=" + cmp.recordings.front().string());
     PreparedPipeline p;
     int code = kExitOk;
     if (!prepare(check, p, code)) {
@@ -222,59 +243,109 @@ int compare_variants(const CompareArgs& args) {
           stderr,
           "error: variant '{}' of {} writes neither ${{out}}/estimates.csv nor ${{out}}/clear_mot.json, so its runs cannot be scored\n"
           "  fix: compare variants that write one of them (a training variant is run by percept train)\n",
-          v, args.pipeline.path);
+          v, cmp.args.pipeline.path);
       valid = false;
     }
   }
-  if (!valid) return kExitInvalid;
+  return valid;
+}
 
-  // Conditions, in order of first appearance ("all" first), and the recordings of each; only the
-  // keys asked for make columns (every key of conditions.json would repeat each recording many
-  // times). Read before anything runs, so that a --by typo costs no runs.
-  std::set<std::string> keys;
-  for (const auto& k : split_names(args.by)) keys.insert(k);
-  auto grouped_by = [&](const std::string& label) { return keys.count("*") || keys.count(label.substr(0, label.find('='))); };
-  std::vector<std::string> conditions;
-  std::map<std::string, std::vector<std::size_t>> members;  // condition -> recording indices
-  std::set<std::string> available;                          // the keys the recordings' conditions.json have
-  for (std::size_t r = 0; r < recordings->size(); ++r) {
+// The columns from the recordings' conditions.json, read before anything runs, so that a --by typo
+// costs no runs (every key of conditions.json would repeat each recording many times).
+bool group_by_condition(Comparison& cmp) {
+  const std::string& by = cmp.args.by;
+  for (const auto& k : split_names(by)) cmp.keys.insert(k);
+  auto grouped_by = [&](const std::string& label) { return cmp.keys.count("*") || cmp.keys.count(label.substr(0, label.find('='))); };
+  std::set<std::string> available;  // the keys the recordings' conditions.json have
+  for (std::size_t r = 0; r < cmp.recordings.size(); ++r) {
     std::vector<std::string> labels;
     try {
-      labels = condition_labels((*recordings)[r]);
+      labels = condition_labels(cmp.recordings[r]);
     } catch (const std::exception& e) {
       fmt::print(stderr, "error: {}\n", e.what());
-      return kExitInvalid;
+      return false;
     }
     for (const auto& l : labels) {
       if (l != "all") available.insert(l.substr(0, l.find('=')));
       if (l != "all" && !grouped_by(l)) continue;
-      if (!members.count(l)) conditions.push_back(l);
-      members[l].push_back(r);
+      if (!cmp.members.count(l)) cmp.conditions.push_back(l);
+      cmp.members[l].push_back(r);
     }
   }
-  for (const auto& k : keys) {
+  for (const auto& k : cmp.keys) {
     if (k == "*" || available.count(k)) continue;
     const std::string listed = available.empty() ? "none" : fmt::format("{}", fmt::join(available, ", "));
-    if (args.by != "condition") {
-      fmt::print(stderr, "error: --by {}: no recording's conditions.json has the key '{}'\n  fix: keys there: {} (or * for all)\n", args.by,
-                 k, listed);
-      return kExitInvalid;
+    if (by != "condition") {
+      fmt::print(stderr, "error: --by {}: no recording's conditions.json has the key '{}'\n  fix: keys there: {} (or * for all)\n", by, k,
+                 listed);
+      return false;
     }
     fmt::print(stderr,
                "note: the recordings' conditions.json have no key 'condition', so only 'all' is a column; --by KEY groups by one of: {}\n",
                listed);
   }
-  // jobs[job_index(r, v, s)]: variant v on recording r with the s-th seed offset.
-  const std::vector<std::int64_t>& offsets = args.seed_offsets;
-  const bool several_draws = offsets.size() > 1 || offsets.front() != 0;
-  auto job_index = [&](std::size_t r, std::size_t v, std::size_t s) { return (r * variants.size() + v) * offsets.size() + s; };
-  std::vector<Job> jobs;
-  for (const auto& rec : *recordings)
-    for (const auto& v : variants)
-      for (const std::int64_t o : offsets) {
-        const auto dir = several_draws ? out / "runs" / v / fmt::format("seed+{}", o) / rec.filename() : out / "runs" / v / rec.filename();
-        jobs.push_back(Job{v, o, rec, dir, -1, {}, {}, {}});
+  return true;
+}
+
+void plan_jobs(Comparison& cmp) {
+  for (const auto& rec : cmp.recordings)
+    for (const auto& v : cmp.variants)
+      for (const std::int64_t o : cmp.offsets()) {
+        const auto dir =
+            cmp.several_draws() ? cmp.out / "runs" / v / fmt::format("seed+{}", o) / rec.filename() : cmp.out / "runs" / v / rec.filename();
+        cmp.jobs.push_back(Job{v, o, rec, dir, -1, {}, {}, {}});
       }
+}
+
+// Runs (or, with --resume, keeps) and scores one job.
+void run_job(const Comparison& cmp, Job& job, bool& reused) {
+  const CompareArgs& args = cmp.args;
+  if (std::error_code ec; std::filesystem::create_directories(job.out, ec), ec) {
+    job.error = fmt::format("cannot create the run folder '{}': {}", job.out.string(), ec.message());
+    return;
+  }
+  std::vector<std::string> sets{"input=" + job.recording.string()};
+  sets.insert(sets.end(), args.pipeline.sets.begin(), args.pipeline.sets.end());
+  std::vector<std::string> argv{"percept",
+                                "run",
+                                args.pipeline.path,
+                                "--seed-offset",
+                                std::to_string(job.seed_offset),
+                                "--variant",
+                                job.variant,
+                                "--out",
+                                job.out.string(),
+                                "--quiet",
+                                "--threads",
+                                "1",
+                                "--set"};
+  // The --set values follow one "--set", which takes all that come after it.
+  argv.insert(argv.end(), sets.begin(), sets.end());
+  auto score = [&] {
+    job.error.clear();
+    try {
+      if (!std::filesystem::exists(job.out / "estimates.csv") && std::filesystem::exists(job.out / "clear_mot.json"))
+        job.tracks = read_clear_mot_json(job.out / "clear_mot.json");
+      else
+        job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period),
+                                cmp.scored, job.out / "estimates.csv");
+    } catch (const std::exception& e) {
+      job.error = e.what();
+    }
+  };
+  reused = args.resume && completed_run(job.out / "summary.json", job.variant, job.seed_offset, run_request_json(sets, args.pipeline.path));
+  if (reused) score();
+  if (reused && !job.error.empty()) reused = false;  // its outputs were damaged since: run it again
+  if (!reused) {
+    job.code = spawn_and_wait(argv, job.out / "run.log");
+    if (job.code == 0) score();
+  } else {
+    job.code = 0;
+  }
+}
+
+// --jobs workers over the jobs; kExitOk when every run was scored.
+int run_jobs(Comparison& cmp) {
   std::atomic<std::size_t> next{0};
   std::mutex print;
   std::size_t done = 0;
@@ -282,55 +353,14 @@ int compare_variants(const CompareArgs& args) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   auto worker = [&] {
-    for (std::size_t i; !g_interrupted && (i = next++) < jobs.size();) {
-      Job& job = jobs[i];
-      if (std::error_code ec; std::filesystem::create_directories(job.out, ec), ec) {
-        job.error = fmt::format("cannot create the run folder '{}': {}", job.out.string(), ec.message());
-        continue;
-      }
-      std::vector<std::string> sets{"input=" + job.recording.string()};
-      sets.insert(sets.end(), args.pipeline.sets.begin(), args.pipeline.sets.end());
-      std::vector<std::string> argv{"percept",
-                                    "run",
-                                    args.pipeline.path,
-                                    "--seed-offset",
-                                    std::to_string(job.seed_offset),
-                                    "--variant",
-                                    job.variant,
-                                    "--out",
-                                    job.out.string(),
-                                    "--quiet",
-                                    "--threads",
-                                    "1",
-                                    "--set"};
-      // The --set values follow one "--set", which takes all that come after it.
-      argv.insert(argv.end(), sets.begin(), sets.end());
-      auto score = [&] {
-        job.error.clear();
-        try {
-          if (!std::filesystem::exists(job.out / "estimates.csv") && std::filesystem::exists(job.out / "clear_mot.json"))
-            job.tracks = read_clear_mot_json(job.out / "clear_mot.json");
-          else
-            job.periods = score_run(read_estimates_csv(job.out / "estimates.csv"), job.recording / "truth.csv", seconds_to_ns(args.period),
-                                    scored, job.out / "estimates.csv");
-        } catch (const std::exception& e) {
-          job.error = e.what();
-        }
-      };
-      bool reused =
-          args.resume && completed_run(job.out / "summary.json", job.variant, job.seed_offset, run_request_json(sets, args.pipeline.path));
-      if (reused) score();
-      if (reused && !job.error.empty()) reused = false;  // its outputs were damaged since: run it again
-      if (!reused) {
-        job.code = spawn_and_wait(argv, job.out / "run.log");
-        if (job.code == 0) score();
-      } else {
-        job.code = 0;
-      }
+    for (std::size_t i; !g_interrupted && (i = next++) < cmp.jobs.size();) {
+      Job& job = cmp.jobs[i];
+      bool reused = false;
+      run_job(cmp, job, reused);
       std::lock_guard lock(print);
       ++done;
-      fmt::print(stderr, "[{}/{}] {}{} on {}: {}\n", done, jobs.size(), job.variant,
-                 several_draws ? fmt::format(" (seed +{})", job.seed_offset) : "", job.recording.filename().string(),
+      fmt::print(stderr, "[{}/{}] {}{} on {}: {}\n", done, cmp.jobs.size(), job.variant,
+                 cmp.several_draws() ? fmt::format(" (seed +{})", job.seed_offset) : "", job.recording.filename().string(),
                  job.code == 130 && g_interrupted ? std::string("interrupted")
                  : job.code != 0                  ? fmt::format("failed (exit {}; see {})", job.code, (job.out / "run.log").string())
                  : job.error.empty()              ? (reused ? "ok (kept from an earlier run)" : "ok")
@@ -338,222 +368,269 @@ int compare_variants(const CompareArgs& args) {
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, args.jobs); ++j) threads.emplace_back(worker);
+  for (int j = 0; j < std::max(1, cmp.args.jobs); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (g_interrupted) {
     fmt::print(stderr, "interrupted after {} of {} runs; nothing was compared. To go on, run the same command with --resume{}\n", done,
-               jobs.size(), args.pipeline.out.empty() ? fmt::format(" (the runs are in {})", out.string()) : "");
+               cmp.jobs.size(), cmp.args.pipeline.out.empty() ? fmt::format(" (the runs are in {})", cmp.out.string()) : "");
     return 130;
   }
-  for (const auto& job : jobs)
-    if (job.code != 0 || !job.error.empty()) {
-      fmt::print(stderr, "error: {} run(s) failed; nothing was compared\n",
-                 std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.code != 0 || !j.error.empty(); }));
-      return kExitFailure;
-    }
-
-  std::string command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
-                                    args.split == "test" ? "" : " --split " + args.split);
-  if (args.by != "condition") command += " --by " + args.by;
-  if (scored != ScoredSeconds::kPresent) command += " --seconds " + args.seconds;
-  if (several_draws) command += fmt::format(" --seed-offsets {}", fmt::join(offsets, ","));
-  for (const auto& s : args.pipeline.sets) command += " --set " + s;
-  // With one key the columns read better as its values alone.
-  auto column = [&](const std::string& c) { return keys.size() == 1 && !keys.count("*") && c != "all" ? c.substr(c.find('=') + 1) : c; };
-  std::string csv = "metric,variant,condition,recordings,periods,value,difference,lo95,hi95\n";
-  std::string md = fmt::format(
-      "```sh\n{}\n```\n\n{} recording{} of `{}`{}.\n", command, recordings->size(), recordings->size() == 1 ? "" : "s",
-      (std::filesystem::path(args.dataset) / args.split).string(),
-      several_draws ? fmt::format(", each run with {} seed offsets and the runs of a recording pooled", offsets.size()) : std::string());
-  // A table of one number per variant and seed offset, over all recordings: how much a result hangs on the draw.
-  // compare.csv gets the same numbers as condition "all@seed+<offset>".
-  auto per_draw_table = [&](const std::string& metric, const std::string& title, auto&& value_of) {
-    if (!several_draws) return std::string();
-    std::string t = fmt::format("\n**{}, over all recordings, per seed offset** (spread in percentage points)\n\n| variant |", title);
-    for (const std::int64_t o : offsets) t += fmt::format(" +{} |", o);
-    t += " spread |\n|---|";
-    for (std::size_t s = 0; s <= offsets.size(); ++s) t += "---:|";
-    t += "\n";
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-      t += fmt::format("| {} |", variants[v]);
-      double lo = INFINITY, hi = -INFINITY;
-      for (std::size_t s = 0; s < offsets.size(); ++s) {
-        const double x = value_of(v, s);
-        lo = std::min(lo, x), hi = std::max(hi, x);
-        t += " " + percent(x) + " |";
-        csv += fmt::format("{},{},all@seed+{},{},,{:.6f},,,\n", metric, variants[v], offsets[s], recordings->size(), x);
-      }
-      t += fmt::format(" {:.1f} |\n", 100 * (hi - lo));
-    }
-    return t;
-  };
-
-  if (std::all_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.tracks.has_value(); })) {
-    std::vector<std::vector<ClearMotTotals>> totals(variants.size(), std::vector<ClearMotTotals>(recordings->size()));
-    for (std::size_t r = 0; r < recordings->size(); ++r)
-      for (std::size_t v = 0; v < variants.size(); ++v)
-        for (std::size_t s = 0; s < offsets.size(); ++s) totals[v][r].add(*jobs[job_index(r, v, s)].tracks);
-    std::vector<std::string> columns;
-    std::vector<std::vector<std::size_t>> column_members;
-    for (const auto& c : conditions) columns.push_back(column(c)), column_members.push_back(members[c]);
-    md += tracks_markdown(variants, columns, column_members, totals, args.resamples, args.seed, csv);
-    md += per_draw_table("mota", "MOTA", [&](std::size_t v, std::size_t s) {
-      ClearMotTotals t;
-      for (std::size_t r = 0; r < recordings->size(); ++r) t.add(*jobs[job_index(r, v, s)].tracks);
-      return t.mota();
-    });
-    // MOTA can fall far below 0 (more errors than objects); the chart starts at 0, the tables say the rest.
-    std::vector<std::vector<double>> mota(columns.size(), std::vector<double>(variants.size()));
-    for (std::size_t c = 0; c < columns.size(); ++c)
-      for (std::size_t v = 0; v < variants.size(); ++v) {
-        ClearMotTotals t;
-        for (std::size_t r : column_members[c]) t.add(totals[v][r]);
-        mota[c][v] = std::isfinite(t.mota()) ? std::max(0.0, t.mota()) : NAN;
-      }
-    const cv::Mat chart = bar_chart("MOTA (below 0 drawn as 0)", "MOTA", 1.0, columns, variants, mota);
-    write_png(chart, out / "mota.png");
-    write_text_file((out / "compare.csv").string(), csv);
-    write_text_file((out / "compare.md").string(), md);
-    write_text_file(
-        (out / "report.html").string(),
-        fmt::format("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>percept compare: {}</title></head><body>\n"
-                    "<h1>{}: {}</h1>\n<p><img alt=\"mota.png\" src=\"data:image/png;base64,{}\"></p>\n<pre>{}</pre>\n</body></html>\n",
-                    html_escape(pipeline_name), html_escape(pipeline_name), html_escape(args.variants), png_base64(chart),
-                    html_escape(md)));
-    fmt::print("{}\nwritten to {} (compare.csv, compare.md, report.html, mota.png)\n", md, out.string());
-    return kExitOk;
+  const auto failed = std::count_if(cmp.jobs.begin(), cmp.jobs.end(), [](const Job& j) { return j.code != 0 || !j.error.empty(); });
+  if (failed > 0) {
+    fmt::print(stderr, "error: {} run(s) failed; nothing was compared\n", failed);
+    return kExitFailure;
   }
-  if (std::any_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.tracks.has_value(); })) {
-    fmt::print(stderr, "error: some runs wrote estimates.csv and others only clear_mot.json: compare variants of one kind\n");
-    return kExitInvalid;
-  }
-  md.pop_back();  // the estimates' tables say more of the recordings first
-  md.pop_back();
-  md += fmt::format(
-      "; differences are to `{}` with paired bootstrap 95% intervals ({} resamples over the recordings of each condition, "
-      "over its seconds when it has one){}.\n",
-      variants[0], args.resamples, scored == ScoredSeconds::kPresent ? "" : "; " + scored_seconds_note(scored));
+  return kExitOk;
+}
 
-  // per_draw[job_index(r, v, s)]: one run scored once; per_recording[v][r]: its draws pooled.
-  std::vector<Metrics> per_draw(jobs.size());
-  for (std::size_t i = 0; i < jobs.size(); ++i) per_draw[i] = summarize(jobs[i].periods);
-  std::vector<std::vector<Metrics>> per_recording(variants.size(), std::vector<Metrics>(recordings->size()));
-  for (std::size_t r = 0; r < recordings->size(); ++r)
+// What every report opens with: the command that made it and the recordings it covers.
+struct Report {
+  std::string command, md, csv;
+};
+
+Report report_head(const Comparison& cmp) {
+  const CompareArgs& args = cmp.args;
+  Report report;
+  report.command = fmt::format("percept compare {} --variants {} --dataset {}{}", args.pipeline.path, args.variants, args.dataset,
+                               args.split == "test" ? "" : " --split " + args.split);
+  if (args.by != "condition") report.command += " --by " + args.by;
+  if (cmp.scored != ScoredSeconds::kPresent) report.command += " --seconds " + args.seconds;
+  if (cmp.several_draws()) report.command += fmt::format(" --seed-offsets {}", fmt::join(cmp.offsets(), ","));
+  for (const auto& s : args.pipeline.sets) report.command += " --set " + s;
+  report.csv = "metric,variant,condition,recordings,periods,value,difference,lo95,hi95\n";
+  report.md = fmt::format("```sh\n{}\n```\n\n{} recording{} of `{}`{}.\n", report.command, cmp.recordings.size(),
+                          cmp.recordings.size() == 1 ? "" : "s", (std::filesystem::path(args.dataset) / args.split).string(),
+                          cmp.several_draws()
+                              ? fmt::format(", each run with {} seed offsets and the runs of a recording pooled", cmp.offsets().size())
+                              : std::string());
+  return report;
+}
+
+// A table of one number per variant and seed offset, over all recordings: how much a result hangs on
+// the draw. compare.csv gets the same numbers as condition "all@seed+<offset>".
+std::string per_draw_table(const Comparison& cmp, Report& report, const std::string& metric, const std::string& title,
+                           const std::function<double(std::size_t v, std::size_t s)>& value_of) {
+  if (!cmp.several_draws()) return {};
+  std::string t = fmt::format("\n**{}, over all recordings, per seed offset** (spread in percentage points)\n\n| variant |", title);
+  for (const std::int64_t o : cmp.offsets()) t += fmt::format(" +{} |", o);
+  t += " spread |\n|---|";
+  for (std::size_t s = 0; s <= cmp.offsets().size(); ++s) t += "---:|";
+  t += "\n";
+  for (std::size_t v = 0; v < cmp.variants.size(); ++v) {
+    t += fmt::format("| {} |", cmp.variants[v]);
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t s = 0; s < cmp.offsets().size(); ++s) {
+      const double x = value_of(v, s);
+      lo = std::min(lo, x), hi = std::max(hi, x);
+      t += " " + percent(x) + " |";
+      report.csv += fmt::format("{},{},all@seed+{},{},,{:.6f},,,\n", metric, cmp.variants[v], cmp.offsets()[s], cmp.recordings.size(), x);
+    }
+    t += fmt::format(" {:.1f} |\n", 100 * (hi - lo));
+  }
+  return t;
+}
+
+void write_report_files(const Comparison& cmp, const Report& report, const std::string& html, const std::string& listed) {
+  write_text_file((cmp.out / "compare.csv").string(), report.csv);
+  write_text_file((cmp.out / "compare.md").string(), report.md);
+  write_text_file((cmp.out / "report.html").string(), html);
+  fmt::print("{}\nwritten to {} ({})\n", report.md, cmp.out.string(), listed);
+}
+
+// Runs of a tracking pipeline: CLEAR MOT counts pooled per condition, MOTA with its interval.
+int write_tracks_report(const Comparison& cmp, Report report) {
+  const auto& variants = cmp.variants;
+  const std::size_t n = cmp.recordings.size();
+  std::vector<std::vector<ClearMotTotals>> totals(variants.size(), std::vector<ClearMotTotals>(n));
+  for (std::size_t r = 0; r < n; ++r)
     for (std::size_t v = 0; v < variants.size(); ++v)
-      for (std::size_t s = 0; s < offsets.size(); ++s) per_recording[v][r].add(per_draw[job_index(r, v, s)]);
-  // The units of a one-recording condition: its periods, each over every draw.
-  auto periods_of = [&](std::size_t r, std::size_t v) {
-    std::vector<const std::vector<ScoredPeriod>*> draws;
-    for (std::size_t s = 0; s < offsets.size(); ++s) draws.push_back(&jobs[job_index(r, v, s)].periods);
-    return periods_over_draws(draws);
-  };
-  auto pooled = [&](std::size_t v, const std::string& c) {
+      for (std::size_t s = 0; s < cmp.offsets().size(); ++s) totals[v][r].add(*cmp.jobs[cmp.job_index(r, v, s)].tracks);
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::size_t>> column_members;
+  for (const auto& c : cmp.conditions) columns.push_back(cmp.column(c)), column_members.push_back(cmp.members.at(c));
+  report.md += tracks_markdown(variants, columns, column_members, totals, cmp.args.resamples, cmp.args.seed, report.csv);
+  report.md += per_draw_table(cmp, report, "mota", "MOTA", [&](std::size_t v, std::size_t s) {
+    ClearMotTotals t;
+    for (std::size_t r = 0; r < n; ++r) t.add(*cmp.jobs[cmp.job_index(r, v, s)].tracks);
+    return t.mota();
+  });
+  // MOTA can fall far below 0 (more errors than objects); the chart starts at 0, the tables say the rest.
+  std::vector<std::vector<double>> mota(columns.size(), std::vector<double>(variants.size()));
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      ClearMotTotals t;
+      for (std::size_t r : column_members[c]) t.add(totals[v][r]);
+      mota[c][v] = std::isfinite(t.mota()) ? std::max(0.0, t.mota()) : NAN;
+    }
+  const cv::Mat chart = bar_chart("MOTA (below 0 drawn as 0)", "MOTA", 1.0, columns, variants, mota);
+  write_png(chart, cmp.out / "mota.png");
+  const std::string& name = cmp.pipeline_name;
+  write_report_files(
+      cmp, report,
+      fmt::format("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>percept compare: {}</title></head><body>\n"
+                  "<h1>{}: {}</h1>\n<p><img alt=\"mota.png\" src=\"data:image/png;base64,{}\"></p>\n<pre>{}</pre>\n</body></html>\n",
+                  html_escape(name), html_escape(name), html_escape(cmp.args.variants), png_base64(chart), html_escape(report.md)),
+      "compare.csv, compare.md, report.html, mota.png");
+  return kExitOk;
+}
+
+// The estimates' scores: per draw, per recording (its draws pooled), per condition (its recordings
+// pooled), and the paired interval of each variant's difference to the first.
+class EstimateScores {
+ public:
+  explicit EstimateScores(const Comparison& cmp) : cmp_(cmp), per_draw_(cmp.jobs.size()) {
+    for (std::size_t i = 0; i < cmp.jobs.size(); ++i) per_draw_[i] = summarize(cmp.jobs[i].periods);
+    per_recording_.assign(cmp.variants.size(), std::vector<Metrics>(cmp.recordings.size()));
+    for (std::size_t r = 0; r < cmp.recordings.size(); ++r)
+      for (std::size_t v = 0; v < cmp.variants.size(); ++v)
+        for (std::size_t s = 0; s < cmp.offsets().size(); ++s) per_recording_[v][r].add(per_draw_[cmp.job_index(r, v, s)]);
+  }
+  Metrics draw(std::size_t v, std::size_t s) const {
     Metrics m;
-    for (std::size_t r : members[c]) m.add(per_recording[v][r]);
+    for (std::size_t r = 0; r < cmp_.recordings.size(); ++r) m.add(per_draw_[cmp_.job_index(r, v, s)]);
     return m;
-  };
-  auto interval = [&](const MetricDef& def, std::size_t v, const std::string& c) {
+  }
+  Metrics pooled(std::size_t v, const std::string& condition) const {
+    Metrics m;
+    for (std::size_t r : cmp_.members.at(condition)) m.add(per_recording_[v][r]);
+    return m;
+  }
+  // Over the recordings of the condition; over the periods (each over every draw) of a one-recording one.
+  DifferenceInterval interval(const MetricDef& def, std::size_t v, const std::string& condition) const {
     std::vector<PairedUnit> units;
-    const auto& recs = members[c];
+    const auto& recs = cmp_.members.at(condition);
     if (recs.size() >= 2) {
-      for (std::size_t r : recs) units.push_back(def.unit(per_recording[0][r], per_recording[v][r]));
+      for (std::size_t r : recs) units.push_back(def.unit(per_recording_[0][r], per_recording_[v][r]));
     } else {
-      const auto a = periods_of(recs[0], 0);
-      const auto b = periods_of(recs[0], v);
+      const auto a = periods_of(recs[0], 0), b = periods_of(recs[0], v);
       for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) units.push_back(def.unit(a[k], b[k]));
     }
-    return paired_bootstrap(units, args.resamples, args.seed);
-  };
+    return paired_bootstrap(units, cmp_.args.resamples, cmp_.args.seed);
+  }
 
-  std::string html_tables;
+ private:
+  std::vector<Metrics> periods_of(std::size_t r, std::size_t v) const {
+    std::vector<const std::vector<ScoredPeriod>*> draws;
+    for (std::size_t s = 0; s < cmp_.offsets().size(); ++s) draws.push_back(&cmp_.jobs[cmp_.job_index(r, v, s)].periods);
+    return periods_over_draws(draws);
+  }
+
+  const Comparison& cmp_;
+  std::vector<Metrics> per_draw_;
+  std::vector<std::vector<Metrics>> per_recording_;
+};
+
+// One table per metric (rows: variants, columns: conditions), into compare.md, compare.csv and HTML.
+std::string metric_tables(const Comparison& cmp, const EstimateScores& scores, Report& report) {
+  std::string html;
   for (const MetricDef& def : kMetrics) {
     auto show = [&](double v) { return def.percent ? percent(v) : fixed(v); };
     auto show_diff = [&](double v) {
       if (!std::isfinite(v)) return std::string("-");
       return def.percent ? fmt::format("{:+.1f}", 100 * v) : fmt::format("{:+.1f}", v);
     };
-    md += fmt::format("\n**{}**{}\n\n| variant |", def.title, def.percent ? " (differences in percentage points)" : "");
-    html_tables += fmt::format("<h2>{}</h2>\n<table><tr><th>variant</th>", html_escape(def.title));
-    for (const auto& c : conditions) {
-      md += fmt::format(" {} |", markdown_cell(column(c)));
-      html_tables += fmt::format("<th>{} <small>({} rec.)</small></th>", html_escape(column(c)), members[c].size());
+    report.md += fmt::format("\n**{}**{}\n\n| variant |", def.title, def.percent ? " (differences in percentage points)" : "");
+    html += fmt::format("<h2>{}</h2>\n<table><tr><th>variant</th>", html_escape(def.title));
+    for (const auto& c : cmp.conditions) {
+      report.md += fmt::format(" {} |", markdown_cell(cmp.column(c)));
+      html += fmt::format("<th>{} <small>({} rec.)</small></th>", html_escape(cmp.column(c)), cmp.members.at(c).size());
     }
-    md += "\n|---|";
-    for (std::size_t i = 0; i < conditions.size(); ++i) md += "---:|";
-    md += "\n";
-    html_tables += "</tr>\n";
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-      md += fmt::format("| {} |", variants[v]);
-      html_tables += fmt::format("<tr><td>{}</td>", html_escape(variants[v]));
-      for (const auto& c : conditions) {
-        const Metrics m = pooled(v, c);
+    report.md += "\n|---|";
+    for (std::size_t i = 0; i < cmp.conditions.size(); ++i) report.md += "---:|";
+    report.md += "\n";
+    html += "</tr>\n";
+    for (std::size_t v = 0; v < cmp.variants.size(); ++v) {
+      report.md += fmt::format("| {} |", cmp.variants[v]);
+      html += fmt::format("<tr><td>{}</td>", html_escape(cmp.variants[v]));
+      for (const auto& c : cmp.conditions) {
+        const Metrics m = scores.pooled(v, c);
         const double value = (m.*def.value)();
         std::string cell = show(value);
         DifferenceInterval d{NAN, NAN, NAN, 0};
         if (v > 0) {
-          d = interval(def, v, c);
+          d = scores.interval(def, v, c);
           cell += fmt::format(" ({} [{}, {}])", show_diff(d.difference), show_diff(d.lo), show_diff(d.hi));
         }
-        md += " " + cell + " |";
-        html_tables += fmt::format("<td>{}</td>", html_escape(cell));
+        report.md += " " + cell + " |";
+        html += fmt::format("<td>{}</td>", html_escape(cell));
         auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.6f}", x) : std::string(); };
-        csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", def.name, variants[v], csv_field(c), members[c].size(), m.periods, num(value),
-                           num(d.difference), num(d.lo), num(d.hi));
+        report.csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", def.name, cmp.variants[v], csv_quote(c), cmp.members.at(c).size(),
+                                  m.periods, num(value), num(d.difference), num(d.lo), num(d.hi));
       }
-      md += "\n";
-      html_tables += "</tr>\n";
+      report.md += "\n";
+      html += "</tr>\n";
     }
-    html_tables += "</table>\n";
+    html += "</table>\n";
   }
-  md += per_draw_table(kMetrics[0].name, kMetrics[0].title, [&](std::size_t v, std::size_t s) {
-    Metrics m;
-    for (std::size_t r = 0; r < recordings->size(); ++r) m.add(per_draw[job_index(r, v, s)]);
-    return (m.*kMetrics[0].value)();
-  });
-  // Variants with a face detector (a detections.csv in their runs) are also scored box by box.
-  for (std::size_t v = 0; v < variants.size(); ++v) {
+  return html;
+}
+
+// Variants with a face detector (a detections.csv in their runs) are also scored box by box.
+bool face_tables(const Comparison& cmp, Report& report, std::string& html) {
+  for (std::size_t v = 0; v < cmp.variants.size(); ++v) {
     FaceScore faces;
     bool scored = false;
-    for (std::size_t r = 0; r < recordings->size(); ++r) {
-      const Job& job = jobs[job_index(r, v, 0)];
+    for (std::size_t r = 0; r < cmp.recordings.size(); ++r) {
+      const Job& job = cmp.jobs[cmp.job_index(r, v, 0)];
       if (!std::filesystem::exists(job.out / "detections.csv") || !std::filesystem::exists(job.recording / "faces.csv")) continue;
       try {
         faces.add(score_faces(job.out / "detections.csv", job.recording));
       } catch (const std::exception& e) {
         fmt::print(stderr, "error: {}\n", e.what());
-        return kExitInvalid;
+        return false;
       }
       scored = true;
     }
     if (!scored) continue;
-    const std::string table = fmt::format("`{}` over all recordings. {}", variants[v], face_score_markdown(faces));
-    md += "\n" + table;
-    html_tables += fmt::format("<h2>Face detections of {}</h2>\n<pre>{}</pre>\n", html_escape(variants[v]), html_escape(table));
-    csv += fmt::format("face_recall,{},all,{},{},{:.6f},,,\n", variants[v], recordings->size(), faces.frames, faces.recall());
-    csv += fmt::format("face_precision,{},all,{},{},{:.6f},,,\n", variants[v], recordings->size(), faces.frames, faces.precision());
+    const std::string table = fmt::format("`{}` over all recordings. {}", cmp.variants[v], face_score_markdown(faces));
+    report.md += "\n" + table;
+    html += fmt::format("<h2>Face detections of {}</h2>\n<pre>{}</pre>\n", html_escape(cmp.variants[v]), html_escape(table));
+    report.csv += fmt::format("face_recall,{},all,{},{},{:.6f},,,\n", cmp.variants[v], cmp.recordings.size(), faces.frames, faces.recall());
+    report.csv +=
+        fmt::format("face_precision,{},all,{},{},{:.6f},,,\n", cmp.variants[v], cmp.recordings.size(), faces.frames, faces.precision());
   }
+  return true;
+}
 
-  // Plots: accuracy and MAE per condition and variant, and each variant on the first recording.
-  std::vector<std::vector<double>> acc(conditions.size(), std::vector<double>(variants.size())), mae = acc;
+// Accuracy and MAE per condition and variant, and each variant on the first recording.
+std::vector<std::pair<std::string, cv::Mat>> estimate_plots(const Comparison& cmp, const EstimateScores& scores) {
+  const auto& variants = cmp.variants;
+  std::vector<std::vector<double>> acc(cmp.conditions.size(), std::vector<double>(variants.size())), mae = acc;
   double mae_max = 10;
-  for (std::size_t c = 0; c < conditions.size(); ++c)
+  for (std::size_t c = 0; c < cmp.conditions.size(); ++c)
     for (std::size_t v = 0; v < variants.size(); ++v) {
-      const Metrics m = pooled(v, conditions[c]);
+      const Metrics m = scores.pooled(v, cmp.conditions[c]);
       acc[c][v] = m.accuracy_10();
       mae[c][v] = m.mae_deg();
       if (std::isfinite(mae[c][v])) mae_max = std::max(mae_max, mae[c][v]);
     }
   std::vector<std::string> columns;
-  for (const auto& c : conditions) columns.push_back(column(c));
+  for (const auto& c : cmp.conditions) columns.push_back(cmp.column(c));
   std::vector<std::pair<std::string, cv::Mat>> plots{
       {"accuracy.png", bar_chart("accuracy within 10 deg", "fraction", 1.0, columns, variants, acc)},
       {"mae.png", bar_chart("mean absolute error", "deg", std::ceil(mae_max / 10) * 10, columns, variants, mae)}};
   for (std::size_t v = 0; v < variants.size(); ++v)
-    plots.emplace_back(
-        fmt::format("estimate_vs_truth_{}.png", variants[v]),
-        estimate_vs_truth_plot(jobs[job_index(0, v, 0)].periods, variants[v] + " on " + recordings->front().filename().string()));
+    plots.emplace_back(fmt::format("estimate_vs_truth_{}.png", variants[v]),
+                       estimate_vs_truth_plot(cmp.jobs[cmp.job_index(0, v, 0)].periods,
+                                              variants[v] + " on " + cmp.recordings.front().filename().string()));
+  return plots;
+}
+
+int write_estimates_report(const Comparison& cmp, Report report) {
+  report.md.pop_back();  // the estimates' tables say more of the recordings first
+  report.md.pop_back();
+  report.md += fmt::format(
+      "; differences are to `{}` with paired bootstrap 95% intervals ({} resamples over the recordings of each condition, "
+      "over its seconds when it has one){}.\n",
+      cmp.variants[0], cmp.args.resamples, cmp.scored == ScoredSeconds::kPresent ? "" : "; " + scored_seconds_note(cmp.scored));
+  const EstimateScores scores(cmp);
+  std::string tables = metric_tables(cmp, scores, report);
+  report.md += per_draw_table(cmp, report, kMetrics[0].name, kMetrics[0].title,
+                              [&](std::size_t v, std::size_t s) { return (scores.draw(v, s).*kMetrics[0].value)(); });
+  if (!face_tables(cmp, report, tables)) return kExitInvalid;
+  const std::string& name = cmp.pipeline_name;
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>percept compare: "
       "{}</title>\n<style>body{{font-family:sans-serif;margin:2em}}"
@@ -562,18 +639,43 @@ int compare_variants(const CompareArgs& args) {
       "{}</h1>\n<pre>{}</pre>\n"
       "<p>{} recordings of {}; cells: value (difference to <b>{}</b> [paired bootstrap 95% interval], percentage points for "
       "rates).</p>\n{}",
-      html_escape(pipeline_name), html_escape(pipeline_name), html_escape(args.variants), html_escape(command), recordings->size(),
-      html_escape((std::filesystem::path(args.dataset) / args.split).string()), html_escape(variants[0]), html_tables);
-  for (const auto& [name, image] : plots) {
-    write_png(image, out / name);
-    html += fmt::format("<p><img alt=\"{}\" src=\"data:image/png;base64,{}\"></p>\n", name, png_base64(image));
+      html_escape(name), html_escape(name), html_escape(cmp.args.variants), html_escape(report.command), cmp.recordings.size(),
+      html_escape((std::filesystem::path(cmp.args.dataset) / cmp.args.split).string()), html_escape(cmp.variants[0]), tables);
+  for (const auto& [file, image] : estimate_plots(cmp, scores)) {
+    write_png(image, cmp.out / file);
+    html += fmt::format("<p><img alt=\"{}\" src=\"data:image/png;base64,{}\"></p>\n", file, png_base64(image));
   }
   html += "</body></html>\n";
-  write_text_file((out / "compare.csv").string(), csv);
-  write_text_file((out / "compare.md").string(), md);
-  write_text_file((out / "report.html").string(), html);
-  fmt::print("{}\nwritten to {} (compare.csv, compare.md, report.html)\n", md, out.string());
+  write_report_files(cmp, report, html, "compare.csv, compare.md, report.html");
   return kExitOk;
+}
+
+}  // namespace
+
+int compare_variants(const CompareArgs& args) {
+  Comparison cmp(args);
+  if (!check_request(cmp)) return kExitInvalid;
+  const auto recordings = dataset_recordings(args.dataset, args.split);
+  if (!recordings) return kExitInvalid;
+  cmp.recordings = *recordings;
+  cmp.out = args.pipeline.out.empty() ? std::filesystem::path("out") / ("compare-" + cmp.pipeline_name)
+                                      : std::filesystem::path(args.pipeline.out);
+  if (std::error_code ec; std::filesystem::create_directories(cmp.out / "runs", ec), ec) {
+    fmt::print(stderr, "error: cannot create the output folder '{}': {}\n  fix: give --out a folder you can write\n",
+               (cmp.out / "runs").string(), ec.message());
+    return kExitInvalid;
+  }
+  if (!every_variant_builds(cmp) || !group_by_condition(cmp)) return kExitInvalid;
+  plan_jobs(cmp);
+  if (const int code = run_jobs(cmp); code != kExitOk) return code;
+
+  const auto tracked = [](const Job& j) { return j.tracks.has_value(); };
+  if (std::all_of(cmp.jobs.begin(), cmp.jobs.end(), tracked)) return write_tracks_report(cmp, report_head(cmp));
+  if (std::any_of(cmp.jobs.begin(), cmp.jobs.end(), tracked)) {
+    fmt::print(stderr, "error: some runs wrote estimates.csv and others only clear_mot.json: compare variants of one kind\n");
+    return kExitInvalid;
+  }
+  return write_estimates_report(cmp, report_head(cmp));
 }
 
 }  // namespace percept::cli

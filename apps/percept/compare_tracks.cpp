@@ -2,6 +2,7 @@
 
 #include "compare_bootstrap.hpp"
 #include "csv_cells.hpp"
+#include "percept/text_quoting.hpp"
 
 #include <fmt/format.h>
 
@@ -98,10 +99,10 @@ std::string tracks_markdown(const std::vector<std::string>& variants, const std:
         cell += fmt::format(" ({} [{}, {}])", points(d.difference), points(d.lo), points(d.hi));
       }
       md += " " + cell + " |";
-      csv += fmt::format("mota,{},{},{},{},{},{},{},{}\n", variants[v], csv_field(columns[c]), members[c].size(), t.frames,
+      csv += fmt::format("mota,{},{},{},{},{},{},{},{}\n", variants[v], csv_quote(columns[c]), members[c].size(), t.frames,
                          number(t.mota()), number(d.difference), number(d.lo), number(d.hi));
       for (const auto& [name, value] : {std::pair{"misses", t.misses}, {"false_positives", t.false_positives}, {"switches", t.switches}})
-        csv += fmt::format("{},{},{},{},{},{},,,\n", name, variants[v], csv_field(columns[c]), members[c].size(), t.frames, value);
+        csv += fmt::format("{},{},{},{},{},{},,,\n", name, variants[v], csv_quote(columns[c]), members[c].size(), t.frames, value);
     }
     md += "\n";
   }

@@ -10,8 +10,6 @@ namespace percept::cli {
 
 std::vector<std::pair<std::string, int>> csv_cells(const std::string& line);
 
-// `text` as one CSV cell: quoted (RFC 4180) when it holds a comma, a quote or a line break.
-std::string csv_field(const std::string& text);
 // `text` as one Markdown table cell: a `|` (in a condition's value) would start another column.
 std::string markdown_cell(const std::string& text);
 

@@ -6,6 +6,7 @@
 
 #include "csv_cells.hpp"
 #include "eval_plots.hpp"
+#include "percept/text_quoting.hpp"
 
 namespace percept::cli {
 
@@ -18,7 +19,7 @@ std::string metrics_csv_header() {
 
 std::string metrics_csv_row(const std::string& label, const Metrics& m) {
   auto num = [](double v) { return std::isfinite(v) ? fmt::format("{:.6f}", v) : std::string(); };
-  return fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_field(label), m.periods, m.estimated, num(m.mae_deg()), num(m.accuracy_10()),
+  return fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_quote(label), m.periods, m.estimated, num(m.mae_deg()), num(m.accuracy_10()),
                      num(m.bin_accuracy()), num(m.one_bin_accuracy()), num(m.estimated_fraction()), m.false_estimates);
 }
 

@@ -9,6 +9,7 @@
 #include "compare_bootstrap.hpp"
 #include "csv_cells.hpp"
 #include "eval_metrics.hpp"
+#include "percept/text_quoting.hpp"
 #include "pipeline_runner.hpp"
 
 namespace {
@@ -245,10 +246,10 @@ TEST(PairedBootstrap, CopiesOfOneDrawGiveTheIntervalOfOneDraw) {
 
 TEST(CsvField, AConditionValueWithCommasAndQuotesReadsBackAsOneCell) {
   const std::string value = R"(a,b "q" | pipe)";
-  const auto cells = csv_cells("x," + csv_field(value) + ",1");
+  const auto cells = csv_cells("x," + csv_quote(value) + ",1");
   ASSERT_EQ(cells.size(), 3u);
   EXPECT_EQ(cells[1].first, value);
-  EXPECT_EQ(csv_field("day"), "day");
+  EXPECT_EQ(csv_quote("day"), "day");
   EXPECT_EQ(markdown_cell(value), R"(a,b "q" \| pipe)");
 }
 
