@@ -82,21 +82,11 @@ void resolve_params(const NodeSpec& spec, GraphNode& node, Diagnostics& diag) {
   }
 }
 
-}  // namespace
-
-Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, const Registry& registry) {
-  Diagnostics diag;
-  Graph graph = build_graph(name, specs, registry, diag);
-  if (!diag.empty()) throw InvalidPipeline(std::move(diag));
-  return graph;
-}
-
-Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, const Registry& registry, Diagnostics& diag) {
-  Graph graph;
-  graph.name = name;
-  std::vector<const NodeSpec*> spec_of;
+// The nodes the registry knows, in the order of the specs; an unknown type or a name given twice is
+// reported, and the node left out.
+void create_nodes(const std::vector<NodeSpec>& specs, const Registry& registry, Diagnostics& diag, Graph& graph,
+                  std::vector<const NodeSpec*>& spec_of, std::set<std::string>& unbuildable) {
   std::set<std::string> names;
-  std::set<std::string> unbuildable;  // reported already; connections to them are not reported again
   for (const auto& spec : specs) {
     if (!names.insert(spec.name).second) {
       diag.error(spec.where, fmt::format("node '{}' is defined twice", spec.name), "give every node a unique name");
@@ -122,165 +112,173 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
     graph.nodes.push_back(std::move(node));
     spec_of.push_back(&spec);
   }
+}
 
-  // Parameters, connections, sync.
-  std::map<std::string, std::string> written_by;  // a file some node writes -> that node
-  for (std::size_t ni = 0; ni < graph.nodes.size(); ++ni) {
-    GraphNode& node = graph.nodes[ni];
-    const NodeSpec& spec = *spec_of[ni];
-    const NodeContract& contract = node.contract();
-    resolve_params(spec, node, diag);
-    // Two nodes writing one file would garble it; devices (/dev/null) may be shared.
-    for (const auto& [param, file] : files_written_by(node)) {
-      if (file.starts_with("/dev/")) continue;
-      const auto [it, first] = written_by.emplace(file, node.name);
-      if (first) continue;
-      SourceLocation at = spec.where;
-      for (const ParamText& p : spec.params)
-        if (p.name == param) at = p.where;
-      diag.error(at,
-                 fmt::format("node {} writes '{}', which node '{}' writes too", describe_node(node),
-                             std::get<std::string>(node.params.value(param)), it->second),
-                 fmt::format("give each a file of its own (nodes.{}.params.{})", node.name, param));
-    }
-    std::set<std::string> attempted;  // a broken connection is reported once, not also as missing
-    for (const auto& c : spec.inputs) {
-      attempted.insert(c.to_port);
-      int to_port = -1;
-      for (std::size_t i = 0; i < contract.inputs().size(); ++i)
-        if (contract.inputs()[i].name == c.to_port) to_port = static_cast<int>(i);
-      if (to_port < 0) {
-        auto inputs = names_of(contract.inputs());
-        std::string hint = did_you_mean(c.to_port, inputs);
-        diag.error(c.port_where,
-                   fmt::format("node {} has no input '{}'{}", describe_node(node), c.to_port, hint.empty() ? "" : "; " + hint),
-                   fmt::format("inputs of {} are {}", contract.type(), list_or_none(inputs)));
-        continue;
-      }
-      int from = graph.find(c.from_node);
-      if (from < 0 && unbuildable.count(c.from_node)) continue;
-      if (from < 0) {
-        std::vector<std::string> all;
-        for (const auto& s : specs) all.push_back(s.name);
-        std::string hint = did_you_mean(c.from_node, all);
-        diag.error(c.where,
-                   fmt::format("input '{}' of node {} connects to unknown node '{}'{}", c.to_port, describe_node(node), c.from_node,
-                               hint.empty() ? "" : "; " + hint),
-                   "write the connection as <node>.<output port> naming a node of this pipeline");
-        continue;
-      }
-      const GraphNode& producer = graph.nodes[static_cast<std::size_t>(from)];
-      int from_port = -1;
-      for (std::size_t i = 0; i < producer.contract().outputs().size(); ++i)
-        if (producer.contract().outputs()[i].name == c.from_port) from_port = static_cast<int>(i);
-      if (from_port < 0) {
-        auto outputs = names_of(producer.contract().outputs());
-        std::string hint = did_you_mean(c.from_port, outputs);
-        diag.error(c.where,
-                   fmt::format("input '{}' of node {} connects to '{}.{}', but {} has no output '{}'{}", c.to_port, describe_node(node),
-                               c.from_node, c.from_port, describe_node(producer), c.from_port, hint.empty() ? "" : "; " + hint),
-                   fmt::format("outputs of {} are {}", producer.contract().type(), list_or_none(outputs)));
-        continue;
-      }
-      if (contract.has_control_inputs() && !c.back_edge) {
-        diag.error(c.where,
-                   fmt::format("input '{}' of node {} is a control input of a source, so it must be a back-edge (the source runs on "
-                               "its own clock and reads the latest value before each output)",
-                               c.to_port, describe_node(node)),
-                   fmt::format("write `{}: {{from: {}.{}, back_edge: true}}`", c.to_port, c.from_node, c.from_port));
-        continue;
-      }
-      GraphEdge edge{from, from_port, to_port, c.back_edge, 0, QueuePolicy::kBlock};
-      if (c.queue < 0)
-        diag.error(c.where,
-                   fmt::format("queue capacity of input '{}' of node {} is negative ({})", c.to_port, describe_node(node), c.queue),
-                   "give a capacity >= 1, or leave it out for the executor's default");
-      edge.capacity = static_cast<std::size_t>(std::max<std::int64_t>(0, c.queue));
-      if (c.policy == "drop_oldest") {
-        edge.policy = QueuePolicy::kDropOldest;
-      } else if (!c.policy.empty() && c.policy != "block") {
-        diag.error(c.where, fmt::format("unknown queue policy '{}' for input '{}' of node {}", c.policy, c.to_port, describe_node(node)),
-                   "use `policy: block` (the producer waits) or `policy: drop_oldest`");
-      }
-      node.inputs[static_cast<std::size_t>(to_port)] = edge;
-    }
-    for (std::size_t i = 0; i < contract.inputs().size(); ++i) {
-      const PortSpec& port = contract.inputs()[i];
-      if (!node.inputs[i] && !contract.may_stay_unconnected(port) && !attempted.count(port.name))
-        diag.error(spec.where,
-                   fmt::format("required input '{}' ({}) of node {} is not connected", port.name, port.type, describe_node(node)),
-                   fmt::format("add `{}: <node>.<port>` under nodes.{}.inputs", port.name, node.name));
-    }
-    // A node whose inputs are all optional and none connected gets no input set, ever: it would be
-    // opened and closed and do nothing (typically a variant's misspelt node name, or a lost line).
-    if (!contract.inputs().empty() && !contract.has_control_inputs() && attempted.empty() &&
-        std::all_of(contract.inputs().begin(), contract.inputs().end(), [](const PortSpec& port) { return port.optional; }) &&
-        std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e.has_value(); })) {
-      const std::vector<std::string> ports = names_of(contract.inputs());
-      diag.error(spec.where,
-                 fmt::format("node {} has none of its inputs connected ({}: each optional, but one is needed), so it would never run",
-                             describe_node(node), fmt::join(ports, ", ")),
-                 fmt::format("connect one under nodes.{}.inputs (`{}: <node>.<port>`), or remove the node", node.name, ports.front()));
-    }
-    // Only forward inputs make input sets; a back-edge holds the latest value for them. A node fed
-    // by back-edges alone would never run, and neither would anything downstream of it.
-    if (!contract.has_control_inputs() &&
-        std::any_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e.has_value(); }) &&
-        std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e && !e->back_edge; })) {
-      std::vector<std::string> ports;
-      for (std::size_t i = 0; i < node.inputs.size(); ++i)
-        if (node.inputs[i]) ports.push_back(contract.inputs()[i].name);
-      diag.error(spec.where,
-                 fmt::format("node {} is fed only through back-edges ({}), so it would never run: a back-edge holds the latest value "
-                             "for the input sets that the node's other inputs make",
-                             describe_node(node), fmt::join(ports, ", ")),
-                 "connect an input of the node without `back_edge: true`; of a cycle, mark as back-edge the connection that feeds a "
-                 "value back to a node with another input");
-    }
-    if (spec.sync) {
-      const SyncText& s = *spec.sync;
-      const auto& policies = sync_policy_names();
-      if (std::find(policies.begin(), policies.end(), s.policy) == policies.end()) {
-        diag.error(s.where, fmt::format("unknown sync policy '{}' for node '{}'", s.policy, node.name),
-                   "use one of: exact, nearest, latest");
-      } else {
-        node.sync.policy = s.policy;
-      }
-      // Beyond kLargestSeconds the nanoseconds overflow (and .nan compares false to everything).
-      if (!(s.tolerance_s >= 0 && s.tolerance_s <= kLargestSeconds))
-        diag.error(s.where, fmt::format("sync tolerance of node '{}' is {} s", node.name, s.tolerance_s),
-                   fmt::format("give a finite tolerance in seconds from 0 to {:.3g}", kLargestSeconds));
-      else
-        node.sync.tolerance = seconds_to_ns(s.tolerance_s);
-      if (!s.primary.empty()) {
-        const PortSpec* p = contract.find_input(s.primary);
-        if (p == nullptr)
-          diag.error(s.where, fmt::format("sync primary '{}' of node {} is not one of its inputs", s.primary, describe_node(node)),
-                     fmt::format("inputs of {} are {}", contract.type(), list_or_none(names_of(contract.inputs()))));
-        else
-          node.sync.primary = static_cast<int>(p - contract.inputs().data());
-      }
-      // The primary drives the node: one input set per packet of it. A back-edge only ever holds
-      // the latest value before a set, so it cannot drive one, and neither can an unconnected port.
-      if (node.sync.policy != "exact" && !node.inputs.empty()) {
-        const auto primary = static_cast<std::size_t>(node.sync.primary);
-        const auto& driver = node.inputs[primary];
-        if (std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e && !e->back_edge; }))
-          diag.error(s.where,
-                     fmt::format("sync policy '{}' of node {} needs a forward input to drive it, but none is connected", node.sync.policy,
-                                 describe_node(node)),
-                     "connect an input without `back_edge: true`, or use `sync: exact`");
-        else if (!s.primary.empty() && contract.find_input(s.primary) != nullptr && (!driver || driver->back_edge))
-          diag.error(
-              s.where,
-              fmt::format("sync primary '{}' of node {} is {}, so it cannot drive the node", contract.inputs()[primary].name,
-                          describe_node(node), driver ? "a back-edge (it only holds the latest value before each set)" : "not connected"),
-              "name a connected input without `back_edge: true` as `primary`");
-      }
-    }
+// Two nodes writing one file would garble it; devices (/dev/null) may be shared. `written_by` maps
+// each file written so far to its node.
+void check_files_written(const GraphNode& node, const NodeSpec& spec, std::map<std::string, std::string>& written_by, Diagnostics& diag) {
+  for (const auto& [param, file] : files_written_by(node)) {
+    if (file.starts_with("/dev/")) continue;
+    const auto [it, first] = written_by.emplace(file, node.name);
+    if (first) continue;
+    SourceLocation at = spec.where;
+    for (const ParamText& p : spec.params)
+      if (p.name == param) at = p.where;
+    diag.error(at,
+               fmt::format("node {} writes '{}', which node '{}' writes too", describe_node(node),
+                           std::get<std::string>(node.params.value(param)), it->second),
+               fmt::format("give each a file of its own (nodes.{}.params.{})", node.name, param));
   }
+}
 
-  // Resolve outputs that follow an input's type, until nothing changes (chains of pass-throughs).
+// The node's connections, each checked: the input exists, the producer and its output exist, a
+// control input is a back-edge, the queue is valid. Returns the inputs a connection was attempted
+// for (a broken connection is reported once, not also as missing).
+std::set<std::string> connect_inputs(GraphNode& node, const NodeSpec& spec, const Graph& graph, const std::vector<NodeSpec>& specs,
+                                     const std::set<std::string>& unbuildable, Diagnostics& diag) {
+  const NodeContract& contract = node.contract();
+  std::set<std::string> attempted;
+  for (const auto& c : spec.inputs) {
+    attempted.insert(c.to_port);
+    int to_port = -1;
+    for (std::size_t i = 0; i < contract.inputs().size(); ++i)
+      if (contract.inputs()[i].name == c.to_port) to_port = static_cast<int>(i);
+    if (to_port < 0) {
+      auto inputs = names_of(contract.inputs());
+      std::string hint = did_you_mean(c.to_port, inputs);
+      diag.error(c.port_where, fmt::format("node {} has no input '{}'{}", describe_node(node), c.to_port, hint.empty() ? "" : "; " + hint),
+                 fmt::format("inputs of {} are {}", contract.type(), list_or_none(inputs)));
+      continue;
+    }
+    int from = graph.find(c.from_node);
+    if (from < 0 && unbuildable.count(c.from_node)) continue;
+    if (from < 0) {
+      std::vector<std::string> all;
+      for (const auto& s : specs) all.push_back(s.name);
+      std::string hint = did_you_mean(c.from_node, all);
+      diag.error(c.where,
+                 fmt::format("input '{}' of node {} connects to unknown node '{}'{}", c.to_port, describe_node(node), c.from_node,
+                             hint.empty() ? "" : "; " + hint),
+                 "write the connection as <node>.<output port> naming a node of this pipeline");
+      continue;
+    }
+    const GraphNode& producer = graph.nodes[static_cast<std::size_t>(from)];
+    int from_port = -1;
+    for (std::size_t i = 0; i < producer.contract().outputs().size(); ++i)
+      if (producer.contract().outputs()[i].name == c.from_port) from_port = static_cast<int>(i);
+    if (from_port < 0) {
+      auto outputs = names_of(producer.contract().outputs());
+      std::string hint = did_you_mean(c.from_port, outputs);
+      diag.error(c.where,
+                 fmt::format("input '{}' of node {} connects to '{}.{}', but {} has no output '{}'{}", c.to_port, describe_node(node),
+                             c.from_node, c.from_port, describe_node(producer), c.from_port, hint.empty() ? "" : "; " + hint),
+                 fmt::format("outputs of {} are {}", producer.contract().type(), list_or_none(outputs)));
+      continue;
+    }
+    if (contract.has_control_inputs() && !c.back_edge) {
+      diag.error(c.where,
+                 fmt::format("input '{}' of node {} is a control input of a source, so it must be a back-edge (the source runs on "
+                             "its own clock and reads the latest value before each output)",
+                             c.to_port, describe_node(node)),
+                 fmt::format("write `{}: {{from: {}.{}, back_edge: true}}`", c.to_port, c.from_node, c.from_port));
+      continue;
+    }
+    GraphEdge edge{from, from_port, to_port, c.back_edge, 0, QueuePolicy::kBlock};
+    if (c.queue < 0)
+      diag.error(c.where, fmt::format("queue capacity of input '{}' of node {} is negative ({})", c.to_port, describe_node(node), c.queue),
+                 "give a capacity >= 1, or leave it out for the executor's default");
+    edge.capacity = static_cast<std::size_t>(std::max<std::int64_t>(0, c.queue));
+    if (c.policy == "drop_oldest") {
+      edge.policy = QueuePolicy::kDropOldest;
+    } else if (!c.policy.empty() && c.policy != "block") {
+      diag.error(c.where, fmt::format("unknown queue policy '{}' for input '{}' of node {}", c.policy, c.to_port, describe_node(node)),
+                 "use `policy: block` (the producer waits) or `policy: drop_oldest`");
+    }
+    node.inputs[static_cast<std::size_t>(to_port)] = edge;
+  }
+  return attempted;
+}
+
+// Every required input connected, and enough connected that the node ever runs.
+void check_inputs_make_sets(const GraphNode& node, const NodeSpec& spec, const std::set<std::string>& attempted, Diagnostics& diag) {
+  const NodeContract& contract = node.contract();
+  for (std::size_t i = 0; i < contract.inputs().size(); ++i) {
+    const PortSpec& port = contract.inputs()[i];
+    if (!node.inputs[i] && !contract.may_stay_unconnected(port) && !attempted.count(port.name))
+      diag.error(spec.where, fmt::format("required input '{}' ({}) of node {} is not connected", port.name, port.type, describe_node(node)),
+                 fmt::format("add `{}: <node>.<port>` under nodes.{}.inputs", port.name, node.name));
+  }
+  // A node whose inputs are all optional and none connected gets no input set, ever: it would be
+  // opened and closed and do nothing (typically a variant's misspelt node name, or a lost line).
+  if (!contract.inputs().empty() && !contract.has_control_inputs() && attempted.empty() &&
+      std::all_of(contract.inputs().begin(), contract.inputs().end(), [](const PortSpec& port) { return port.optional; }) &&
+      std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e.has_value(); })) {
+    const std::vector<std::string> ports = names_of(contract.inputs());
+    diag.error(spec.where,
+               fmt::format("node {} has none of its inputs connected ({}: each optional, but one is needed), so it would never run",
+                           describe_node(node), fmt::join(ports, ", ")),
+               fmt::format("connect one under nodes.{}.inputs (`{}: <node>.<port>`), or remove the node", node.name, ports.front()));
+  }
+  // Only forward inputs make input sets; a back-edge holds the latest value for them. A node fed
+  // by back-edges alone would never run, and neither would anything downstream of it.
+  if (!contract.has_control_inputs() && std::any_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e.has_value(); }) &&
+      std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e && !e->back_edge; })) {
+    std::vector<std::string> ports;
+    for (std::size_t i = 0; i < node.inputs.size(); ++i)
+      if (node.inputs[i]) ports.push_back(contract.inputs()[i].name);
+    diag.error(spec.where,
+               fmt::format("node {} is fed only through back-edges ({}), so it would never run: a back-edge holds the latest value "
+                           "for the input sets that the node's other inputs make",
+                           describe_node(node), fmt::join(ports, ", ")),
+               "connect an input of the node without `back_edge: true`; of a cycle, mark as back-edge the connection that feeds a "
+               "value back to a node with another input");
+  }
+}
+
+void resolve_sync(GraphNode& node, const NodeSpec& spec, Diagnostics& diag) {
+  const NodeContract& contract = node.contract();
+  if (!spec.sync) return;
+  const SyncText& s = *spec.sync;
+  const auto& policies = sync_policy_names();
+  if (std::find(policies.begin(), policies.end(), s.policy) == policies.end()) {
+    diag.error(s.where, fmt::format("unknown sync policy '{}' for node '{}'", s.policy, node.name), "use one of: exact, nearest, latest");
+  } else {
+    node.sync.policy = s.policy;
+  }
+  // Beyond kLargestSeconds the nanoseconds overflow (and .nan compares false to everything).
+  if (!(s.tolerance_s >= 0 && s.tolerance_s <= kLargestSeconds))
+    diag.error(s.where, fmt::format("sync tolerance of node '{}' is {} s", node.name, s.tolerance_s),
+               fmt::format("give a finite tolerance in seconds from 0 to {:.3g}", kLargestSeconds));
+  else
+    node.sync.tolerance = seconds_to_ns(s.tolerance_s);
+  if (!s.primary.empty()) {
+    const PortSpec* p = contract.find_input(s.primary);
+    if (p == nullptr)
+      diag.error(s.where, fmt::format("sync primary '{}' of node {} is not one of its inputs", s.primary, describe_node(node)),
+                 fmt::format("inputs of {} are {}", contract.type(), list_or_none(names_of(contract.inputs()))));
+    else
+      node.sync.primary = static_cast<int>(p - contract.inputs().data());
+  }
+  // The primary drives the node: one input set per packet of it. A back-edge only ever holds
+  // the latest value before a set, so it cannot drive one, and neither can an unconnected port.
+  if (node.sync.policy != "exact" && !node.inputs.empty()) {
+    const auto primary = static_cast<std::size_t>(node.sync.primary);
+    const auto& driver = node.inputs[primary];
+    if (std::none_of(node.inputs.begin(), node.inputs.end(), [](const auto& e) { return e && !e->back_edge; }))
+      diag.error(s.where,
+                 fmt::format("sync policy '{}' of node {} needs a forward input to drive it, but none is connected", node.sync.policy,
+                             describe_node(node)),
+                 "connect an input without `back_edge: true`, or use `sync: exact`");
+    else if (!s.primary.empty() && contract.find_input(s.primary) != nullptr && (!driver || driver->back_edge))
+      diag.error(
+          s.where,
+          fmt::format("sync primary '{}' of node {} is {}, so it cannot drive the node", contract.inputs()[primary].name,
+                      describe_node(node), driver ? "a back-edge (it only holds the latest value before each set)" : "not connected"),
+          "name a connected input without `back_edge: true` as `primary`");
+  }
+}
+
+void resolve_following_types(Graph& graph) {
   for (bool changed = true; changed;) {
     changed = false;
     for (auto& node : graph.nodes) {
@@ -300,8 +298,9 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
       }
     }
   }
+}
 
-  // Types of every connection.
+void check_connection_types(const Graph& graph, const std::vector<const NodeSpec*>& spec_of, Diagnostics& diag) {
   for (std::size_t ni = 0; ni < graph.nodes.size(); ++ni) {
     const GraphNode& node = graph.nodes[ni];
     const NodeSpec& spec = *spec_of[ni];
@@ -327,8 +326,11 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
                              : fmt::format("connect '{}.{}' to a {} output, e.g. '{}'", node.name, in.name, in.type, candidates.front()));
     }
   }
+}
 
-  // Cycles not marked as back-edges; the topological order ignores back-edges.
+// Cycles not marked as back-edges are reported (the first, with the connection to mark); the
+// topological order ignores back-edges.
+void order_nodes(Graph& graph, Diagnostics& diag) {
   const std::size_t n = graph.nodes.size();
   std::vector<int> state(n, 0);  // 0 new, 1 on stack, 2 done
   std::vector<int> stack;
@@ -384,7 +386,36 @@ Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, c
   };
   for (std::size_t v = 0; v < n; ++v)
     if (state[v] == 0) visit(static_cast<int>(v));
+}
 
+}  // namespace
+
+Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, const Registry& registry, Diagnostics& diag) {
+  Graph graph;
+  graph.name = name;
+  std::vector<const NodeSpec*> spec_of;
+  std::set<std::string> unbuildable;  // reported already; connections to them are not reported again
+  create_nodes(specs, registry, diag, graph, spec_of, unbuildable);
+  std::map<std::string, std::string> written_by;
+  for (std::size_t ni = 0; ni < graph.nodes.size(); ++ni) {
+    GraphNode& node = graph.nodes[ni];
+    const NodeSpec& spec = *spec_of[ni];
+    resolve_params(spec, node, diag);
+    check_files_written(node, spec, written_by, diag);
+    const std::set<std::string> attempted = connect_inputs(node, spec, graph, specs, unbuildable, diag);
+    check_inputs_make_sets(node, spec, attempted, diag);
+    resolve_sync(node, spec, diag);
+  }
+  resolve_following_types(graph);
+  check_connection_types(graph, spec_of, diag);
+  order_nodes(graph, diag);
+  return graph;
+}
+
+Graph build_graph(const std::string& name, const std::vector<NodeSpec>& specs, const Registry& registry) {
+  Diagnostics diag;
+  Graph graph = build_graph(name, specs, registry, diag);
+  if (!diag.empty()) throw InvalidPipeline(std::move(diag));
   return graph;
 }
 
