@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -42,6 +43,11 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     std::abort();
   }
   g_file = std::filesystem::temp_directory_path() / ("percept_fuzz_pipeline_" + std::to_string(::getpid()) + ".yaml");
+  // libFuzzer ends a timed run with exit(): the last input's file would stay behind in /tmp.
+  std::atexit([] {
+    std::error_code ec;
+    std::filesystem::remove(g_file, ec);
+  });
   return 0;
 }
 
