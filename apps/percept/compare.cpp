@@ -362,6 +362,7 @@ int run_jobs(Comparison& cmp) {
       fmt::print(stderr, "[{}/{}] {}{} on {}: {}\n", done, cmp.jobs.size(), job.variant,
                  cmp.several_draws() ? fmt::format(" (seed +{})", job.seed_offset) : "", job.recording.filename().string(),
                  job.code == 130 && g_interrupted ? std::string("interrupted")
+                 : job.code == -1                 ? job.error  // it never ran
                  : job.code != 0                  ? fmt::format("failed (exit {}; see {})", job.code, (job.out / "run.log").string())
                  : job.error.empty()              ? (reused ? "ok (kept from an earlier run)" : "ok")
                                                   : job.error);

@@ -33,7 +33,7 @@ bool name_unknown_options(const CLI::App& app, int argc, char** argv) {
     if (arg == "--") break;  // what follows is positional
     if (!arg.starts_with("--")) continue;
     const std::string word = arg.substr(2, arg.find('=') - 2);
-    if (std::find(known.begin(), known.end(), word) != known.end()) continue;
+    if (word.empty() || std::find(known.begin(), known.end(), word) != known.end()) continue;
     std::vector<std::string> near = percept::nearest_names(word, known);
     for (std::string& n : near) n = "'--" + n + "'";
     fmt::print(stderr, "error: unknown option '--{}' for `percept {}`{}\n", word, command->get_name(),
@@ -49,9 +49,10 @@ bool name_unknown_options(const CLI::App& app, int argc, char** argv) {
 int main(int argc, char** argv) {
   using namespace percept::cli;
   // FFmpeg's decoder lines ("[mjpeg @ 0x…] overread 8") would interleave with the nodes' own errors and
-  // warnings, which say the same in terms of the file and the time; OPENCV_FFMPEG_LOGLEVEL=24 shows them.
-  // Set before any thread starts (setenv is not thread-safe) and before OpenCV reads it.
-  setenv("OPENCV_FFMPEG_LOGLEVEL", "8", 0);  // AV_LOG_FATAL
+  // warnings, which say the same in terms of the file and the time. OPENCV_FFMPEG_LOGLEVEL=24 shows
+  // them (OpenCV then prints them on stdout); even AV_LOG_FATAL (8) lets MJPEG's "No JPEG data found"
+  // through. Set before any thread starts (setenv is not thread-safe) and before OpenCV reads it.
+  setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);  // AV_LOG_QUIET
   CLI::App app{"percept: run and inspect perception pipelines of plugins"};
   app.require_subcommand(1);
 
@@ -174,6 +175,9 @@ int main(int argc, char** argv) {
     if (!name_unknown_options(app, argc, argv)) app.exit(e);
     return kExitInvalid;
   } catch (const CLI::ParseError& e) {
+    // CLI11 reports a missing required option before an unknown one, though the unknown one is
+    // usually the required one misspelt (`--varaints`): name it too.
+    name_unknown_options(app, argc, argv);
     app.exit(e);
     return kExitInvalid;
   }

@@ -85,25 +85,49 @@ double latency_mean_ms(const NodeStats& n) {
   return n.latency_samples ? 1e3 * n.latency_total_seconds / static_cast<double>(n.latency_samples) : 0.0;
 }
 
+// `file` relative to `folder` when it lies inside it, else empty; both resolved through symbolic links,
+// so an --out given as a link still holds its files.
+std::filesystem::path relative_within(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  std::error_code ec;
+  const auto f = std::filesystem::weakly_canonical(std::filesystem::absolute(file), ec);
+  auto d = std::filesystem::weakly_canonical(std::filesystem::absolute(folder), ec);
+  if (!d.has_filename()) d = d.parent_path();  // "out/" ends in an empty element
+  const auto [in_folder, in_file] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
+  if (in_folder != d.end() || in_file == f.end()) return {};
+  std::filesystem::path rest;
+  for (auto it = in_file; it != f.end(); ++it) rest /= *it;
+  return rest;
+}
+
+// A file the nodes' path parameters name (devices left out): inside the output folder relative to it,
+// so the folder can be moved; outside it absolute.
+struct RunOutput {
+  std::string node, param;
+  std::filesystem::path path;
+};
+
+std::vector<RunOutput> files_of_run(const Graph& graph, const std::filesystem::path& out_dir) {
+  std::vector<RunOutput> files;
+  for (const GraphNode& node : graph.nodes)
+    for (const auto& [param, file] : files_written_by(node)) {
+      if (file.starts_with("/dev/")) continue;
+      const std::filesystem::path inside = relative_within(file, out_dir);
+      files.push_back({node.name, param, inside.empty() ? std::filesystem::absolute(file).lexically_normal() : inside});
+    }
+  return files;
+}
+
 // What every summary.json opens with: which pipeline, variant, draw, request and code ran, and the
 // files its nodes write (a tool reading the folder need not know the pipeline's sinks).
 std::string summary_head(const PreparedPipeline& p, const PipelineArgs& args) {
   std::string outputs;
-  for (const GraphNode& node : p.graph.nodes)
-    for (const auto& [param, file] : files_written_by(node))
-      outputs += fmt::format("{}\n    {{\"node\": {}, \"param\": {}, \"path\": {}}}", outputs.empty() ? "" : ",", json_quote(node.name),
-                             json_quote(param), json_quote(file));
+  for (const RunOutput& o : files_of_run(p.graph, p.loaded.variables.at("out")))
+    outputs += fmt::format("{}\n    {{\"node\": {}, \"param\": {}, \"path\": {}}}", outputs.empty() ? "" : ",", json_quote(o.node),
+                           json_quote(o.param), json_quote(o.path.string()));
   return "{\n  \"pipeline\": " + json_quote(p.loaded.file.name) + ",\n  \"file\": " + json_quote(p.loaded.file.path.string()) +
          ",\n  \"variant\": " + json_quote(args.variant.empty() ? "base" : args.variant) +
          ",\n  \"seed_offset\": " + std::to_string(args.seed_offset) + ",\n  \"request\": " + run_request_json(args.sets, args.path) +
          ",\n  \"revision\": " + json_quote(code_revision()) + ",\n  \"outputs\": [" + outputs + (outputs.empty() ? "]" : "\n  ]");
-}
-
-bool lies_within(const std::filesystem::path& file, const std::filesystem::path& folder) {
-  const auto f = std::filesystem::absolute(file).lexically_normal();
-  auto d = std::filesystem::absolute(folder).lexically_normal();
-  if (!d.has_filename()) d = d.parent_path();  // "out/" ends in an empty element
-  return std::mismatch(d.begin(), d.end(), f.begin(), f.end()).first == d.end();
 }
 
 // A sink given a bare file name writes into the working directory, not into --out: the run's last
@@ -112,7 +136,7 @@ std::vector<std::string> outputs_elsewhere(const Graph& graph, const std::filesy
   std::vector<std::string> elsewhere;
   for (const GraphNode& node : graph.nodes)
     for (const auto& [param, file] : files_written_by(node))
-      if (!file.starts_with("/dev/") && !lies_within(file, out_dir)) elsewhere.push_back(file);
+      if (!file.starts_with("/dev/") && relative_within(file, out_dir).empty()) elsewhere.push_back(file);
   return elsewhere;
 }
 

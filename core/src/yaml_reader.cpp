@@ -25,30 +25,37 @@ std::optional<std::pair<int, int>> indentation_tab(const std::string& file, int 
 }
 
 // In a flow collection (`{ … }`, `[ … ]`) `{` and `}` are indicators, so an unquoted `${name}` there
-// ends the value early and yaml-cpp reports a collection never closed. The last such `${` on a line
-// up to `last_line` (0-based), as a 1-based line and column.
+// ends the value early and yaml-cpp reports a collection never closed. The last such `${` up to
+// `last_line` (0-based), as a 1-based line and column. A light scan of YAML's rules: a quote or a
+// bracket means something only where a value starts (a plain scalar may hold `don't` or `data[1]`),
+// `#` starts a comment only after a space, and a flow collection may span lines.
 std::optional<std::pair<int, int>> unquoted_variable_in_flow(const std::string& file, int last_line) {
   std::ifstream in(file, std::ios::binary);
   std::string line;
   std::optional<std::pair<int, int>> found;
+  int depth = 0;  // open flow collections
   for (int n = 0; std::getline(in, line) && n <= last_line; ++n) {
     char quote = 0;
-    bool in_flow = false;
+    bool value_start = true;  // only spaces since the line began or since an indicator
     for (std::size_t i = 0; i < line.size(); ++i) {
       const char c = line[i];
       if (quote != 0) {
         if (c == quote) quote = 0;
-      } else if (c == '"' || c == '\'') {
-        quote = c;
-      } else if (c == '#') {
-        break;
-      } else if (c == '{' || c == '[') {
-        if (c == '{' && i > 0 && line[i - 1] == '$') {
-          if (in_flow) found = std::pair{n + 1, static_cast<int>(i)};
-        } else {
-          in_flow = true;
-        }
+        continue;
       }
+      if (c == ' ' || c == '\t') continue;
+      if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) break;
+      if (value_start && (c == '"' || c == '\'')) {
+        quote = c;
+      } else if ((value_start || depth > 0) && (c == '{' || c == '[')) {
+        ++depth;
+      } else if (depth > 0 && (c == '}' || c == ']')) {
+        --depth;
+      } else if (depth > 0 && c == '$' && i + 1 < line.size() && line[i + 1] == '{') {
+        found = std::pair{n + 1, static_cast<int>(i) + 1};
+        break;  // the rest of the line is what yaml-cpp misread
+      }
+      value_start = c == ':' || c == '-' || c == ',' || c == '{' || c == '[';
     }
   }
   return found;

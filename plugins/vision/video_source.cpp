@@ -4,9 +4,9 @@
 // millisecond), or frame / `fps` when the container has none, when they stop increasing (a warning), with
 // `timestamps: fps`, and for GStreamer pipelines (whose position OpenCV cannot query reliably); a live
 // source's at capture, on the monotonic clock.
-// A file or pipeline ends cleanly at its end; a file's damaged frames are skipped with a warning; a live
-// source that stops delivering frames is an error (the run stops, every node is closed, so what was
-// written stays valid).
+// A file or pipeline ends cleanly at its end. A file's damaged frames are skipped with a warning (on the
+// FFmpeg backend, the default for files; GStreamer ends at the first). A live source that stops
+// delivering frames is an error (the run stops, every node is closed, so what was written stays valid).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -102,10 +102,11 @@ class VideoSource final : public Node {
       const std::string read = short_of_count ? fmt::format("{} of the {} frames its container announces", frames_, frame_count_)
                                               : fmt::format("{} frames", frames_);
       if (damaged_ > 0)
-        ctx.warn(fmt::format("'{}' ended after {}; {} damaged stretch{} skipped, the first after {} s", source_, read, damaged_,
-                             damaged_ == 1 ? " was" : "es were", format_seconds(first_damage_)));
+        ctx.warn(fmt::format("'{}' ended after {}; {} damaged stretch{} skipped, the first {}", source_, read, damaged_,
+                             damaged_ == 1 ? " was" : "es were",
+                             damaged_at_start_ ? std::string("at its start") : "after " + format_seconds(first_damage_) + " s"));
       else if (short_of_count)
-        ctx.warn(fmt::format("'{}' ended after {}: the file may be cut short", source_, read));
+        ctx.warn(fmt::format("'{}' ended after {}: the file may be cut short, or damaged toward its end", source_, read));
       return ctx.stop();
     }
     if (frame.empty() || frame.cols == 0 || frame.rows == 0)
@@ -128,15 +129,19 @@ class VideoSource final : public Node {
   // A damaged frame in a file (a bad sector, a torn copy) fails read() while the frames after it still
   // decode: OpenCV's FFmpeg reader gives up on a frame after its decode attempts but keeps its place,
   // so reading on recovers the rest of the file, stamped by the container (the lost frames leave a gap
-  // in time, not a shift). At the true end every further read fails at once.
+  // in time, not a shift). At the true end every further read fails at once, so reading on as far as
+  // the frames the container announces, and 64 reads beyond, costs nothing there.
   bool read_past_damage(Context& ctx, cv::Mat& frame) {
     if (live_ || capture_.getBackendName() != "FFMPEG") return false;
-    static constexpr int kReadsPastDamage = 64;
-    for (int attempt = 0; attempt < kReadsPastDamage; ++attempt) {
+    const double announced_left = std::max(0.0, frame_count_ - static_cast<double>(frames_));
+    const auto reads = 64 + static_cast<std::int64_t>(std::min(announced_left, 1e7));
+    for (std::int64_t attempt = 0; attempt < reads; ++attempt) {
       if (!capture_.read(frame)) continue;
       if (damaged_++ == 0) {
         first_damage_ = last_;
-        ctx.warn(fmt::format("'{}' is damaged after {} s: what could not be decoded was skipped{}", source_, format_seconds(last_),
+        damaged_at_start_ = frames_ == 0;
+        const std::string where = damaged_at_start_ ? "at its start" : fmt::format("after {} s", format_seconds(last_));
+        ctx.warn(fmt::format("'{}' is damaged {}: what could not be decoded was skipped{}", source_, where,
                              by_fps_ ? "; with frame / fps stamps the frames after it are stamped early by the frames lost" : ""));
       }
       return true;
@@ -153,7 +158,9 @@ class VideoSource final : public Node {
     } else {
       const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
       if (!by_fps_ && (frames_ == 0 || ms > 0)) {
-        if (frames_ == 0) origin_ms_ = ms;  // frame 0 at t = 0
+        // Frame 0 at t = 0. OpenCV counts the position from the stream's start, so when the first frames
+        // were lost to damage the first one read keeps its time after them.
+        if (frames_ == 0) origin_ms_ = damaged_at_start_ ? 0.0 : ms;
         t = seconds_to_ns((ms - origin_ms_) / 1000.0);
       } else {
         if (fps_ <= 0) ctx.fail(fmt::format("'{}' carries neither timestamps nor a frame rate: set fps", source_));
@@ -183,6 +190,7 @@ class VideoSource final : public Node {
   std::int64_t frames_ = 0, max_frames_ = 0;
   Timestamp last_ = 0, first_damage_ = 0;
   int damaged_ = 0;  // stretches of the file read past
+  bool damaged_at_start_ = false;
   std::chrono::steady_clock::time_point first_;
 };
 

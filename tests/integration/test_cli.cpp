@@ -166,7 +166,7 @@ TEST_F(Cli, RunToneDemoWritesThrottledFramesAndSummary) {
   EXPECT_THAT(summary, HasSubstr(R"({"name": "tone", "type": "synthetic_source", "packets_in": 0, "packets_out": 47,)"));
   EXPECT_THAT(summary, HasSubstr(R"({"name": "thin", "type": "throttle", "packets_in": 47, "packets_out": 12,)"));
   EXPECT_THAT(summary, HasSubstr(R"({"name": "csv", "type": "csv_sink", "packets_in": 12, "packets_out": 0,)"));
-  EXPECT_THAT(summary, HasSubstr(R"({"node": "csv", "param": "path", "path": ")" + (dir_ / "out/frames.csv").string() + "\"}"));
+  EXPECT_THAT(summary, HasSubstr(R"({"node": "csv", "param": "path", "path": "frames.csv"})"));  // relative to the folder
   // The per-node table on stdout.
   EXPECT_THAT(r.out, HasSubstr("thin"));
   EXPECT_THAT(r.out, HasSubstr("tone_demo in "));
@@ -203,10 +203,17 @@ TEST_F(Cli, AnOutputOutsideTheOutputFolderIsNamedWhereTheRunSaysWhereItsOutputsA
   ASSERT_EQ(r.code, 0) << Show(r);
   EXPECT_TRUE(fs::exists(dir_ / "frames.csv"));
   EXPECT_THAT(r.out, HasSubstr("; outputs in " + (dir_ / "out").string() + " and frames.csv\n")) << Show(r);
+  EXPECT_THAT(Slurp(dir_ / "out/summary.json"), HasSubstr(R"("path": ")" + (dir_ / "frames.csv").string() + "\"")) << "outside: absolute";
   // Within the folder (given with a trailing slash) nothing is named beside it.
   r = Percept("run '" + kToneDemo + "' --out '" + (dir_ / "out").string() + "/'");
   ASSERT_EQ(r.code, 0) << Show(r);
   EXPECT_THAT(r.out, HasSubstr("; outputs in " + (dir_ / "out").string() + "/\n")) << Show(r);
+  // Nor within a folder reached through a symbolic link, the files named by the real path.
+  fs::create_symlink(dir_ / "out", dir_ / "link");
+  r = Percept("run '" + kToneDemo + "' --set csv.path='" + (dir_ / "out/frames.csv").string() + "' --out '" + (dir_ / "link").string() +
+              "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  EXPECT_THAT(r.out, HasSubstr("; outputs in " + (dir_ / "link").string() + "\n")) << Show(r);
 }
 
 TEST_F(Cli, RunSeedOffsetIsAddedToEverySeed) {
@@ -548,6 +555,10 @@ TEST_F(Cli, UnknownFlagExitsTwo) {
   EXPECT_THAT(r.err, HasSubstr("unknown option '--thread' for `percept run`; did you mean '--threads'?"));
   EXPECT_THAT(r.err, Not(HasSubstr("'noise'")));
   EXPECT_FALSE(fs::exists(dir_ / "out")) << "bad usage ran the pipeline";
+  // CLI11 names the required option missing first; the misspelling behind it is named too.
+  r = Percept("compare '" + kToneDemo + "' --varaints base --dataset d");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("unknown option '--varaints' for `percept compare`; did you mean '--variants'?"));
 }
 
 TEST_F(Cli, SetWithoutEqualsExitsTwo) {

@@ -148,6 +148,17 @@ nodes:
     params: {period: ${period}}
 )yaml");
   ExpectOnly(diag, 6, 22, {"YAML syntax error: an unquoted ${…} inside { } or [ ]"}, {R"(quote the value, as in {path: "${input})"});
+  // A flow map over several lines; an apostrophe and a `#` inside plain scalars change nothing.
+  diag = Check(
+      "pipeline: p\ndoc: {note: don't, url: a#b}\ndefaults: {period: 0.5}\nnodes:\n  thin:\n    type: throttle\n"
+      "    params: {\n      period: ${period}\n    }\n");
+  ExpectOnly(diag, 8, 15, {"an unquoted ${…} inside { } or [ ]"}, {"quote the value"});
+  // A `[` inside a plain scalar opens nothing: an unclosed map elsewhere is not blamed on its `${x}`.
+  diag = Check(
+      "pipeline: p\ndefaults:\n  input: data[1]/${x}\n  period: 0.5\nnodes:\n  thin:\n    type: throttle\n"
+      "    params: {period: 0.5\n  other:\n    type: throttle\n");
+  ASSERT_EQ(diag.items().size(), 1u) << diag.format();
+  EXPECT_THAT(diag.items()[0].message, ::testing::Not(::testing::HasSubstr("unquoted")));
   // Quoted, it is a variable like any other.
   EXPECT_TRUE(Check("pipeline: p\ndefaults: {period: 0.5}\nnodes:\n  src:\n    type: number_source\n"
                     "    params: {times: [\"${period}\"]}\n")

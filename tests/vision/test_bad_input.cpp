@@ -63,38 +63,55 @@ TEST_F(BadVisionInput, AVideoCutShortGivesTheFramesItHoldsAndSaysSo) {
 }
 
 // A frame whose data is damaged (a bad sector, a torn copy) fails to decode; the frames after it are
-// still read, stamped by the container, so the damage costs that frame, not the rest of the file.
-TEST_F(BadVisionInput, ADamagedFrameIsSkippedAndTheFramesAfterItKeepTheirTimes) {
-  const auto dir = testing::fresh_temp_dir("damaged_video");
-  {
-    cv::VideoWriter w((dir / "whole.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48));
-    for (int k = 0; k < 40; ++k) w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(5 * k + 20)));
-  }
-  // AVI keeps each MJPG frame in a "00dc" chunk: 4 bytes of id, 4 of size, then the JPEG. Frame 20's
-  // JPEG is zeroed (no start-of-image marker), the chunk structure left intact.
-  std::string bytes = testing::read_file(dir / "whole.avi");
-  std::size_t chunk = bytes.find("movi");
-  for (int k = 0; k <= 20; ++k) chunk = bytes.find("00dc", chunk + 4);
-  ASSERT_NE(chunk, std::string::npos);
-  const std::uint32_t size = static_cast<unsigned char>(bytes[chunk + 4]) | static_cast<unsigned char>(bytes[chunk + 5]) << 8 |
-                             static_cast<unsigned char>(bytes[chunk + 6]) << 16;
-  std::fill_n(bytes.begin() + static_cast<std::ptrdiff_t>(chunk + 8), size, '\0');
-  std::ofstream(dir / "damaged.avi", std::ios::binary) << bytes;
+// still read, stamped by the container, so the damage costs those frames, not the rest of the file:
+// one frame in the middle, the first three, or a stretch longer than 64 frames.
+TEST_F(BadVisionInput, DamagedFramesAreSkippedAndTheFramesAfterThemKeepTheirTimes) {
+  struct Case {
+    int first, last;  // the damaged frames, of 100 at 10 fps
+    const char* first_warning;
+    const char* last_warning;
+  };
+  for (const Case c :
+       {Case{20, 20, "is damaged after 1.9 s", "ended after 99 frames; 1 damaged stretch was skipped, the first after 1.9 s"},
+        Case{0, 2, "is damaged at its start",
+             "ended after 97 of the 100 frames its container announces; 1 damaged stretch was skipped, the first at its start"},
+        Case{10, 79, "is damaged after 0.9 s",
+             "ended after 30 of the 100 frames its container announces; 1 damaged stretch was skipped, the first after 0.9 s"}}) {
+    SCOPED_TRACE(c.first_warning);
+    const auto dir = testing::fresh_temp_dir("damaged_video");
+    {
+      cv::VideoWriter w((dir / "whole.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48));
+      for (int k = 0; k < 100; ++k) w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(2 * k + 20)));
+    }
+    // AVI keeps each MJPG frame in a "00dc" chunk: 4 bytes of id, 4 of size, then the JPEG. The
+    // damaged frames' JPEGs are zeroed (no start-of-image marker), the chunk structure left intact.
+    std::string bytes = testing::read_file(dir / "whole.avi");
+    std::size_t chunk = bytes.find("movi");
+    for (int k = 0; k <= c.last; ++k) {
+      chunk = bytes.find("00dc", chunk + 4);
+      ASSERT_NE(chunk, std::string::npos);
+      if (k < c.first) continue;
+      const std::uint32_t size = static_cast<unsigned char>(bytes[chunk + 4]) | static_cast<unsigned char>(bytes[chunk + 5]) << 8 |
+                                 static_cast<unsigned char>(bytes[chunk + 6]) << 16;
+      std::fill_n(bytes.begin() + static_cast<std::ptrdiff_t>(chunk + 8), size, '\0');
+    }
+    std::ofstream(dir / "damaged.avi", std::ios::binary) << bytes;
 
-  NodeHarness h("video_source", {{"source", (dir / "damaged.avi").string()}});
-  ::testing::internal::CaptureStderr();
-  h.run();
-  const std::string warnings = ::testing::internal::GetCapturedStderr();
-  const auto& out = h.outputs("image");
-  ASSERT_EQ(out.size(), 39u) << warnings;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const double k = static_cast<double>(i < 20 ? i : i + 1);  // frame 20 is the one lost
-    EXPECT_NEAR(static_cast<double>(out[i].timestamp()), k * 1e8, 1e3) << "frame " << k;
-    EXPECT_NEAR(cv::mean(out[i].get<Image>().pixels.input())[0], 5 * k + 20, 4) << "frame " << k;
+    NodeHarness h("video_source", {{"source", (dir / "damaged.avi").string()}});
+    ::testing::internal::CaptureStderr();
+    h.run();
+    const std::string warnings = ::testing::internal::GetCapturedStderr();
+    const auto& out = h.outputs("image");
+    ASSERT_EQ(out.size(), static_cast<std::size_t>(100 - (c.last - c.first + 1))) << warnings;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const int k = static_cast<int>(i) < c.first ? static_cast<int>(i) : static_cast<int>(i) + c.last - c.first + 1;
+      EXPECT_NEAR(static_cast<double>(out[i].timestamp()), k * 1e8, 1e3) << "frame " << k;
+      EXPECT_NEAR(cv::mean(out[i].get<Image>().pixels.input())[0], 2 * k + 20, 4) << "frame " << k;
+    }
+    EXPECT_THAT(warnings, ::testing::HasSubstr(std::string("damaged.avi' ") + c.first_warning + ": what could not be decoded was skipped"));
+    EXPECT_THAT(warnings, ::testing::HasSubstr(c.last_warning));
+    EXPECT_THAT(warnings, ::testing::Not(::testing::HasSubstr("cut short")));
   }
-  EXPECT_THAT(warnings, ::testing::HasSubstr("damaged.avi' is damaged after 1.9 s: what could not be decoded was skipped"));
-  EXPECT_THAT(warnings, ::testing::HasSubstr("ended after 39 frames; 1 damaged stretch was skipped, the first after 1.9 s"));
-  EXPECT_THAT(warnings, ::testing::Not(::testing::HasSubstr("cut short")));
 }
 
 TEST_F(BadVisionInput, ACameraIndexThatDoesNotExist) {

@@ -23,9 +23,10 @@ constexpr Timestamp seconds_to_ns(double s) { return static_cast<Timestamp>(s * 
 constexpr double ns_to_seconds(Timestamp t) { return static_cast<double>(t) * 1e-9; }
 
 // The time of sample `index` of a stream of `rate` samples per second (sample 0 at t = 0), rounded
-// down. The product is taken in 128 bits: in 64 it would overflow after 6.4 days at 16 kHz.
+// toward zero. Whole seconds and the rest are scaled apart: index × 10⁹ would overflow 64 bits after
+// 6.4 days at 16 kHz.
 constexpr Timestamp sample_time(std::int64_t index, std::int64_t rate) {
-  return static_cast<Timestamp>(static_cast<__int128>(index) * kNanosPerSecond / rate);
+  return index / rate * kNanosPerSecond + index % rate * kNanosPerSecond / rate;
 }
 
 // a + b and a - b for a span b >= 0, held at the ends of the range instead of overflowing.

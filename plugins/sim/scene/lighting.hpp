@@ -32,6 +32,4 @@ bool in_window(const LightingSpec& l, double body_azimuth_deg, double elevation_
 // from `rng`, quantized to 8 bits with saturation. `work` is scratch space reused between frames.
 void expose(const cv::Mat& scene, const cv::Mat& light, const LightingSpec& l, cv::RNG& rng, cv::Mat& work, cv::Mat& out);
 
-// Wraps to (−180°, 180°].
-
 }  // namespace percept::scene
