@@ -111,8 +111,13 @@ std::vector<RunOutput> files_of_run(const Graph& graph, const std::filesystem::p
   for (const GraphNode& node : graph.nodes)
     for (const auto& [param, file] : files_written_by(node)) {
       if (file.starts_with("/dev/")) continue;
-      const std::filesystem::path inside = relative_within(file, out_dir);
-      files.push_back({node.name, param, inside.empty() ? std::filesystem::absolute(file).lexically_normal() : inside});
+      // The value as given: files_written_by's is normalized as text, and "link/.." is not where the
+      // system goes.
+      const std::filesystem::path given = std::get<std::string>(node.params.value(param));
+      const std::filesystem::path inside = relative_within(given, out_dir);
+      std::error_code ec;
+      files.push_back(
+          {node.name, param, inside.empty() ? std::filesystem::weakly_canonical(std::filesystem::absolute(given), ec) : inside});
     }
   return files;
 }
@@ -135,8 +140,10 @@ std::string summary_head(const PreparedPipeline& p, const PipelineArgs& args) {
 std::vector<std::string> outputs_elsewhere(const Graph& graph, const std::filesystem::path& out_dir) {
   std::vector<std::string> elsewhere;
   for (const GraphNode& node : graph.nodes)
-    for (const auto& [param, file] : files_written_by(node))
-      if (!file.starts_with("/dev/") && relative_within(file, out_dir).empty()) elsewhere.push_back(file);
+    for (const auto& [param, file] : files_written_by(node)) {
+      const std::string& given = std::get<std::string>(node.params.value(param));  // as the user wrote it
+      if (!file.starts_with("/dev/") && relative_within(given, out_dir).empty()) elsewhere.push_back(given);
+    }
   return elsewhere;
 }
 

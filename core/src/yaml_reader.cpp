@@ -24,23 +24,48 @@ std::optional<std::pair<int, int>> indentation_tab(const std::string& file, int 
   return std::nullopt;
 }
 
+// Whether `line` ends in a block scalar's header (`key: |`, `- >-`, `|2  # comment`).
+bool opens_block_scalar(const std::string& line) {
+  std::string text = line.substr(0, line.find(" #"));
+  text.erase(text.find_last_not_of(" \t\r") + 1);
+  const std::size_t start = text.find_last_of(' ') + 1;  // npos + 1 == 0: the whole line
+  const std::string token = text.substr(start);
+  if (token.empty() || (token[0] != '|' && token[0] != '>') || token.find_first_not_of("+-123456789", 1) != std::string::npos) return false;
+  return start == 0 || (start >= 2 && (text[start - 2] == ':' || text[start - 2] == '-'));
+}
+
 // In a flow collection (`{ … }`, `[ … ]`) `{` and `}` are indicators, so an unquoted `${name}` there
-// ends the value early and yaml-cpp reports a collection never closed. The last such `${` up to
-// `last_line` (0-based), as a 1-based line and column. A light scan of YAML's rules: a quote or a
-// bracket means something only where a value starts (a plain scalar may hold `don't` or `data[1]`),
-// `#` starts a comment only after a space, and a flow collection may span lines.
+// ends the value early and yaml-cpp reports a collection never closed. That `${` (1-based line and
+// column) when the flow it stands in is still open at `last_line` (0-based). A light scan of YAML's
+// rules: a quote or a bracket means something only where a value starts (a plain scalar may hold
+// `don't` or `data[1]`), quoted scalars and flows may span lines ('' and \" inside quotes are
+// escapes), `#` starts a comment only after a space, and block scalars (`|`, `>`) are skipped.
 std::optional<std::pair<int, int>> unquoted_variable_in_flow(const std::string& file, int last_line) {
   std::ifstream in(file, std::ios::binary);
   std::string line;
   std::optional<std::pair<int, int>> found;
-  int depth = 0;  // open flow collections
+  int depth = 0;                     // open flow collections
+  char quote = 0;                    // the quote of a scalar still open
+  std::optional<std::size_t> block;  // the indentation of the line a block scalar belongs to
   for (int n = 0; std::getline(in, line) && n <= last_line; ++n) {
-    char quote = 0;
+    const std::size_t indent = std::min(line.find_first_not_of(' '), line.size());
+    if (block && (indent == line.size() || indent > *block)) continue;  // inside the block scalar
+    block.reset();
     bool value_start = true;  // only spaces since the line began or since an indicator
     for (std::size_t i = 0; i < line.size(); ++i) {
       const char c = line[i];
-      if (quote != 0) {
-        if (c == quote) quote = 0;
+      if (quote == '\'') {
+        if (c == '\'' && i + 1 < line.size() && line[i + 1] == '\'')
+          ++i;
+        else if (c == '\'')
+          quote = 0;
+        continue;
+      }
+      if (quote == '"') {
+        if (c == '\\')
+          ++i;
+        else if (c == '"')
+          quote = 0;
         continue;
       }
       if (c == ' ' || c == '\t') continue;
@@ -50,15 +75,16 @@ std::optional<std::pair<int, int>> unquoted_variable_in_flow(const std::string& 
       } else if ((value_start || depth > 0) && (c == '{' || c == '[')) {
         ++depth;
       } else if (depth > 0 && (c == '}' || c == ']')) {
-        --depth;
+        if (--depth == 0) found.reset();  // that flow closed, so its variables were read right
       } else if (depth > 0 && c == '$' && i + 1 < line.size() && line[i + 1] == '{') {
         found = std::pair{n + 1, static_cast<int>(i) + 1};
         break;  // the rest of the line is what yaml-cpp misread
       }
       value_start = c == ':' || c == '-' || c == ',' || c == '{' || c == '[';
     }
+    if (quote == 0 && depth == 0 && opens_block_scalar(line)) block = indent;
   }
-  return found;
+  return depth > 0 ? found : std::nullopt;
 }
 
 }  // namespace

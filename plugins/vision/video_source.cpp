@@ -97,8 +97,11 @@ class VideoSource final : public Node {
       if (frames_ == 0)
         ctx.fail(fmt::format("'{}' opened, but not one frame could be decoded (unsupported codec or empty video)", source_));
       // A container's count can be an estimate from its duration, off by a frame or so; a file cut
-      // short (an interrupted copy or recording) keeps the count of the whole.
-      const bool short_of_count = frame_count_ > 0 && static_cast<double>(frames_) + 1 + 0.01 * frame_count_ < frame_count_;
+      // short (an interrupted copy or recording) keeps the count of the whole. A count that includes
+      // dropped frames (AVI's empty chunks of a variable frame rate) is short of frames, not of time.
+      const bool reached_its_time = !by_fps_ && fps_ > 0 && ns_to_seconds(last_) + 2.0 / fps_ >= (frame_count_ - 1) / fps_;
+      const bool short_of_count =
+          frame_count_ > 0 && static_cast<double>(frames_) + 1 + 0.01 * frame_count_ < frame_count_ && !reached_its_time;
       const std::string read = short_of_count ? fmt::format("{} of the {} frames its container announces", frames_, frame_count_)
                                               : fmt::format("{} frames", frames_);
       if (damaged_ > 0)
@@ -133,8 +136,9 @@ class VideoSource final : public Node {
   // the frames the container announces, and 64 reads beyond, costs nothing there.
   bool read_past_damage(Context& ctx, cv::Mat& frame) {
     if (live_ || capture_.getBackendName() != "FFMPEG") return false;
+    // Bounded by the frames read so far too: a header's count can be garbage (2³² frames).
     const double announced_left = std::max(0.0, frame_count_ - static_cast<double>(frames_));
-    const auto reads = 64 + static_cast<std::int64_t>(std::min(announced_left, 1e7));
+    const auto reads = 64 + static_cast<std::int64_t>(std::min(announced_left, std::max(64.0, static_cast<double>(frames_))));
     for (std::int64_t attempt = 0; attempt < reads; ++attempt) {
       if (!capture_.read(frame)) continue;
       if (damaged_++ == 0) {

@@ -159,6 +159,13 @@ nodes:
       "    params: {period: 0.5\n  other:\n    type: throttle\n");
   ASSERT_EQ(diag.items().size(), 1u) << diag.format();
   EXPECT_THAT(diag.items()[0].message, ::testing::Not(::testing::HasSubstr("unquoted")));
+  // Nor a `${x}` inside quotes with escapes, in a block scalar, or in a quoted scalar over two lines.
+  for (const std::string valid_line : {"doc: {msg: 'it''s ${x}'}", R"(doc: {cmd: "say \"hi\" ${x}"})",
+                                       "doc: |\n  [draft ${x}\ndefaults: {x: 1}", "doc: \"a long text\n  [see ${x} notes\""}) {
+    diag = Check("pipeline: p\n" + valid_line + "\nnodes:\n  thin:\n    type: throttle\n    params: {period: 0.5, x: [1, 2}\n");
+    ASSERT_EQ(diag.items().size(), 1u) << valid_line << "\n" << diag.format();
+    EXPECT_THAT(diag.items()[0].message, ::testing::Not(::testing::HasSubstr("unquoted"))) << valid_line;
+  }
   // Quoted, it is a variable like any other.
   EXPECT_TRUE(Check("pipeline: p\ndefaults: {period: 0.5}\nnodes:\n  src:\n    type: number_source\n"
                     "    params: {times: [\"${period}\"]}\n")

@@ -73,10 +73,8 @@ TEST_F(BadVisionInput, DamagedFramesAreSkippedAndTheFramesAfterThemKeepTheirTime
   };
   for (const Case c :
        {Case{20, 20, "is damaged after 1.9 s", "ended after 99 frames; 1 damaged stretch was skipped, the first after 1.9 s"},
-        Case{0, 2, "is damaged at its start",
-             "ended after 97 of the 100 frames its container announces; 1 damaged stretch was skipped, the first at its start"},
-        Case{10, 79, "is damaged after 0.9 s",
-             "ended after 30 of the 100 frames its container announces; 1 damaged stretch was skipped, the first after 0.9 s"}}) {
+        Case{0, 2, "is damaged at its start", "ended after 97 frames; 1 damaged stretch was skipped, the first at its start"},
+        Case{10, 79, "is damaged after 0.9 s", "ended after 30 frames; 1 damaged stretch was skipped, the first after 0.9 s"}}) {
     SCOPED_TRACE(c.first_warning);
     const auto dir = testing::fresh_temp_dir("damaged_video");
     {
@@ -112,6 +110,20 @@ TEST_F(BadVisionInput, DamagedFramesAreSkippedAndTheFramesAfterThemKeepTheirTime
     EXPECT_THAT(warnings, ::testing::HasSubstr(c.last_warning));
     EXPECT_THAT(warnings, ::testing::Not(::testing::HasSubstr("cut short")));
   }
+}
+
+// opencv-doc's tree.avi counts 444 frames in its index, 376 of them empty "drop" chunks (a variable
+// frame rate): 68 frames come out and reach the end of its 29.6 s, so it is not taken for cut short.
+TEST_F(BadVisionInput, AnAviWithDroppedFramesIsNotTakenForCutShort) {
+  const std::string tree = "/usr/share/doc/opencv-doc/examples/data/tree.avi";
+  if (!std::filesystem::exists(tree)) GTEST_SKIP() << tree << " is absent (Debian package opencv-doc)";
+  NodeHarness h("video_source", {{"source", tree}});
+  ::testing::internal::CaptureStderr();
+  h.run();
+  const std::string warnings = ::testing::internal::GetCapturedStderr();
+  ASSERT_EQ(h.outputs("image").size(), 68u) << warnings;
+  EXPECT_GT(static_cast<double>(h.outputs("image").back().timestamp()), 29.4e9);
+  EXPECT_THAT(warnings, ::testing::Not(::testing::HasSubstr("cut short"))) << warnings;
 }
 
 TEST_F(BadVisionInput, ACameraIndexThatDoesNotExist) {
