@@ -8,6 +8,7 @@
 // winner-take-all (Walther & Koch 2006). Every region above the threshold voting with its saliency
 // lets the many regions of a textured background outvote one face (README.md, "Proto-objects").
 #include <algorithm>
+#include <cmath>
 #include <deque>
 
 #include "image_checks.hpp"
@@ -36,6 +37,9 @@ class ProtoObjects final : public Node {
         .param(ParamSpec::real("min_area", "smallest region kept").defaults_to(400).at_least(0).in_unit("px"))
         .param(ParamSpec::integer("work_width", "frames are reduced to this width first").defaults_to(160).range(16, 4096).in_unit("px"))
         .param(ParamSpec::real("max_aspect", "boxes more elongated than this lose saliency in proportion").defaults_to(2.0).at_least(1))
+        .param(ParamSpec::real("max_width_ratio", "boxes wider than this times their height lose saliency in proportion; 0: not")
+                   .defaults_to(1.1)
+                   .at_least(0))
         .param(ParamSpec::integer("max_objects", "the most salient regions above the threshold a frame yields; 0: all of them")
                    .defaults_to(1)
                    .at_least(0))
@@ -51,6 +55,8 @@ class ProtoObjects final : public Node {
     p.min_area = ctx.param<double>("min_area");
     p.work_width = ctx.param<int>("work_width");
     p.max_aspect = ctx.param<double>("max_aspect");
+    p.max_width_ratio = ctx.param<double>("max_width_ratio");
+    if (p.max_width_ratio == 0) p.max_width_ratio = INFINITY;
     p.skin.white_balance = ctx.param<bool>("white_balance");
     segmenter_ = ProtoObjectSegmenter(p);
     max_objects_ = static_cast<std::size_t>(ctx.param<int>("max_objects"));

@@ -90,6 +90,7 @@ std::vector<ProtoObject> ProtoObjectSegmenter::segment(cv::InputArray input) {
       // in proportion to how far its bounding box is from `max_aspect`.
       const double w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT), aspect = std::max(w / h, h / w);
       if (aspect > params_.max_aspect) o.saliency *= params_.max_aspect / aspect;
+      if (w / h > params_.max_width_ratio) o.saliency *= params_.max_width_ratio / (w / h);
       objects.push_back(o);
     }
   }

@@ -11,7 +11,9 @@
 // `max_area_fraction` of the frame; it carries its bounding box and centroid in full-resolution pixels
 // and its saliency: the mean of the map over the region (0–255), scaled by max_aspect / aspect when its
 // box is more elongated than `max_aspect` (proto-objects are compact: a door frame, an arm or a pole
-// is not a head).
+// is not a head), and by max_width_ratio / (width / height) when it is wider than `max_width_ratio`
+// (people stand upright: a face is taller than wide, and more so with the neck its skin region joins,
+// while a band of facade, a row of fruit or a shelf lies across the image).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -35,6 +37,7 @@ struct SaliencyParams {
   double contrast_gain = 4.0;      // a contrast of 64 grey levels saturates the feature
   int centre = 5;                  // centre box of the contrasts, working pixels
   double max_aspect = 2.0;         // longer / shorter side of a box above which saliency is scaled down
+  double max_width_ratio = 1.1;    // width / height of a box above which saliency is scaled down
   SkinModelParams skin;
 };
 
