@@ -99,11 +99,13 @@ std::filesystem::path relative_within(const std::filesystem::path& file, const s
   return rest;
 }
 
-// A file the nodes' path parameters name (devices left out): inside the output folder relative to it,
-// so the folder can be moved; outside it absolute.
+// A file the nodes' path parameters name (devices left out): `path` is relative to the output folder
+// when inside it, so the folder can be moved, and absolute outside it. `given` is the value as the user
+// wrote it (files_written_by's is normalized as text, and "link/.." is not where the system goes).
 struct RunOutput {
-  std::string node, param;
+  std::string node, param, given;
   std::filesystem::path path;
+  bool inside = false;
 };
 
 std::vector<RunOutput> files_of_run(const Graph& graph, const std::filesystem::path& out_dir) {
@@ -111,13 +113,12 @@ std::vector<RunOutput> files_of_run(const Graph& graph, const std::filesystem::p
   for (const GraphNode& node : graph.nodes)
     for (const auto& [param, file] : files_written_by(node)) {
       if (file.starts_with("/dev/")) continue;
-      // The value as given: files_written_by's is normalized as text, and "link/.." is not where the
-      // system goes.
-      const std::filesystem::path given = std::get<std::string>(node.params.value(param));
-      const std::filesystem::path inside = relative_within(given, out_dir);
+      RunOutput o{node.name, param, std::get<std::string>(node.params.value(param)), {}, false};
+      o.path = relative_within(o.given, out_dir);
+      o.inside = !o.path.empty();
       std::error_code ec;
-      files.push_back(
-          {node.name, param, inside.empty() ? std::filesystem::weakly_canonical(std::filesystem::absolute(given), ec) : inside});
+      if (!o.inside) o.path = std::filesystem::weakly_canonical(std::filesystem::absolute(o.given), ec);
+      files.push_back(std::move(o));
     }
   return files;
 }
@@ -139,11 +140,8 @@ std::string summary_head(const PreparedPipeline& p, const PipelineArgs& args) {
 // line names such files beside the folder rather than let "outputs in <out>" mislead.
 std::vector<std::string> outputs_elsewhere(const Graph& graph, const std::filesystem::path& out_dir) {
   std::vector<std::string> elsewhere;
-  for (const GraphNode& node : graph.nodes)
-    for (const auto& [param, file] : files_written_by(node)) {
-      const std::string& given = std::get<std::string>(node.params.value(param));  // as the user wrote it
-      if (!file.starts_with("/dev/") && relative_within(given, out_dir).empty()) elsewhere.push_back(given);
-    }
+  for (const RunOutput& o : files_of_run(graph, out_dir))
+    if (!o.inside) elsewhere.push_back(o.given);
   return elsewhere;
 }
 
