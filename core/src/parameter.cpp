@@ -221,6 +221,13 @@ std::optional<std::string> check_param(const ParamSpec& spec, const ParamValue& 
     if (spec.unit == "s" && std::abs(v) > kLargestSeconds)
       return fmt::format("value {} s is beyond the largest time Percept can represent ({:.3g} s, int64 nanoseconds)", format_double(v),
                          kLargestSeconds);
+    // A positive time shorter than Percept's 1-ns tick would become 0 ns: a period of 0 divides by zero.
+    if (spec.unit == "s" && spec.min == 0.0 && spec.min_exclusive && v > 0 && v < 1e-9)
+      return fmt::format("value {} s is shorter than 1 ns, the resolution of Percept's time stamps: expected {}", format_double(v),
+                         spec.expectation());
+    if (spec.unit == "Hz" && v > 0 && 1.0 / v > kLargestSeconds)
+      return fmt::format("value {} Hz is a period beyond the largest time Percept can represent ({:.3g} s, int64 nanoseconds)",
+                         format_double(v), kLargestSeconds);
     return std::nullopt;
   };
   if (const auto* d = std::get_if<double>(&value))

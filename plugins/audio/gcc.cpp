@@ -1,5 +1,7 @@
 #include "gcc.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -108,7 +110,18 @@ Gcc::Gcc(int window_samples, int sample_rate, GccOptions options)
   first_bin_ = static_cast<std::size_t>(std::ceil(options_.min_freq_hz / bin_hz));
   last_bin_ = options_.max_freq_hz > 0 ? static_cast<std::size_t>(std::floor(options_.max_freq_hz / bin_hz)) : fft_.bins() - 1;
   last_bin_ = std::min(last_bin_, fft_.bins() - 1);
-  if (first_bin_ > last_bin_) throw std::invalid_argument("the frequency band holds no FFT bin");
+  if (first_bin_ > last_bin_)
+    throw std::invalid_argument(fmt::format(
+        "the band min_freq {} Hz to max_freq {} Hz holds no frequency bin of a {}-sample window at {} Hz (bins every {:.4g} Hz up to "
+        "the Nyquist frequency {} Hz): expected min_freq below max_freq (0: Nyquist) and below {} Hz",
+        options_.min_freq_hz, options_.max_freq_hz > 0 ? fmt::format("{}", options_.max_freq_hz) : std::string("(Nyquist)"), window_, rate_,
+        bin_hz, rate_ / 2.0, rate_ / 2.0));
+  // The search reaches ±max_lag; lags wrap at half the window.
+  if (const double need = 2.0 * std::floor(options_.max_lag_samples) + 2; options_.max_lag_samples > 0 && window_ < need)
+    throw std::invalid_argument(
+        fmt::format("a window of {} samples cannot hold lags of ±{:.3g} samples (the microphones' d/c at {} Hz): "
+                    "expected windows of at least {} samples (the audio source's `window`)",
+                    window_, options_.max_lag_samples, rate_, need));
   const std::size_t n = fft_.size(), bins = fft_.bins();
   turn_re_.resize(n);
   turn_im_.resize(n);
@@ -297,19 +310,21 @@ double Gcc::exact_correlation(const std::vector<std::complex<float>>& cross, dou
 
 LagEstimate Gcc::lag_of(const std::vector<std::complex<float>>& cross) {
   work_.assign(cross.begin(), cross.end());  // the inverse FFT overwrites its input
-  return peak_of(cross.data(), work_.data(), total_power(cross.data(), cross.size()), cross.size());
+  return peak_of(cross.data(), work_.data(), total_power(cross.data(), cross.size()), cross.size(), options_.max_lag_samples);
 }
 
-LagEstimate Gcc::lag(int i, int j) {
+LagEstimate Gcc::lag(int i, int j) { return lag(i, j, options_.max_lag_samples); }
+
+LagEstimate Gcc::lag(int i, int j, double max_lag_samples) {
   const std::size_t bins = fft_.bins();
   fill_cross_spectrum(i, j, cross_.data());
   const double total = total_power(cross_.data(), bins);
-  if (interpolation() == 1) return peak_of(cross_.data(), cross_.data(), total, bins);  // nothing reads cross_ after the inverse
+  if (interpolation() == 1) return peak_of(cross_.data(), cross_.data(), total, bins, max_lag_samples);  // nothing reads cross_ after
   work_.assign(cross_.begin(), cross_.end());
-  return peak_of(cross_.data(), work_.data(), total, bins);
+  return peak_of(cross_.data(), work_.data(), total, bins, max_lag_samples);
 }
 
-LagEstimate Gcc::peak_of(const std::complex<float>* cross, std::complex<float>* work, double total, std::size_t size) {
+LagEstimate Gcc::peak_of(const std::complex<float>* cross, std::complex<float>* work, double total, std::size_t size, double max_lag) {
   const std::size_t n = fft_.size(), bins = fft_.bins();
   const auto m = static_cast<long>(n);
   const int factor = interpolation();
@@ -321,7 +336,7 @@ LagEstimate Gcc::peak_of(const std::complex<float>* cross, std::complex<float>* 
   // |lag| < N/2 here, so negative lags wrap once.
   auto at = [&](long lag) { return static_cast<double>(coarse_[static_cast<std::size_t>(lag < 0 ? lag + m : lag)]); };
   // Fine lags are in units of 1/factor sample; the search covers |lag| ≤ max_lag.
-  const long reach = std::min<long>(static_cast<long>(std::floor(options_.max_lag_samples * factor)), m * factor / 2 - 1);
+  const long reach = static_cast<long>(std::floor(std::min(max_lag * factor, static_cast<double>(m * factor / 2 - 1))));
   // Integer lags within reach; the fine lags around the best one reach out to the fractional limit.
   const long coarse_reach = std::min<long>(reach / factor, m / 2 - 1);
   long best = -coarse_reach;

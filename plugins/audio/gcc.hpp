@@ -88,7 +88,10 @@ class Gcc {
   void cross_spectrum(int i, int j, std::vector<std::complex<float>>& out) const;
   // The lag from a (possibly accumulated) cross-power spectrum.
   LagEstimate lag_of(const std::vector<std::complex<float>>& cross);
+  // The lag of channels i and j within ±options.max_lag_samples, or within ±max_lag_samples for a
+  // pair whose microphones are farther apart or nearer than pair (0, 1)'s (infinity: the whole window).
   LagEstimate lag(int i, int j);
+  LagEstimate lag(int i, int j, double max_lag_samples);
 
   // The whole correlation of `cross`, zero-padded to every 1/interpolation sample and normalized like
   // LagEstimate::peak (1 for a perfect PHAT peak). Afterwards correlation_at() reads it at any lag
@@ -113,7 +116,7 @@ class Gcc {
   // lag_of() proper: `cross` is the spectrum (`size` bins), `work` a copy of it that the inverse FFT
   // overwrites (the same array at factor 1, where nothing reads the spectrum afterwards), `total` its
   // total power.
-  LagEstimate peak_of(const std::complex<float>* cross, std::complex<float>* work, double total, std::size_t size);
+  LagEstimate peak_of(const std::complex<float>* cross, std::complex<float>* work, double total, std::size_t size, double max_lag);
 
   int window_, rate_;
   GccOptions options_;

@@ -67,7 +67,7 @@ class GccBlock final : public Node {
     check_finite(ctx, f);
     if (!gcc_) {
       rate_ = f.sample_rate;
-      options_.max_lag_samples = pair_.max_lag > 0 ? pair_.max_lag : pair_.mic_distance / pair_.speed_of_sound * rate_;
+      options_.max_lag_samples = pair_.lag_limit(0, 1, rate_);
       try {
         gcc_ = std::make_unique<Gcc>(static_cast<int>(f.frames()), rate_, options_);
       } catch (const std::invalid_argument& e) {
@@ -96,10 +96,12 @@ class GccBlock final : public Node {
 
  private:
   double azimuth_of(double lag_samples) const {
-    const double x = std::clamp(pair_.speed_of_sound * lag_samples / rate_ / pair_.mic_distance, -1.0, 1.0);
+    const double x = std::clamp(pair_.lag_sign * pair_.speed_of_sound * lag_samples / rate_ / pair_.mic_distance, -1.0, 1.0);
     return std::acos(x) * 180.0 / M_PI;
   }
-  double lag_of_azimuth(double deg) const { return pair_.mic_distance * std::cos(deg * M_PI / 180.0) / pair_.speed_of_sound * rate_; }
+  double lag_of_azimuth(double deg) const {
+    return pair_.lag_sign * pair_.mic_distance * std::cos(deg * M_PI / 180.0) / pair_.speed_of_sound * rate_;
+  }
 
   void flush(Context& ctx) {
     if (windows_ > 0) {

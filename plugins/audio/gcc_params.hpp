@@ -4,6 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +20,19 @@ struct PairGeometry {
   double mic_distance = 0.135;    // m, between microphones 0 and 1
   double speed_of_sound = 343.0;  // m/s
   double max_lag = 0.0;           // samples; 0: the physical limit d/c
+  // +1 when channel 0 is the left microphone (conventions.md), −1 when a geometry puts it on the right:
+  // the lag's sign, and with it the azimuth, is mirrored.
+  double lag_sign = 1.0;
+  std::optional<ArrayGeometry> array;  // when `geometry` is set: every pair's own distance bounds its lag
+
+  // The largest |lag| in samples at `rate` worth searching for pair (i, j): `max_lag` when set, else
+  // the pair's d/c; a pair other than (0, 1) without a geometry may lie anywhere, so its whole window.
+  double lag_limit(int i, int j, int rate) const {
+    if (max_lag > 0) return max_lag;
+    if (i == 0 && j == 1) return mic_distance / speed_of_sound * rate;
+    if (array && j < array->size()) return array->distance(i, j) / speed_of_sound * rate;
+    return std::numeric_limits<double>::infinity();
+  }
 };
 
 inline NodeContract& declare_gcc_params(NodeContract& c) {
@@ -70,14 +86,31 @@ inline GccOptions gcc_options_from(const Context& ctx) {
   return o;
 }
 
-inline PairGeometry pair_geometry_from(const Context& ctx) {
-  PairGeometry pair{ctx.param<double>("mic_distance"), ctx.param<double>("speed_of_sound"), ctx.param<double>("max_lag")};
+inline PairGeometry pair_geometry_from(Context& ctx) {
+  PairGeometry pair;
+  pair.mic_distance = ctx.param<double>("mic_distance");
+  pair.speed_of_sound = ctx.param<double>("speed_of_sound");
+  pair.max_lag = ctx.param<double>("max_lag");
   if (const std::string path = ctx.param<std::string>("geometry"); !path.empty()) {
     try {
-      pair.mic_distance = load_array_geometry(path).distance(0, 1);
+      pair.array = load_array_geometry(path);
     } catch (const std::runtime_error& e) {
       ctx.fail(fmt::format("parameter 'geometry': {}", e.what()));
     }
+    const auto& p0 = pair.array->microphones[0].position;
+    const auto& p1 = pair.array->microphones[1].position;
+    // The azimuth is the angle from the head's x axis (conventions.md); a pair along another axis
+    // measures the angle from its own, which no fixed mapping turns into the head's. Its time
+    // differences are still right, so the node runs, and says so.
+    const double dx = p1[0] - p0[0], across = std::hypot(p1[1] - p0[1], p1[2] - p0[2]);
+    if (across > 0.02 * std::fabs(dx))
+      ctx.warn(
+          fmt::format("parameter 'geometry': microphones 0 and 1 of '{}' are at ({}, {}, {}) and ({}, {}, {}) m, not along the "
+                      "head's x axis, so output 'direction' is the angle from their own axis, not the head's azimuth "
+                      "(conventions.md); srp_phat gives the azimuth of any layout",
+                      path, p0[0], p0[1], p0[2], p1[0], p1[1], p1[2]));
+    pair.mic_distance = pair.array->distance(0, 1);
+    pair.lag_sign = dx < 0 ? -1.0 : 1.0;
   }
   return pair;
 }

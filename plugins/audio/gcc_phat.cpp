@@ -45,7 +45,7 @@ class GccPhat final : public Node {
     check_finite(ctx, f);
     if (!gcc_) {
       rate_ = f.sample_rate;
-      options_.max_lag_samples = pair_.max_lag > 0 ? pair_.max_lag : pair_.mic_distance / pair_.speed_of_sound * rate_;
+      options_.max_lag_samples = pair_.lag_limit(0, 1, rate_);
       try {
         gcc_ = std::make_unique<Gcc>(static_cast<int>(f.frames()), rate_, options_);
       } catch (const std::invalid_argument& e) {
@@ -61,12 +61,12 @@ class GccPhat final : public Node {
     LagEstimate front;
     for (int i = 0; i < f.channels; ++i)
       for (int j = i + 1; j < f.channels; ++j) {
-        const LagEstimate e = gcc_->lag(i, j);
+        const LagEstimate e = i == 0 && j == 1 ? gcc_->lag(i, j) : gcc_->lag(i, j, pair_.lag_limit(i, j, rate_));
         if (i == 0 && j == 1) front = e;
         tdoa.pairs.push_back(TimeDifference{i, j, e.lag_samples / rate_, e.peak});
       }
     DirectionEstimate d;
-    const double x = std::clamp(pair_.speed_of_sound * front.lag_samples / rate_ / pair_.mic_distance, -1.0, 1.0);
+    const double x = std::clamp(pair_.lag_sign * pair_.speed_of_sound * front.lag_samples / rate_ / pair_.mic_distance, -1.0, 1.0);
     d.azimuth_head_deg = std::acos(x) * 180.0 / M_PI;
     d.confidence = std::clamp(front.peak, 0.0, 1.0) * front.sharpness;
     d.evidence = "audio";

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <sndfile.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -56,6 +57,9 @@ class WavSource final : public Node {
     for (auto c : ctx.param<std::vector<std::int64_t>>("channels")) {
       if (c < 0 || c >= file_channels_)
         ctx.fail(fmt::format("parameter 'channels' asks for channel {}, but '{}' has channels 0-{}", c, path_, file_channels_ - 1));
+      // A channel twice is one microphone correlated with itself: every direction reads broadside.
+      if (std::find(selection_.begin(), selection_.end(), c) != selection_.end())
+        ctx.fail(fmt::format("parameter 'channels' names channel {} twice: expected each file channel at most once", c));
       selection_.push_back(static_cast<int>(c));
     }
     if (selection_.empty())

@@ -1,6 +1,9 @@
 // A synthetic audio source for tests and demos: a sine, white noise, an impulse train or silence on
 // every channel, each channel delayed by its own (fractional, for sines and impulses) delay, in
-// frames of `frame` samples stamped at their first sample.
+// frames of `frame` samples stamped at their first sample. Every frame is whole (as wav_source's
+// windows): a tail shorter than a frame is not emitted, since estimators expect one frame size.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -37,6 +40,9 @@ class SyntheticSource final : public Node {
     channels_ = ctx.param<int>("channels");
     frame_ = ctx.param<int>("frame");
     total_ = static_cast<std::int64_t>(std::llround(ctx.param<double>("duration") * rate_));
+    if (total_ < frame_)
+      ctx.fail(fmt::format("duration {} s holds {} samples at {} Hz, fewer than one frame of {}: expected a duration of at least {} s",
+                           ctx.param<double>("duration"), total_, rate_, frame_, static_cast<double>(frame_) / rate_));
     frequency_ = ctx.param<double>("frequency");
     amplitude_ = ctx.param<double>("amplitude");
     delays_ = ctx.param<std::vector<double>>("channel_delays");
@@ -48,11 +54,11 @@ class SyntheticSource final : public Node {
   }
 
   void process(Context& ctx) override {
-    if (next_ >= total_) {
+    if (next_ + frame_ > total_) {
       ctx.stop();
       return;
     }
-    const auto n = static_cast<std::size_t>(std::min<std::int64_t>(frame_, total_ - next_));
+    const auto n = static_cast<std::size_t>(frame_);
     AudioFrame f;
     f.sample_rate = rate_;
     f.channels = channels_;

@@ -6,6 +6,7 @@ percept_test(test_audio integration
   test_energy_gate.cpp
   test_alsa_source.cpp
   test_bad_input.cpp
+  test_pair_geometry.cpp
   test_audio_doa_pipeline.cpp
   # alsa_source is built in as well, to drive it through a scripted PcmCapture.
   ${PROJECT_SOURCE_DIR}/plugins/audio/alsa_source.cpp
@@ -42,7 +43,7 @@ endif()
 foreach(variant multiversioned baseline)
   add_executable(gcc_digest_${variant} gcc_digest.cpp ${PROJECT_SOURCE_DIR}/plugins/audio/gcc.cpp)
   target_include_directories(gcc_digest_${variant} PRIVATE ${PROJECT_SOURCE_DIR}/plugins/audio)
-  target_link_libraries(gcc_digest_${variant} PRIVATE percept::dsp)
+  target_link_libraries(gcc_digest_${variant} PRIVATE percept::dsp fmt::fmt)
   target_compile_options(gcc_digest_${variant} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3 -fno-math-errno>)
 endforeach()
 target_compile_definitions(gcc_digest_baseline PRIVATE PERCEPT_NO_SIMD_CLONES=1)

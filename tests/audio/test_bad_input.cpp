@@ -186,6 +186,28 @@ nodes:
   check("srp_phat", "frames have 1 channels, the geometry 'robot_head' has 2 microphones");
 }
 
+TEST_F(BadAudioInput, AWindowTooShortForTheLagRangeIsRefused) {
+  // The head's pair reaches ±6.3 samples at 16 kHz; a 8-sample window cannot hold that search.
+  for (const std::string type : {"gcc_phat", "gcc_block"}) {
+    NodeHarness h(type);
+    testing::feed_windows(h, pair(), 8, 8);
+    expect_run_error(h, "a window of 8 samples cannot hold lags of ±6.3 samples");
+  }
+}
+
+TEST_F(BadAudioInput, ABandWithoutFrequencyBinsNamesItsLimits) {
+  NodeHarness h("gcc_phat", {{"min_freq", "9000"}});
+  testing::feed_windows(h, pair(), 1024, 512);
+  expect_run_error(h, "the band min_freq 9000 Hz to max_freq (Nyquist) Hz holds no frequency bin");
+}
+
+TEST_F(BadAudioInput, AChannelSelectedTwiceIsRefused) {
+  auto path = testing::fresh_temp_dir("twice") / "pair.wav";
+  testing::write_wav(path, pair());
+  NodeHarness h("wav_source", {{"path", path.string()}, {"channels", "[0, 0]"}});
+  expect_run_error(h, "parameter 'channels' names channel 0 twice");
+}
+
 TEST_F(BadAudioInput, AZeroMicrophoneDistanceIsRefusedBeforeRunning) {
   for (const std::string type : {"gcc_phat", "gcc_block"}) {
     try {

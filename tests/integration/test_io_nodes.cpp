@@ -52,6 +52,20 @@ TEST_F(IoNodes, SyntheticSineHasTheRequestedFractionalDelayBetweenChannels) {
   }
 }
 
+TEST_F(IoNodes, SyntheticSourceEmitsOnlyWholeFrames) {
+  // 0.1 s at 16 kHz is 1600 samples: one whole frame of 1024, and a tail an estimator could not take.
+  NodeHarness h("synthetic_source", {{"duration", "0.1"}});
+  h.run();
+  ASSERT_EQ(h.outputs("frames").size(), 1u);
+  EXPECT_EQ(h.values<AudioFrame>("frames")[0].frames(), 1024u);
+  try {
+    NodeHarness("synthetic_source", {{"duration", "0.05"}}).run();
+    ADD_FAILURE() << "a duration shorter than one frame must fail";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("duration 0.05 s holds 800 samples at 16000 Hz, fewer than one frame of 1024"));
+  }
+}
+
 TEST_F(IoNodes, HarnessRejectsParametersThatAPipelineWouldReject) {
   EXPECT_THROW(NodeHarness("throttle", {{"period", "-1"}}).run(), InvalidPipeline);
 }

@@ -333,6 +333,8 @@ nodes:
              {"give period a number > 0 (s) (period: minimum time between packets let through)"});
   // Times are int64 nanoseconds: 1e12 s would overflow where a node converts it.
   ExpectOnly(with_period("1e12"), 9, 22, {"parameter 'period' of node 'thin' (throttle)", "beyond the largest time Percept can represent"});
+  // ... and a positive time under 1 ns would become 0 ns, a period that divides by zero.
+  ExpectOnly(with_period("1e-10"), 9, 22, {"parameter 'period' of node 'thin' (throttle)", "value 1e-10 s is shorter than 1 ns"});
 }
 
 TEST_F(Validation, InfiniteValueIsNotANumberANodeCanUse) {
