@@ -105,6 +105,9 @@ std::string run_request_json(const std::vector<std::string>& sets, const std::fi
 // The recording folders of a data set split (sub-folders holding truth.csv), sorted by name;
 // prints the problem and returns nullopt when there are none.
 std::optional<std::vector<std::filesystem::path>> dataset_recordings(const std::string& dataset, const std::string& split);
+// False (with the problem printed) when `sets` gives `input` or `out`, which `command` sets itself for
+// every recording of the data set: a user's value would win, and every run would read one recording.
+bool sets_leave_the_recording_alone(const std::vector<std::string>& sets, std::string_view command);
 
 // Shared by the pipeline commands: parses --set, loads the pipeline and the plugins it names, and
 // builds the graph; prints every problem and returns nullopt-like failure through `exit_code`.

@@ -655,7 +655,7 @@ int write_estimates_report(const Comparison& cmp, Report report) {
 
 int compare_variants(const CompareArgs& args) {
   Comparison cmp(args);
-  if (!check_request(cmp)) return kExitInvalid;
+  if (!check_request(cmp) || !sets_leave_the_recording_alone(args.pipeline.sets, "compare")) return kExitInvalid;
   const auto recordings = dataset_recordings(args.dataset, args.split);
   if (!recordings) return kExitInvalid;
   cmp.recordings = *recordings;

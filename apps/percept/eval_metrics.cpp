@@ -9,6 +9,7 @@
 #include <boost/property_tree/ptree.hpp>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <stdexcept>
 
@@ -67,7 +68,10 @@ std::vector<EstimateRow> read_estimates_csv(const std::filesystem::path& path) {
     if (evidence != "audio" && evidence != "vision" && evidence != "both" && evidence != "none")
       throw fail(number, evidence_cell.second,
                  fmt::format("evidence must be audio, vision, both or none, got '{}' (a row cut short?)", evidence));
-    if (az.first.empty() || evidence == "none") continue;
+    if (az.first.empty() || evidence == "none") {
+      rows.push_back(EstimateRow{*ns, false, 0, std::nullopt, 0, evidence});
+      continue;
+    }
     auto number_of = [&](const std::pair<std::string, int>& cell, const char* what) {
       char* end = nullptr;
       const double v = std::strtod(cell.first.c_str(), &end);
@@ -118,8 +122,21 @@ std::string scored_seconds_note(ScoredSeconds scored) {
 
 double ScoredPeriod::error_deg() const { return truth_deg && estimate_deg ? std::abs(*estimate_deg - *truth_deg) : NAN; }
 
-std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& estimates, const std::filesystem::path& truth_csv, Timestamp period,
+std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& rows, const std::filesystem::path& truth_csv, Timestamp period,
                                     ScoredSeconds scored, const std::filesystem::path& estimates_csv) {
+  // A run writes a row per period; estimates made with a longer period than the one scored would
+  // leave the periods between them to count as misses.
+  if (rows.size() >= 3) {
+    Timestamp closest = kTimestampMax;
+    for (std::size_t i = 1; i < rows.size(); ++i) closest = std::min(closest, rows[i].t - rows[i - 1].t);
+    if (closest >= period + period / 2)
+      throw std::runtime_error(fmt::format(
+          "{}: no two rows are closer than {} s, but each {} s period is scored: the periods between them would count as misses; "
+          "score the run with --period {}, or run the pipeline with a period of {} s",
+          estimates_csv.string(), format_seconds(closest), format_seconds(period), format_seconds(closest), format_seconds(period)));
+  }
+  std::vector<EstimateRow> estimates;
+  std::copy_if(rows.begin(), rows.end(), std::back_inserter(estimates), [](const EstimateRow& r) { return r.has_azimuth; });
   const std::vector<scene::TruthSample> truth = scene::read_truth_csv(truth_csv);
   std::vector<ScoredPeriod> out;
   if (truth.empty())

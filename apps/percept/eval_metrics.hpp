@@ -22,6 +22,7 @@ namespace percept::cli {
 
 struct EstimateRow {
   Timestamp t = 0;
+  bool has_azimuth = true;  // false: a period without an estimate (evidence `none`); only its time is read
   double azimuth_head_deg = 0;
   std::optional<int> bin;  // the `bin` column when the file has one
   double confidence = 0;

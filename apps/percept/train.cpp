@@ -16,6 +16,19 @@
 
 namespace percept::cli {
 
+bool sets_leave_the_recording_alone(const std::vector<std::string>& sets, std::string_view command) {
+  for (const auto& s : sets)
+    for (const std::string_view name : {"input", "out"})
+      if (s.size() > name.size() && s.compare(0, name.size(), name) == 0 && s[name.size()] == '=') {
+        fmt::print(stderr,
+                   "error: --set {} cannot be given to `percept {}`: it sets `{}` itself for each recording of the data set\n"
+                   "  fix: choose the recordings with --dataset and --split{}\n",
+                   s, command, name, name == "out" ? ", and the output folder with --out" : "");
+        return false;
+      }
+  return true;
+}
+
 std::optional<std::vector<std::filesystem::path>> dataset_recordings(const std::string& dataset, const std::string& split) {
   const std::filesystem::path dir = std::filesystem::path(dataset) / split;
   if (!std::filesystem::is_directory(dir)) {
@@ -81,6 +94,7 @@ void warn_about_untrained_rows(const std::filesystem::path& file) {
 }  // namespace
 
 int train_pipeline(const TrainArgs& args) {
+  if (!sets_leave_the_recording_alone(args.pipeline.sets, "train")) return kExitInvalid;
   const auto recordings = dataset_recordings(args.dataset, args.split);
   if (!recordings) return kExitInvalid;
   PipelineArgs base = args.pipeline;

@@ -93,6 +93,7 @@ struct NodeRuntime {
   bool failed = false;   // its process() threw: it is closed next, and the rest of the graph drains
   Timestamp lag = 0;
   Timestamp in_flight = kTimestampMax;
+  Timestamp last_time = kTimestampMin;  // of the last set it processed (a source: its bound after the last step)
   std::optional<InputSet> pending;
   double progress = -1.0;
   NodeStats stats;
@@ -705,10 +706,16 @@ struct Executor::State {
       n.stats.max_seconds = std::max(n.stats.max_seconds, seconds);
     }
     if (failure.empty()) failure = publish(n, ctx, set_origin, now);
+    if (task.kind == TaskKind::kSourceStep) n.last_time = source_bound(n);
+    if (task.kind == TaskKind::kProcess) n.last_time = task.set.timestamp;
     if (!failure.empty() && task.kind != TaskKind::kClose) {
       n.failed = true;
-      if (error.empty()) drain_until = task.kind == TaskKind::kSourceStep ? source_bound(n) : task.set.timestamp;
+      if (error.empty()) drain_until = n.last_time;
     }
+    // A node that fails in close() has had all of its input: on files the other streams run to their
+    // end, so that what they write does not depend on when the close came; a live run stops at the
+    // failing node's last time, since its devices never end.
+    if (!failure.empty() && task.kind == TaskKind::kClose && error.empty()) drain_until = options.live ? n.last_time : kTimestampMax;
     if (task.kind == TaskKind::kClose) {
       n.phase = Phase::kClosed;
       --open_nodes;

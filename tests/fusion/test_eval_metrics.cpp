@@ -142,6 +142,23 @@ TEST_F(EvalMetrics, EstimatesCloserThanThePeriodAreAnErrorThatNamesThePeriodThat
   EXPECT_DOUBLE_EQ(m.accuracy_10(), 1.0);
 }
 
+TEST_F(EvalMetrics, RowsFartherApartThanThePeriodAreAnErrorThatNamesThePeriodThatFits) {
+  // A run with a 1-s period scored per 0.5 s would miss every other period; a row without an
+  // estimate still marks its period, so a run with gaps in its estimates is not mistaken for one.
+  write_truth({45, 45, 95, 95}, {1, 1, 1, 1});
+  const auto every_second = read_estimates_csv(write_estimates("1,44,,0.9,audio\n2,,,0,none\n3,94,,0.9,audio\n4,96,,0.9,audio\n"));
+  try {
+    score_run(every_second, dir_ / "truth.csv", kNanosPerSecond / 2, ScoredSeconds::kPresent, dir_ / "run" / "estimates.csv");
+    ADD_FAILURE() << "rows every 1 s were scored per 0.5 s";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr((dir_ / "run" / "estimates.csv").string() + ": no two rows are closer than 1 s"));
+    EXPECT_THAT(e.what(), HasSubstr("score the run with --period 1"));
+  }
+  const Metrics m = summarize(score_run(every_second, dir_ / "truth.csv"));
+  EXPECT_EQ(m.periods, 4);
+  EXPECT_EQ(m.estimated, 3);
+}
+
 TEST_F(EvalMetrics, EstimatesWithoutRequiredColumnsOrWithBadCellsAreErrors) {
   std::ofstream(dir_ / "estimates.csv") << "t,azimuth\n1,40\n";
   EXPECT_THROW(

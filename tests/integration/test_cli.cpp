@@ -561,6 +561,17 @@ TEST_F(Cli, UnknownFlagExitsTwo) {
   EXPECT_THAT(r.err, HasSubstr("unknown option '--varaints' for `percept compare`; did you mean '--variants'?"));
 }
 
+TEST_F(Cli, CompareAndTrainRefuseASetOfTheRecordingTheyChooseThemselves) {
+  // compare and train set `input` (and `out`) for every recording: a user's value would win, and
+  // every run would read one recording, scored against the others' truth.
+  for (const std::string& command : {"compare '" + kToneDemo + "' --variants base", "train '" + kToneDemo + "'"}) {
+    Result r = Percept(command + " --dataset '" + dir_.string() + "' --set input=elsewhere");
+    EXPECT_EQ(r.code, 2) << Show(r);
+    EXPECT_THAT(r.err, HasSubstr("--set input=elsewhere cannot be given to `percept"));
+    EXPECT_THAT(r.err, HasSubstr("it sets `input` itself for each recording of the data set"));
+  }
+}
+
 TEST_F(Cli, SetWithoutEqualsExitsTwo) {
   Result r = Percept("run '" + kToneDemo + "' --set duration --out '" + (dir_ / "out").string() + "'");
   EXPECT_EQ(r.code, 2) << Show(r);

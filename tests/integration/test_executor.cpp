@@ -232,6 +232,29 @@ nodes:
   EXPECT_EQ(read_file(out / "out.jsonl").back(), '\n');
 }
 
+TEST(Executor, AFailureInCloseLeavesTheOtherStreamsWholeWhateverTheThreadCount) {
+  // The short stream's sink fails when it flushes at its end (a full disk); the long one's output
+  // must not depend on when that came: it runs to its end, 312 frames of 1024 in 20 s.
+  for (int threads : {1, 4}) {
+    auto out = fresh_temp_dir("close_fails");
+    Graph graph = graph_from_yaml(R"(
+pipeline: close_fails
+nodes:
+  long: {type: synthetic_source, params: {duration: 20}}
+  short: {type: synthetic_source, params: {duration: 1}}
+  full: {type: csv_sink, inputs: {in: short.frames}, params: {path: /dev/full}}
+  kept: {type: csv_sink, inputs: {in: long.frames}, params: {path: "${out}/long.csv"}}
+)",
+                                  out);
+    ExecutorOptions options;
+    options.threads = threads;
+    Executor executor(graph, options);
+    EXPECT_THROW(executor.run(), RunError) << threads << " threads";
+    const std::string csv = read_file(out / "long.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 313) << threads << " threads: the header and 312 frames";
+  }
+}
+
 TEST(Executor, OutputStampedBeforeItsInputIsRefusedUnlessTheLagWasDeclared) {
   const std::string yaml = R"(
 pipeline: backdate
