@@ -195,9 +195,13 @@ void warn_about_earlier_outputs(const Graph& graph, const std::filesystem::path&
     static const std::set<std::string> kOutputKinds{".csv", ".jsonl", ".json", ".txt", ".mp4", ".avi", ".png", ".prec", ".yaml"};
     const auto& path = entry.path();
     if (!entry.is_regular_file() || kRunFiles.count(path.filename().string()) || !kOutputKinds.count(path.extension().string())) continue;
-    // Beside its file a node may write more of its own (an overlay's stills overlay_*.png, a trainer's heat maps).
+    // Beside its file a node may write images of its own, <stem>_*.png (an overlay's stills, a
+    // trainer's heat maps); any other file under a longer name is another node's (histograms_visual.csv
+    // beside histograms.csv).
+    const auto normal = path.lexically_normal();
     const bool ours = std::any_of(written.begin(), written.end(), [&](const std::filesystem::path& w) {
-      return w.parent_path() == path.lexically_normal().parent_path() && path.filename().string().starts_with(w.stem().string());
+      if (w.parent_path() != normal.parent_path()) return false;
+      return normal == w || (normal.extension() == ".png" && normal.filename().string().starts_with(w.stem().string() + "_"));
     });
     if (!ours) earlier.push_back(path.filename().string());
   }

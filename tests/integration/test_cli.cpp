@@ -104,10 +104,10 @@ Result Cli::RunThatStopsBeforeStarting(const fs::path& pipeline, const std::stri
 
 // The tone demo writes the frames the throttle lets through. Frames are 1024 samples at 16 kHz,
 // i.e. 64 ms: frame k starts at t = 0.064 k s (sample 1024 k). `duration` s give
-// ceil(16000 duration / 1024) frames. The throttle passes frame 0, then the first frame at least
+// floor(16000 duration / 1024) whole frames (the tail shorter than a frame is not emitted). The throttle passes frame 0, then the first frame at least
 // `period` after the last one passed: every n-th frame with n = ceil(period / 0.064).
 std::vector<int> PassedFrames(double duration, double period) {
-  const int frames = static_cast<int>(std::ceil(16000 * duration / 1024));
+  const int frames = static_cast<int>(std::floor(16000 * duration / 1024));
   const int every = static_cast<int>(std::ceil(period / 0.064 - 1e-9));
   std::vector<int> out;
   for (int k = 0; k < frames; k += every) out.push_back(k);
@@ -115,11 +115,9 @@ std::vector<int> PassedFrames(double duration, double period) {
 }
 
 // Checks frames.csv of a `duration` s tone demo run: the header, then one row per passed frame at
-// its time and first sample, 2 channels at 16 kHz, 1024 samples (fewer in the last frame), and the
-// RMS of a 0.5 sine over whole periods, 0.5/sqrt(2): 500 Hz has 32 periods in 1024 samples, and the
-// only partial frame of the fixtures (896 samples) holds 28.
-void ExpectToneCsv(const fs::path& csv, const std::vector<int>& frames, double duration = 3.0) {
-  const int total = static_cast<int>(std::lround(16000 * duration));
+// its time and first sample, 2 channels at 16 kHz, 1024 samples, and the RMS of a 0.5 sine over
+// whole periods, 0.5/sqrt(2): 500 Hz has 32 periods in 1024 samples.
+void ExpectToneCsv(const fs::path& csv, const std::vector<int>& frames) {
   const std::string text = Slurp(csv);
   const auto lines = Lines(text);
   ASSERT_EQ(lines.size(), frames.size() + 1) << text;
@@ -131,7 +129,7 @@ void ExpectToneCsv(const fs::path& csv, const std::vector<int>& frames, double d
     EXPECT_NEAR(std::stod(cells[0]), 0.064 * frames[i], 1e-12);
     EXPECT_EQ(cells[1], "16000");
     EXPECT_EQ(cells[2], "2");
-    EXPECT_EQ(cells[3], std::to_string(std::min(1024, total - 1024 * frames[i])));
+    EXPECT_EQ(cells[3], "1024");
     EXPECT_EQ(cells[4], std::to_string(1024 * frames[i]));
     EXPECT_NEAR(std::stod(cells[5]), 0.5 / std::sqrt(2.0), 1e-6);
     EXPECT_NEAR(std::stod(cells[6]), 0.5 / std::sqrt(2.0), 1e-6);
@@ -163,8 +161,8 @@ TEST_F(Cli, RunToneDemoWritesThrottledFramesAndSummary) {
   EXPECT_THAT(summary, HasSubstr(R"("pipeline": "tone_demo")"));
   EXPECT_THAT(summary, HasSubstr(R"("variant": "base")"));
   EXPECT_THAT(summary, HasSubstr(R"("interrupted": false)"));
-  EXPECT_THAT(summary, HasSubstr(R"({"name": "tone", "type": "synthetic_source", "packets_in": 0, "packets_out": 47,)"));
-  EXPECT_THAT(summary, HasSubstr(R"({"name": "thin", "type": "throttle", "packets_in": 47, "packets_out": 12,)"));
+  EXPECT_THAT(summary, HasSubstr(R"({"name": "tone", "type": "synthetic_source", "packets_in": 0, "packets_out": 46,)"));
+  EXPECT_THAT(summary, HasSubstr(R"({"name": "thin", "type": "throttle", "packets_in": 46, "packets_out": 12,)"));
   EXPECT_THAT(summary, HasSubstr(R"({"name": "csv", "type": "csv_sink", "packets_in": 12, "packets_out": 0,)"));
   EXPECT_THAT(summary, HasSubstr(R"({"node": "csv", "param": "path", "path": "frames.csv"})"));  // relative to the folder
   // The per-node table on stdout.
@@ -233,17 +231,16 @@ TEST_F(Cli, RunSeedOffsetIsAddedToEverySeed) {
 }
 
 TEST_F(Cli, RunVariantEveryFrameWritesAllFrames) {
-  // No throttle: all 47 frames; the last, at 2.944 s, holds the 48000 - 46 x 1024 = 896 remaining
-  // samples.
+  // No throttle: all 46 whole frames; the 48000 - 46 x 1024 = 896 samples left are not a frame.
   Result r = Percept("run '" + kToneDemo + "' --quiet --variant every_frame --out '" + (dir_ / "out").string() + "'");
   ASSERT_EQ(r.code, 0) << Show(r);
-  std::vector<int> all(47);
-  for (int k = 0; k < 47; ++k) all[static_cast<std::size_t>(k)] = k;
+  std::vector<int> all(46);
+  for (int k = 0; k < 46; ++k) all[static_cast<std::size_t>(k)] = k;
   ExpectToneCsv(dir_ / "out/frames.csv", all);
   const auto lines = Lines(Slurp(dir_ / "out/frames.csv"));
-  ASSERT_EQ(lines.size(), 48u);
-  EXPECT_THAT(lines[47], StartsWith("2.944,16000,2,896,47104,"));
-  EXPECT_EQ(Lines(Slurp(dir_ / "out/frames.jsonl")).size(), 47u);
+  ASSERT_EQ(lines.size(), 47u);
+  EXPECT_THAT(lines[46], StartsWith("2.88,16000,2,1024,46080,"));
+  EXPECT_EQ(Lines(Slurp(dir_ / "out/frames.jsonl")).size(), 46u);
   EXPECT_THAT(Slurp(dir_ / "out/summary.json"), HasSubstr(R"("variant": "every_frame")"));
 }
 
@@ -570,6 +567,17 @@ TEST_F(Cli, CompareAndTrainRefuseASetOfTheRecordingTheyChooseThemselves) {
     EXPECT_THAT(r.err, HasSubstr("--set input=elsewhere cannot be given to `percept"));
     EXPECT_THAT(r.err, HasSubstr("it sets `input` itself for each recording of the data set"));
   }
+}
+
+TEST_F(Cli, FilesLeftFromAnEarlierRunAreNamedUnlessANodeWritesThemBesideItsOwn) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  // frames.csv's companions in another format (a node's stills, heat maps) are this run's; the same
+  // format under a longer name is another node's output, from an earlier run.
+  for (const char* name : {"frames_0001.png", "frames_visual.csv", "frames.json"}) std::ofstream(out / name) << "x\n";
+  Result r = Percept("run '" + kToneDemo + "' --quiet --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("holds files this run does not write, left from an earlier one: frames.json, frames_visual.csv;"));
 }
 
 TEST_F(Cli, SetWithoutEqualsExitsTwo) {
