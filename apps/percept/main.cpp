@@ -56,9 +56,16 @@ int main(int argc, char** argv) {
   CLI::App app{"percept: run and inspect perception pipelines of plugins"};
   app.require_subcommand(1);
 
-  auto add_pipeline_options = [](CLI::App* sub, PipelineArgs& a) {
+  // One value per --set (repeat it for more), so that the pipeline after it is not taken for one.
+  auto add_set_option = [](CLI::App* sub, std::vector<std::string>& sets, const std::string& doc) {
+    sub->add_option("--set", sets, doc + " (repeat for more)")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  };
+  auto add_pipeline_options = [&](CLI::App* sub, PipelineArgs& a) {
     sub->add_option("pipeline", a.path, "the pipeline YAML file")->required();
-    sub->add_option("--set", a.sets, "name=value for a ${name} variable, or node.param=value")->take_all();
+    add_set_option(sub, a.sets, "name=value for a ${name} variable, or node.param=value");
     sub->add_option("--variant", a.variant, "a variant of the pipeline, several joined with + (a+b), or base");
     sub->add_option("--out", a.out, "the output folder (default out/<pipeline name>), the ${out} variable")->check(kNotEmpty);
     sub->add_option("--seed-offset", a.seed_offset, "added to every node's `seed` of 0 or more: the same pipeline with other random draws")
@@ -127,7 +134,7 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--jobs", compare.jobs, "runs at a time (each single-threaded)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
-  compare_cmd->add_option("--set", compare.pipeline.sets, "name=value or node.param=value for every run")->take_all();
+  add_set_option(compare_cmd, compare.pipeline.sets, "name=value or node.param=value for every run");
   compare_cmd->add_option("--out", compare.pipeline.out, "the output folder (default out/compare-<pipeline name>)")->check(kNotEmpty);
   compare_cmd->add_option("--resamples", compare.resamples, "bootstrap resamples")->check(CLI::Range(100, 1000000))->capture_default_str();
   compare_cmd->add_option("--seed", compare.seed, "bootstrap seed")->check(kWholeNumberAtLeastZero)->capture_default_str();

@@ -580,6 +580,12 @@ TEST_F(Cli, FilesLeftFromAnEarlierRunAreNamedUnlessANodeWritesThemBesideItsOwn) 
   EXPECT_THAT(r.err, HasSubstr("holds files this run does not write, left from an earlier one: frames.json, frames_visual.csv;"));
 }
 
+TEST_F(Cli, SetBeforeThePipelineTakesOneValue) {
+  Result r = Percept("run --set period=0.5 '" + kToneDemo + "' --quiet --set duration=1.0 --out '" + (dir_ / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << Show(r);
+  ExpectToneCsv(dir_ / "out/frames.csv", PassedFrames(1.0, 0.5));
+}
+
 TEST_F(Cli, SetWithoutEqualsExitsTwo) {
   Result r = Percept("run '" + kToneDemo + "' --set duration --out '" + (dir_ / "out").string() + "'");
   EXPECT_EQ(r.code, 2) << Show(r);
