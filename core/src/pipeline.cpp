@@ -328,9 +328,10 @@ std::vector<std::string> referenced_variables(const std::string& text) {
   return names;
 }
 
-// Replaces ${name} in `text`; reports undefined names at `where`.
+// Replaces ${name} in `text`, and in the values it brings in; reports undefined names and cycles at
+// `where`. `chain` holds the variables being expanded, outermost first.
 std::string substitute(const std::string& text, const std::map<std::string, std::string>& vars, const SourceLocation& where,
-                       Diagnostics& diag, int depth = 0) {
+                       Diagnostics& diag, std::vector<std::string>& chain) {
   std::string out;
   std::size_t pos = 0;
   while (true) {
@@ -352,14 +353,26 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
       std::string hint = did_you_mean(name, names);
       diag.error(where, fmt::format("undefined variable '${{{}}}'{}", name, hint.empty() ? "" : "; " + hint),
                  fmt::format("pass `--set {}=<value>` or add `{}: <value>` under `defaults:`", name, name));
-    } else if (depth < 8) {
-      out += substitute(it->second, vars, where, diag, depth + 1);
+    } else if (const auto loop = std::find(chain.begin(), chain.end(), name); loop != chain.end()) {
+      std::vector<std::string> cycle(loop, chain.end());
+      cycle.push_back(name);
+      diag.error(where, fmt::format("variable '{}' refers to itself: {}", name, fmt::join(cycle, " -> ")),
+                 "give one of them a value that does not use the others");
+      return text;  // one report per cycle, however often the value repeats the reference
     } else {
-      diag.error(where, fmt::format("variable '{}' refers to itself", name));
+      chain.push_back(name);
+      out += substitute(it->second, vars, where, diag, chain);
+      chain.pop_back();
     }
     pos = close + 1;
   }
   return out + text.substr(pos);
+}
+
+std::string substitute(const std::string& text, const std::map<std::string, std::string>& vars, const SourceLocation& where,
+                       Diagnostics& diag) {
+  std::vector<std::string> chain;
+  return substitute(text, vars, where, diag, chain);
 }
 
 }  // namespace

@@ -565,6 +565,27 @@ nodes:
              {"pass `--set perod=<value>` or add `perod: <value>` under `defaults:`"});
 }
 
+TEST_F(Validation, VariablesMayChainAnyDepthButACycleIsNamedOnce) {
+  auto with_defaults = [&](const std::string& defaults) {
+    return Check("pipeline: p\ndefaults:\n" + defaults + R"yaml(nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {period: "${a}"}
+)yaml");
+  };
+  // Nine variables, each the next's value: a chain, not a cycle.
+  std::string chain;
+  for (char c = 'a'; c < 'i'; ++c) chain += std::string("  ") + c + ": ${" + static_cast<char>(c + 1) + "}\n";
+  EXPECT_TRUE(with_defaults(chain + "  i: 0.5\n").empty());
+  // Line 12: `    params: {period: "${a}"}` (column 22), with a and b defined by each other.
+  ExpectOnly(with_defaults("  a: ${b}\n  b: \"${a}${a}\"\n"), 12, 22, {"variable 'a' refers to itself: a -> b -> a"},
+             {"give one of them a value that does not use the others"});
+}
+
 TEST_F(Validation, ABadSubstitutedValueSaysWhereTheValueCameFrom) {
   // Line 11: `    params: {period: "${period}"}`, where the value is used (column 22); the value
   // itself came from --set in one run and from defaults: in the other.
