@@ -9,9 +9,7 @@
 namespace percept::vision {
 
 AzimuthHistogramBuilder::AzimuthHistogramBuilder(CameraModel camera, AngleHistogram empty, bool body_frame)
-    : camera_(std::move(camera)), empty_(std::move(empty)), body_frame_(body_frame), fov_deg_(camera_.azimuth_range_deg()) {
-  if (fov_deg_[0] > fov_deg_[1]) std::swap(fov_deg_[0], fov_deg_[1]);
-}
+    : camera_(std::move(camera)), empty_(std::move(empty)), body_frame_(body_frame), fov_deg_(camera_.azimuth_range_deg()) {}
 
 void AzimuthHistogramBuilder::add_view(double pan_deg) {
   if (view_pans_.empty() || view_pans_.back() != pan_deg) view_pans_.push_back(pan_deg);
@@ -29,11 +27,16 @@ double AzimuthHistogramBuilder::to_output(double head_azimuth_deg, double pan_de
 AngleHistogram AzimuthHistogramBuilder::take(double end_pan_deg) {
   AngleHistogram h = empty_;
   std::fill(h.observed.begin(), h.observed.end(), 0);
+  // A bin is observed when the view overlaps it at all, so that every vote lands in an observed bin;
+  // a view that ends on a bin edge (a 60° camera on 10° bins) does not observe the bin beyond it.
+  auto ahead = [](double from, double to) { return std::fmod(std::fmod(to - from, 360.0) + 360.0, 360.0); };
+  constexpr double kEdge = 1e-6;  // degrees: rounding at a shared edge is not overlap
   for (double pan : view_pans_) {
     const double lo = to_output(fov_deg_[0], pan, end_pan_deg), width = fov_deg_[1] - fov_deg_[0];
     for (int b = 0; b < h.bins(); ++b) {
-      const double offset = std::fmod(std::fmod(h.centre_deg(b) - lo, 360.0) + 360.0, 360.0);
-      if (offset <= width) h.observed[static_cast<std::size_t>(b)] = 1;
+      const double bin_lo = h.edges_deg[static_cast<std::size_t>(b)];
+      const double bin_width = h.edges_deg[static_cast<std::size_t>(b) + 1] - bin_lo;
+      if (ahead(lo, bin_lo) < width - kEdge || ahead(bin_lo, lo) < bin_width - kEdge) h.observed[static_cast<std::size_t>(b)] = 1;
     }
   }
   double total = 0;

@@ -56,8 +56,14 @@ TEST(CameraModel, HorizontalFieldOfViewGivesTheFocalLength) {
   EXPECT_NEAR(cam.fx(), 320 / std::tan(30 * kDeg), 1e-9);
   EXPECT_NEAR(cam.horizontal_fov_deg(), 60.0, 1e-9);
   const auto range = cam.azimuth_range_deg();
-  EXPECT_NEAR(range[1] - range[0], 60.0 * 639.0 / 640.0, 0.2) << "pixel centres span one pixel less than the edges";
-  EXPECT_NEAR(0.5 * (range[0] + range[1]), 90.0, 1e-9);
+  EXPECT_NEAR(range[0], 60.0, 1e-9) << "the outer edge of the rightmost column";
+  EXPECT_NEAR(range[1], 120.0, 1e-9) << "the outer edge of the leftmost column";
+  // A camera turned to look behind the robot's left spans ±180°: the range runs on past 180°.
+  auto behind = CameraModel::from_horizontal_fov(640, 480, 60);
+  behind.with_head_mounting({0, 0, 0}, 90.0, 0.0);
+  const auto back = behind.azimuth_range_deg();
+  EXPECT_NEAR(back[0], 150.0, 1e-9);
+  EXPECT_NEAR(back[1], 210.0, 1e-9);
 }
 
 TEST(CameraModel, PixelsAndDirectionsRoundTripWithMountingAndDistortion) {

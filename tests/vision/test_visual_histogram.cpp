@@ -4,6 +4,8 @@
 // the explicit "no evidence", and the head pan keeps a target fixed in the room in one body-frame bin.
 #include <fmt/format.h>
 
+#include <fstream>
+
 #include "vision_test_support.hpp"
 
 namespace percept {
@@ -99,6 +101,35 @@ TEST_F(VisualHistogram, TheHeadPanKeepsAFixedTargetInOneBin) {
     EXPECT_NEAR(out[0].probability[bin], 1.0, 1e-12);
     EXPECT_EQ(mask_of(out[0]), frame == "body" ? "000000111111110000" : "000011111111000000");
   }
+}
+
+// The mask holds every bin the view overlaps, so a vote never lands in a bin called unobserved (the
+// fusion rules would drop it): a 45° camera spans 67.5°–112.5°, partly into bins 6 and 11; and a view
+// across ±180° (a camera turned 90° to the left, 150°–210°) is not read as its complement.
+TEST_F(VisualHistogram, EveryVoteLandsInABinTheMaskCallsObserved) {
+  const auto dir = testing::fresh_temp_dir("masks");
+  auto camera = [&](const std::string& name, double fov, double yaw) {
+    const auto path = dir / (name + ".yaml");
+    std::ofstream(path) << fmt::format(
+        "# {}\ncamera: head\nimage_size: [640, 480]\nhorizontal_fov_deg: {}\ndistortion: {{model: none}}\n"
+        "mounting: {{position: [0, 0, 0], yaw_deg: {}, pitch_deg: 0}}\n",
+        name, fov, yaw);
+    return path.string();
+  };
+  NodeHarness narrow("visual_histogram", {{"camera", camera("narrow", 45, 0)}});
+  narrow.feed("objects", 0, one_box(0.0, 240, 100, 2));  // the leftmost column: 112.4°, bin 11
+  narrow.run();
+  const auto n = narrow.values<AngleHistogram>("histogram");
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_NEAR(n[0].probability[11], 1.0, 1e-12);
+  EXPECT_EQ(mask_of(n[0]), "000000111111000000");
+  NodeHarness behind("visual_histogram", {{"camera", camera("behind", 60, 90)}});
+  behind.feed("objects", 0, one_box(480.0, 240, 100, 2));  // 165°, bin 16
+  behind.run();
+  const auto b = behind.values<AngleHistogram>("histogram");
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b[0].probability[16], 1.0, 1e-9);
+  EXPECT_EQ(mask_of(b[0]), "000000000000000111");
 }
 
 TEST_F(VisualHistogram, DetectionsToHistogramCountsFacesOrWeighsThem) {

@@ -97,7 +97,10 @@ class CameraModel {
   std::optional<PixelPoint> pixel_of(ViewDirection d) const;  // nullopt: behind the image plane
   // A point in the head frame (metres: x right, y ahead, z up), seen from the camera's mounting position.
   std::optional<PixelPoint> pixel_of_point(std::array<double, 3> head_point_m) const;
-  // The head-frame azimuths the image's horizontal extent covers, at the principal row.
+  // The head-frame azimuths the image's horizontal extent covers, at the principal row: {right, left},
+  // from the outer edge of the rightmost pixel column (u = width − 0.5) counterclockwise to that of
+  // the leftmost (u = −0.5); `left` is unwrapped, so left − right is the field of view even when the
+  // view crosses ±180°.
   std::array<double, 2> azimuth_range_deg() const;
   // Body frame = head frame + pan, wrapped to (−180°, 180°] (conventions.md).
   static double body_azimuth_deg(double head_azimuth_deg, double head_pan_deg);
