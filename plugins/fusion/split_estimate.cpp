@@ -1,5 +1,5 @@
 // `split_estimate`: a FusedEstimate as the two standard types other nodes take: the posterior as an
-// AngleHistogram (a `fused` stream in histograms.csv, the overlay's top strip) and the estimate as a
+// AngleHistogram (a `fused` stream in histograms.csv, the overlay's bottom strip) and the estimate as a
 // DirectionEstimate (the overlay's red circle, the head controller). A period without evidence gives
 // the no-evidence histogram and no direction.
 #include "percept/node.hpp"

@@ -20,9 +20,9 @@ class OverlayWriter final : public Node {
  public:
   static constexpr Input<Image> kImage{"image", "the frames to annotate"};
   static constexpr Input<Detections> kFaces{"faces", "face detections (blue circles)"};
-  static constexpr Input<AngleHistogram> kAudio{"audio", "p(A), bottom strip"};
+  static constexpr Input<AngleHistogram> kAudio{"audio", "p(A), top strip"};
   static constexpr Input<AngleHistogram> kVisual{"visual", "p(V), middle strip"};
-  static constexpr Input<AngleHistogram> kFused{"fused", "the fused histogram, top strip"};
+  static constexpr Input<AngleHistogram> kFused{"fused", "the fused histogram, bottom strip"};
   static constexpr Input<DirectionEstimate> kEstimate{"estimate", "the fused speaker estimate (red circle)"};
   static constexpr Input<Tracks> kTruth{"truth", "ground-truth boxes (thin green), e.g. from mot_source"};
   static constexpr Input<Tracks> kTracks{"tracks", "a tracker's boxes (red, labelled id and confidence)"};
@@ -88,15 +88,25 @@ class OverlayWriter final : public Node {
                  {ctx.timestamp(), ptr(faces_), ptr(audio_), ptr(visual_), ptr(fused_), ptr(estimate_), ptr(truth_), ptr(tracks_),
                   ptr(robot_tracks_), ptr(particles_), ptr(robot_particles_)});
     if (!writer_.isOpened()) {
-      if (!writer_.open(path_.string(), fourcc_, fps_, frame.size()))
+      // The encoders (MJPG, MPEG-4) write nothing for tiny frames and crop odd sizes without a word.
+      if (frame.cols < kSmallest || frame.rows < kSmallest)
+        ctx.fail(fmt::format("the frame at t = {} s is {}×{}: the video encoders need frames of at least {}×{}",
+                             format_seconds(ctx.timestamp()), frame.cols, frame.rows, kSmallest, kSmallest));
+      size_ = frame.size();
+      if (!writer_.open(path_.string(), fourcc_, fps_, cv::Size(size_.width + size_.width % 2, size_.height + size_.height % 2)))
         ctx.fail(
             fmt::format("param 'path': cannot write the video '{}' (no encoder for it, or the folder is not writable)", path_.string()));
-      size_ = frame.size();
     }
     if (frame.size() != size_)
       ctx.fail(fmt::format("the frame at t = {} s is {}×{}, the video's first frame {}×{}", format_seconds(ctx.timestamp()), frame.cols,
                            frame.rows, size_.width, size_.height));
-    writer_.write(frame);
+    if (size_.width % 2 == 0 && size_.height % 2 == 0) {
+      writer_.write(frame);
+    } else {  // an odd size gets one black column or row at the right or bottom, so that no pixel is cropped
+      cv::Mat even;
+      cv::copyMakeBorder(frame, even, 0, size_.height % 2, 0, size_.width % 2, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+      writer_.write(even);
+    }
     if (still_every_ > 0 && ctx.timestamp() >= next_still_) {
       const auto still = path_.parent_path() / fmt::format("{}_{:010.3f}.png", path_.stem().string(), ns_to_seconds(ctx.timestamp()));
       if (!cv::imwrite(still.string(), frame)) ctx.fail(fmt::format("cannot write the still '{}'", still.string()));
@@ -116,6 +126,7 @@ class OverlayWriter final : public Node {
     return v ? &*v : nullptr;
   }
 
+  static constexpr int kSmallest = 16;  // pixels
   std::filesystem::path path_;
   int fourcc_ = 0;
   double fps_ = 30;

@@ -7,6 +7,8 @@
 // Of the regions above the threshold, a frame yields its `max_objects` most salient ones: attention's
 // winner-take-all (Walther & Koch 2006). Every region above the threshold voting with its saliency
 // lets the many regions of a textured background outvote one face (README.md, "Proto-objects").
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -74,6 +76,12 @@ class ProtoObjects final : public Node {
     Frame frame{ctx.timestamp(), {image.pixels.cols(), image.pixels.rows()}, segmenter_.segment(image.pixels.input())};
     if (calibrated_) return emit(ctx, std::move(frame));
     if (held_.empty()) calibration_end_ = ctx.timestamp() + calibration_;
+    if (!held_.empty() && ctx.timestamp() - held_.front().t > 2 * calibration_)
+      ctx.fail(
+          fmt::format("the frame at {} s comes {} s after the first one, but parameter 'calibration' ({} s) holds frames for at most "
+                      "2 × calibration: expected calibration of at least {} s for a source this slow (0: no threshold)",
+                      format_seconds(ctx.timestamp()), format_seconds(ctx.timestamp() - held_.front().t), format_seconds(calibration_),
+                      format_seconds((ctx.timestamp() - held_.front().t + 1) / 2)));
     if (ctx.timestamp() >= calibration_end_) {
       calibrate(ctx);
       return emit(ctx, std::move(frame));

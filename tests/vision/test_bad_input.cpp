@@ -154,6 +154,16 @@ TEST_F(BadVisionInput, GreyFramesWhereColourIsNeeded) {
   EXPECT_EQ(faces.outputs("faces").size(), 1u);
 }
 
+TEST_F(BadVisionInput, FramesTooFarApartForTheCalibrationNameIt) {
+  // Frames every 2 s (a time-lapse), the threshold measured over the first 0.5 s: the first frame is
+  // held until the next one, later than the node may stamp it.
+  NodeHarness h("proto_objects", {{"calibration", "0.5"}});
+  for (int k = 0; k < 3; ++k)
+    h.feed("image", seconds_to_ns(2.0 * k), vision_test::image_of(cv::Mat(48, 64, CV_8UC3, cv::Scalar(90, 120, 200))));
+  expect_run_error(h, "the frame at 2 s comes 2 s after the first one, but parameter 'calibration' (0.5 s) holds frames for at most");
+  expect_run_error(h, "expected calibration of at least 1 s");
+}
+
 TEST_F(BadVisionInput, AMissingOrInvalidCascadeIsAnErrorAtOpen) {
   NodeHarness missing("face_detector", {{"cascade", "/nonexistent/cascade.xml"}});
   expect_run_error(missing, "param 'cascade': the cascade file '/nonexistent/cascade.xml' does not exist");

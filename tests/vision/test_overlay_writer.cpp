@@ -101,6 +101,29 @@ TEST_F(OverlayWriter, WritesMp4) {
   EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_COUNT), 5);
 }
 
+// The encoders crop odd sizes and write nothing for tiny frames: an odd frame gains one black column
+// and row (every pixel kept), a tiny one is refused.
+TEST_F(OverlayWriter, AnOddFrameSizeIsPaddedNotCroppedAndATinyOneIsRefused) {
+  for (const std::string ext : {".avi", ".mp4"}) {
+    SCOPED_TRACE(ext);
+    const auto path = testing::fresh_temp_dir("overlay_odd") / ("o" + ext);
+    NodeHarness h("overlay_writer", {{"path", path.string()}, {"camera", vision_test::kHeadCamera}});
+    for (int k = 0; k < 3; ++k)
+      h.feed("image", seconds_to_ns(k / 30.0), vision_test::image_of(cv::Mat(239, 321, CV_8UC3, cv::Scalar(200, 200, 200))));
+    h.run();
+    cv::VideoCapture cap(path.string());
+    ASSERT_TRUE(cap.isOpened());
+    cv::Mat first;
+    ASSERT_TRUE(cap.read(first));
+    EXPECT_EQ(first.cols, 322);
+    EXPECT_EQ(first.rows, 240);
+    EXPECT_GT(cv::mean(first(cv::Rect(300, 200, 20, 38)))[0], 150) << "the last real column and row are kept";
+  }
+  NodeHarness tiny("overlay_writer", {{"path", (testing::fresh_temp_dir("overlay_tiny") / "o.avi").string()}});
+  tiny.feed("image", 0, vision_test::image_of(cv::Mat(1, 1, CV_8UC3, cv::Scalar(0, 0, 0))));
+  vision_test::expect_run_error(tiny, "the frame at t = 0 s is 1×1: the video encoders need frames of at least 16×16");
+}
+
 // The estimate's column comes from the camera: a 16:9 video through a 4:3 calibration would put it in
 // the wrong place, so it is refused; with only boxes to draw, the camera is not used and any size goes.
 TEST_F(OverlayWriter, AnEstimateOnAVideoOfAnotherAspectRatioIsRefused) {
