@@ -35,6 +35,9 @@ TcpPanTiltDevice::TcpPanTiltDevice(const std::string& address, std::chrono::mill
   if (colon == std::string::npos || colon == 0 || colon + 1 == address.size())
     throw DeviceError(fmt::format("'{}' is not a device address; write host:port, e.g. 127.0.0.1:5600", address));
   const std::string host = address.substr(0, colon), port = address.substr(colon + 1);
+  // getaddrinfo takes a port beyond 65535 modulo 65536: another device's port, without a word.
+  if (port.find_first_not_of("0123456789") != std::string::npos || port.size() > 5 || std::stoi(port) < 1 || std::stoi(port) > 65535)
+    throw DeviceError(fmt::format("'{}' is not a device address: the port '{}' must be a number from 1 to 65535", address, port));
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
   hints.ai_socktype = SOCK_STREAM;

@@ -41,6 +41,13 @@ TEST(TcpPanTiltDevice, AbsentDeviceIsAnErrorNamingTheAddress) {
     EXPECT_THAT(e.what(), HasSubstr("refused"));
   }
   EXPECT_THROW(TcpPanTiltDevice("no-port-here", std::chrono::milliseconds(100)), DeviceError);
+  // A port beyond 65535 would reach another one (the resolver takes it modulo 65536).
+  try {
+    TcpPanTiltDevice device("127.0.0.1:99999", std::chrono::milliseconds(100));
+    ADD_FAILURE() << "port 99999 was accepted";
+  } catch (const DeviceError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the port '99999' must be a number from 1 to 65535"));
+  }
 }
 
 TEST(TcpPanTiltDevice, SilentDeviceTimesOutNamingTheCommand) {

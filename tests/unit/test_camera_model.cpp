@@ -156,6 +156,8 @@ TEST_F(CameraModelFiles, BadCalibrationsNameTheLineAndWhatWasExpected) {
               HasSubstr("cam.yaml:2:21: error: the horizontal field of view must lie in (0, 180) degrees"));
   EXPECT_THAT(load_error("image_size: [640]\nhorizontal_fov_deg: 60\n"), HasSubstr("cam.yaml:1:13:"));
   EXPECT_THAT(load_error("image_size: [640, 480]\n"), HasSubstr("neither intrinsics nor horizontal_fov_deg"));
+  EXPECT_THAT(load_error("image_size: [1e12, 480]\nhorizontal_fov_deg: 60\n"),
+              ::testing::AllOf(HasSubstr("cam.yaml:1:13:"), HasSubstr("the image size 1000000000000×480 is beyond any camera's")));
   EXPECT_THAT(load_error("image_size: [640, 480]\nhorizontal_fov_deg: 60\ndistortion: {model: fisheye, coefficients: [0.1]}\n"),
               HasSubstr("cam.yaml:3:44: error: distortion model fisheye takes 4 coefficients, got 1"));
   EXPECT_THAT(load_error("image_size: [640, 480]\nintrinsics: {fx: 500, fy: 500, cx: 320}\n"), HasSubstr("the intrinsics have no cy"));

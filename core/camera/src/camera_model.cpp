@@ -1,5 +1,6 @@
 #include "percept/camera/camera_model.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -248,6 +249,10 @@ CameraModel CameraModel::load(const std::filesystem::path& yaml_file) {
     r.error(doc, "", "the camera calibration has no image_size", "add image_size: [width, height] in pixels");
   if (size && ((*size)[0] < 1 || (*size)[1] < 1 || (*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]))) {
     r.error(doc["image_size"], "image_size", "the image size must be two positive whole numbers of pixels");
+    size.reset();
+  } else if (constexpr double kLargest = 1 << 20; size && ((*size)[0] > kLargest || (*size)[1] > kLargest)) {
+    r.error(doc["image_size"], "image_size", fmt::format("the image size {}×{} is beyond any camera's", (*size)[0], (*size)[1]),
+            fmt::format("give the calibrated image's width and height, at most {} pixels each", kLargest));
     size.reset();
   }
   const YAML::Node intr = doc["intrinsics"], fov = doc["horizontal_fov_deg"];
