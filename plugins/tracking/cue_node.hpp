@@ -81,12 +81,21 @@ inline ParamSpec nadir_camera_param() {
   return ParamSpec::existing_file("camera", "ceiling camera calibration, for the nadir patches are turned about; empty: the image centre")
       .defaults_to("");
 }
-// The ceiling calibration that parameter `camera` names, or a failure saying it is not one.
-inline CameraModel ceiling_camera_of(const Context& ctx) {
+// The ceiling calibration that parameter `camera` names, or a failure saying it is not one. The node
+// maps pixels onto the planes at the heights its `plane_params` give, which must lie below the lens.
+inline CameraModel ceiling_camera_of(const Context& ctx, std::initializer_list<std::string_view> plane_params = {}) {
   const std::string file = ctx.param<std::string>("camera");
   CameraModel model = CameraModel::load(file);
   if (model.mounting() != CameraMounting::kCeiling)
     ctx.fail(fmt::format("parameter 'camera': '{}' is not a ceiling camera (mounting: ceiling with a height)", file));
+  for (const std::string_view plane_param : plane_params) {
+    const double plane = ctx.param<double>(plane_param);
+    if (model.mounting_height_m() <= plane)
+      ctx.fail(
+          fmt::format("parameter 'camera': '{}' hangs {} m above the floor, not above parameter '{}' ({} m): pixels are mapped onto "
+                      "that plane, which must lie below the lens",
+                      file, model.mounting_height_m(), plane_param, plane));
+  }
   return model;
 }
 inline std::optional<cv::Point2d> nadir_of_camera(const Context& ctx) {

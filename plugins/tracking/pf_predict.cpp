@@ -63,7 +63,7 @@ class PfPredict final : public Node {
     robot_ = ctx.param<std::string>("model") == "robot";
     count_ = static_cast<int>(ctx.param<std::int64_t>("particles"));
     rng_.seed(static_cast<std::uint64_t>(ctx.param<std::int64_t>("seed")));
-    if (robot_ && !ctx.param<std::string>("camera").empty()) camera_ = ceiling_camera_of(ctx);
+    if (robot_ && !ctx.param<std::string>("camera").empty()) camera_ = ceiling_camera_of(ctx, {"plane_height"});
     floor_ = {camera_ ? &*camera_ : nullptr, ctx.param<double>("plane_height")};
     noise_ = {ctx.param<double>("position_noise"), ctx.param<double>("heading_noise")};
   }

@@ -71,7 +71,7 @@ class PfUpdate final : public Node {
     if (box_.size() != 2 || box_[0] <= 0 || box_[1] <= 0)
       ctx.fail(fmt::format("parameter 'box_size' must be [width, height] with both > 0, got {} values", box_.size()));
     rng_.seed(static_cast<std::uint64_t>(ctx.param<std::int64_t>("seed")));
-    if (!ctx.param<std::string>("camera").empty()) camera_ = ceiling_camera_of(ctx);
+    if (!ctx.param<std::string>("camera").empty()) camera_ = ceiling_camera_of(ctx, {"tracked_height", "target_height"});
   }
 
   void process(Context& ctx) override {

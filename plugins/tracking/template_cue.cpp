@@ -50,7 +50,7 @@ class TemplateCue final : public Node, CuePorts {
     } catch (const std::invalid_argument& e) {
       ctx.fail(fmt::format("parameter 'template': '{}': {}", file, e.what()));
     }
-    camera_.emplace(ceiling_camera_of(ctx));
+    camera_.emplace(ceiling_camera_of(ctx, {"plane_height"}));
     level_.emplace(detection_level(ctx));
   }
   void process(Context& ctx) override {

@@ -414,6 +414,20 @@ TEST(PfNodes, AHeadCameraIsRefusedWhereACeilingCameraIsNeeded) {
   }
 }
 
+// A lens 2.9 m up maps pixels onto planes below it; tracking heads at 3 m would mirror them.
+TEST(PfNodes, ACeilingCameraBelowTheTrackedPlaneIsRefused) {
+  const std::string ceiling = std::string(PERCEPT_SOURCE_DIR) + "/config/cameras/ceiling_camera.yaml";
+  NodeHarness h("pf_update", {{"camera", ceiling}, {"tracked_height", "3"}});
+  h.feed("predicted", 0, particles_at({{1, 1}}));
+  h.feed("weights", 0, particles_at({{1, 1}}));
+  try {
+    h.run();
+    FAIL() << "a plane above the lens was accepted";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("hangs 2.9 m above the floor, not above parameter 'tracked_height' (3 m)"));
+  }
+}
+
 TEST(PfNodes, EmptyPredictedSetIsAnError) {
   NodeHarness h("pf_update");
   h.feed("predicted", 0, ParticleSet{});
