@@ -111,7 +111,13 @@ class Parser : public YamlReader {
       } catch (const YAML::Exception&) {
         diag_.error(at(t, path + ".tolerance"), fmt::format("sync tolerance must be a number of seconds, got '{}'", t.Scalar()));
       }
+      if (s.policy == "exact" || s.policy == "latest")
+        diag_.error(at(t, path + ".tolerance"), fmt::format("a sync tolerance applies to policy nearest only, and this one is {}", s.policy),
+                    "write `policy: nearest` to pair packets within the tolerance, or leave the tolerance out");
     }
+    if (Yaml p = value["primary"]; p && s.policy == "exact")
+      diag_.error(at(p, path + ".primary"), "exact sync has no primary input: every input set holds one timestamp",
+                  "write `policy: nearest` or `policy: latest` for sets driven by one input, or leave `primary` out");
     return s;
   }
 

@@ -509,6 +509,27 @@ nodes:
              {"name a connected input without `back_edge: true` as `primary`"});
 }
 
+TEST_F(Validation, ASyncToleranceOrPrimaryThePolicyDoesNotUseIsRefused) {
+  auto with_sync = [&](const std::string& sync) {
+    return Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  both:
+    type: pair
+    inputs: {a: src.out, b: src.out}
+    sync: )yaml" +
+                 sync + "\n");
+  };
+  // Line 9: `    sync: {tolerance: 5}`; the value 5 is at column 23.
+  ExpectOnly(with_sync("{tolerance: 5}"), 9, 23, {"a sync tolerance applies to policy nearest only, and this one is exact"},
+             {"write `policy: nearest` to pair packets within the tolerance, or leave the tolerance out"});
+  ExpectOnly(with_sync("{policy: exact, primary: a}"), 9, 36, {"exact sync has no primary input"},
+             {"write `policy: nearest` or `policy: latest` for sets driven by one input, or leave `primary` out"});
+  EXPECT_TRUE(with_sync("{policy: nearest, tolerance: 5, primary: a}").empty());
+}
+
 TEST_F(Validation, AnInfiniteSyncToleranceIsRefused) {
   // Line 8: `    sync: {policy: nearest, tolerance: .inf}`; the map starts at column 11.
   Diagnostics diag = Check(R"yaml(pipeline: p
