@@ -215,14 +215,16 @@ class Parser : public YamlReader {
       for (auto it = d.begin(); it != d.end(); ++it)
         if (auto v = scalar(it->second, "defaults." + it->first.Scalar(), "a default")) out.file.defaults.emplace(it->first.Scalar(), *v);
     if (Yaml pp = root["plugin_path"]) {
-      if (pp.IsScalar()) {
-        out.file.plugin_path.push_back(pp.Scalar());
-        out.file.plugin_path_where.push_back(at(pp, "plugin_path"));
-      } else if (pp.IsSequence()) {
-        for (const auto& item : pp) {
-          out.file.plugin_path.push_back(item.Scalar());
-          out.file.plugin_path_where.push_back(at(item, "plugin_path"));
+      auto add_folder = [&](const Yaml& item, const std::string& path) {
+        if (auto dir = scalar(item, path, "a plugin folder")) {
+          out.file.plugin_path.push_back(*dir);
+          out.file.plugin_path_where.push_back(at(item, path));
         }
+      };
+      if (pp.IsSequence()) {
+        for (std::size_t i = 0; i < pp.size(); ++i) add_folder(pp[i], fmt::format("plugin_path[{}]", i));
+      } else {
+        add_folder(pp, "plugin_path");
       }
     }
     Yaml nodes = root["nodes"];

@@ -360,6 +360,18 @@ nodes:
   ExpectOnly(diag, 2, 15, {"plugin_path 'no/such/folder' does not exist"}, {"relative ones are taken from the pipeline file's folder"});
 }
 
+TEST_F(Validation, APluginPathThatIsAMapIsRefused) {
+  // Line 2: `plugin_path: {a: 1}`, a map where a folder or a list of folders belongs; column 14.
+  Diagnostics diag = Check(R"yaml(pipeline: p
+plugin_path: {a: 1}
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1]}
+)yaml");
+  ExpectOnly(diag, 2, 14, {"a plugin folder must be a single value"});
+}
+
 TEST_F(Validation, ValueNotAmongChoicesListsTheChoices) {
   // Line 5: `    params: {signal: square}`; `square` starts at column 22.
   Diagnostics diag = Check(R"yaml(pipeline: p
