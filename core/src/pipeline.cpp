@@ -424,7 +424,11 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
         continue;
       }
       auto v = std::find_if(parsed.variants.begin(), parsed.variants.end(), [&](const ParsedVariant& x) { return x.info.name == name; });
-      if (v == parsed.variants.end()) {
+      if (name == "base") {
+        diag.error(SourceLocation{"--variant " + request.variant, 0, 0, ""},
+                   fmt::format("'{}' joins base with other variants, but base is the pipeline without any", request.variant),
+                   "leave base out: the other variants already apply to the base pipeline");
+      } else if (v == parsed.variants.end()) {
         std::vector<std::string> names;
         for (const auto& x : parsed.variants) names.push_back(x.info.name);
         std::string hint = did_you_mean(name, names);

@@ -580,6 +580,15 @@ TEST_F(Cli, FilesLeftFromAnEarlierRunAreNamedUnlessANodeWritesThemBesideItsOwn) 
   EXPECT_THAT(r.err, HasSubstr("holds files this run does not write, left from an earlier one: frames.json, frames_visual.csv;"));
 }
 
+TEST_F(Cli, BaseJoinedWithAnotherVariantIsNamedAsSuch) {
+  for (const std::string& command : {"run '" + kToneDemo + "' --variant base+noise", "compare '" + kToneDemo + "' --variants base+noise --dataset d"}) {
+    Result r = Percept(command + " --out '" + (dir_ / "out").string() + "'");
+    EXPECT_EQ(r.code, 2) << Show(r);
+    EXPECT_THAT(r.err, HasSubstr("joins base with other variants, but base is the pipeline without any"));
+    EXPECT_THAT(r.err, Not(HasSubstr("unknown variant")));
+  }
+}
+
 TEST_F(Cli, SetBeforeThePipelineTakesOneValue) {
   Result r = Percept("run --set period=0.5 '" + kToneDemo + "' --quiet --set duration=1.0 --out '" + (dir_ / "out").string() + "'");
   ASSERT_EQ(r.code, 0) << Show(r);
