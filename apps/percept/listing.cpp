@@ -24,7 +24,8 @@ std::string range_text(const ParamSpec& p) {
   if (p.type == ParamType::kChoice || p.type == ParamType::kBool) return p.expectation();
   if (!p.min && !p.max) return "";
   std::string lo = p.min ? fmt::format("{}", *p.min) : "-inf", hi = p.max ? fmt::format("{}", *p.max) : "inf";
-  return fmt::format("{}{}, {}]", p.min_exclusive ? "(" : "[", lo, hi);
+  // Infinities are never accepted (check_param): an open end is open.
+  return fmt::format("{}{}, {}{}", p.min_exclusive || !p.min ? "(" : "[", lo, hi, p.max ? "]" : ")");
 }
 
 }  // namespace
