@@ -45,7 +45,8 @@ defaults:
   hop: 512
   weighting: phat
   interpolation: 16
-  mic_distance: 0.135
+  # The recording's microphone pair (conventions.md): its distance, and which of them is channel 0.
+  microphones: ${input}/microphones.yaml
   # The noise-aware front end (session 16's default; docs/results.md): GCC-PHAT weighs each bin by its
   # speech presence against the noise of the silent first second, and the gate opens 3 dB over the floor.
   margin_db: 3
@@ -71,7 +72,7 @@ nodes:
   doa:
     type: gcc_phat
     inputs: {frames: mic.frames}
-    params: {weighting: "${weighting}", interpolation: "${interpolation}", mic_distance: "${mic_distance}",
+    params: {weighting: "${weighting}", interpolation: "${interpolation}", geometry: "${microphones}",
              noise_calibration: "${noise_calibration}", outer_peak_ratio: "${outer_peak_ratio}", onset_t60: "${onset_t60}"}
   gate:
     type: energy_gate
@@ -222,7 +223,7 @@ variants:
       doa:
         type: gcc_block
         inputs: {voice: gate.voice}
-        params: {weighting: "${weighting}", interpolation: "${interpolation}", mic_distance: "${mic_distance}", period: "${period}",
+        params: {weighting: "${weighting}", interpolation: "${interpolation}", geometry: "${microphones}", period: "${period}",
                  histogram: likelihood}
       audio_hist: null
       fusion: {inputs: {audio: doa.histogram}}
