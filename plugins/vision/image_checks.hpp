@@ -37,9 +37,10 @@ inline double camera_pixels_per_image_pixel(const Context& ctx, std::string_view
   if (std::abs(sx - sy) > 0.01 * std::max(sx, sy))
     ctx.fail(
         fmt::format("{} at t = {} s is {}×{}, but param 'camera' ('{}') is calibrated for {}×{}, another aspect ratio, so its angles "
-                    "would be wrong; fix: give the video source width: {} and height: {}, or a camera file calibrated for {}×{}",
-                    what, format_seconds(ctx.timestamp()), width, height, path, camera.width(), camera.height(), camera.width(),
-                    camera.height(), width, height));
+                    "would be wrong; fix: a camera file calibrated for {}×{}, or images of {}×{} (video_source resizes with width: "
+                    "and height:; image_sequence_source takes the images as they are, so a folder must hold one size)",
+                    what, format_seconds(ctx.timestamp()), width, height, path, camera.width(), camera.height(), width, height,
+                    camera.width(), camera.height()));
   return sx;
 }
 
