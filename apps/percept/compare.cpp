@@ -214,8 +214,10 @@ bool check_request(Comparison& cmp) {
     for (auto& c : rest) c = c == '+' ? ',' : c;  // a+b composes variants
     for (const auto& name : split_names(rest))
       if (name == "base" && rest != "base") {
-        fmt::print(stderr, "error: --variants names '{}', which joins base with other variants, but base is the pipeline without any\n"
-                   "  fix: leave base out of it: the other variants already apply to the base pipeline\n", v);
+        fmt::print(stderr,
+                   "error: --variants names '{}', which joins base with other variants, but base is the pipeline without any\n"
+                   "  fix: leave base out of it: the other variants already apply to the base pipeline\n",
+                   v);
         return false;
       } else if (!defined.count(name)) {
         const std::vector<std::string> names(defined.begin(), defined.end());
@@ -321,10 +323,8 @@ void run_job(const Comparison& cmp, Job& job, bool& reused) {
                                 job.out.string(),
                                 "--quiet",
                                 "--threads",
-                                "1",
-                                "--set"};
-  // The --set values follow one "--set", which takes all that come after it.
-  argv.insert(argv.end(), sets.begin(), sets.end());
+                                "1"};
+  for (const auto& s : sets) argv.insert(argv.end(), {"--set", s});  // one value per --set
   auto score = [&] {
     job.error.clear();
     try {

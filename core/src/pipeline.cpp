@@ -112,7 +112,8 @@ class Parser : public YamlReader {
         diag_.error(at(t, path + ".tolerance"), fmt::format("sync tolerance must be a number of seconds, got '{}'", t.Scalar()));
       }
       if (s.policy == "exact" || s.policy == "latest")
-        diag_.error(at(t, path + ".tolerance"), fmt::format("a sync tolerance applies to policy nearest only, and this one is {}", s.policy),
+        diag_.error(at(t, path + ".tolerance"),
+                    fmt::format("a sync tolerance applies to policy nearest only, and this one is {}", s.policy),
                     "write `policy: nearest` to pair packets within the tolerance, or leave the tolerance out");
     }
     if (Yaml p = value["primary"]; p && s.policy == "exact")
@@ -504,18 +505,25 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
 
   // An error about a substituted value is reported where the ${name} is used; it also says where
   // the value came from, since that is what to change.
+  // A value that refers to other variables names theirs too (a default `${input}/camera.yaml` with
+  // --set input=…): the bad part may be any of them.
   auto origin_of = [&](const std::string& text) {
     std::string origin;
-    for (const std::string& name : referenced_variables(text)) {
-      const auto value = out.variables.find(name);
-      if (value == out.variables.end()) continue;
-      // ${out} is set by --out (the CLI passes it as a variable), else by defaults: or out/<pipeline>.
-      const bool from_set = request.variables.count(name) != 0, is_out = name == "out";
-      const std::string source = from_set                           ? (is_out ? "--out " : "--set " + name + "=") + value->second
-                                 : parsed.file.defaults.count(name) ? std::string("defaults:")
-                                                                    : std::string("the default out/<pipeline name>");
-      origin += fmt::format("{}${{{}}} = '{}', from {}", origin.empty() ? "" : "; ", name, value->second, source);
-    }
+    std::set<std::string> named;
+    auto name_all = [&](auto& self, const std::string& of) -> void {
+      for (const std::string& name : referenced_variables(of)) {
+        const auto value = out.variables.find(name);
+        if (value == out.variables.end() || !named.insert(name).second) continue;
+        // ${out} is set by --out (the CLI passes it as a variable), else by defaults: or out/<pipeline>.
+        const bool from_set = request.variables.count(name) != 0, is_out = name == "out";
+        const std::string source = from_set                           ? (is_out ? "--out " : "--set " + name + "=") + value->second
+                                   : parsed.file.defaults.count(name) ? std::string("defaults:")
+                                                                      : std::string("the default out/<pipeline name>");
+        origin += fmt::format("{}${{{}}} = '{}', from {}", origin.empty() ? "" : "; ", name, value->second, source);
+        self(self, value->second);
+      }
+    };
+    name_all(name_all, text);
     return origin;
   };
   for (auto& node : out.nodes)

@@ -61,12 +61,14 @@ class HistogramNode : public Node {
     const Timestamp t = ctx.timestamp();
     clock_.start_at(t);
     if (clock_.skips_periods(t)) {  // a gap of more than a period: what can no longer be stamped in order is skipped
-      const Timestamp gap_start = clock_.end() - clock_.period();
       clock_.skip_to(t);
-      ctx.warn(fmt::format("no image between {} s and {} s: the histograms of the periods ending before {} s are skipped",
-                           format_seconds(gap_start), format_seconds(t), format_seconds(clock_.end())));
+      ctx.warn(
+          fmt::format("no image after {} s until {} s: the histograms of the periods ending before {} s are skipped, the one that "
+                      "holds the image at {} s too (it could no longer be stamped in order)",
+                      format_seconds(last_), format_seconds(t), format_seconds(clock_.end()), format_seconds(last_)));
       builder_->take(pan_);
     }
+    last_ = t;
     while (clock_.ended_by(t)) flush(ctx);
     builder_->add_view(pan_);
     for (const Detection& d : boxes->items) {
@@ -93,6 +95,7 @@ class HistogramNode : public Node {
   std::unique_ptr<AzimuthHistogramBuilder> builder_;
   std::string camera_path_;
   PeriodClock clock_;
+  Timestamp last_ = 0;  // of the last image
   double pan_ = 0;
 };
 

@@ -101,7 +101,7 @@ TEST_F(AudioNodes, WavSourceReadsSixteenBitPcmExactlyAsLibsndfileConvertsIt) {
   ASSERT_EQ(sf_readf_float(in, expected.data(), n), n);
   sf_close(in);
   for (const auto& [window, hop, selection] : std::vector<std::tuple<int, int, std::vector<int>>>{
-           {1024, 512, {0, 1, 2}}, {1000, 300, {2, 0}}, {300, 1500, {1}}, {4096, 4096, {0, 0}}}) {
+           {1024, 512, {0, 1, 2}}, {1000, 300, {2, 0}}, {300, 1500, {1}}, {4096, 4096, {2, 1}}}) {
     std::string list = "[";
     for (int c : selection) list += (list.size() > 1 ? ", " : "") + std::to_string(c);
     list += "]";

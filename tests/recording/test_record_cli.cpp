@@ -69,10 +69,10 @@ TEST_F(RecordCli, RecordsStreamsOfAPipelineAndReplaysThemToTheSameCsv) {
 
   r = Shell("percept info rec.prec");
   ASSERT_EQ(r.code, 0) << Show(r);
-  // 3 s of 1024-sample frames at 16 kHz: 47 frames, the last at 46 x 0.064 s; the throttle passes 12.
+  // 3 s of 1024-sample frames at 16 kHz: 46 whole frames, the last at 45 x 0.064 s; the throttle passes 12.
   EXPECT_THAT(r.out, HasSubstr("closed by its recorder (end of stream)"));
-  EXPECT_THAT(r.out, HasSubstr("2 streams, 59 packets, 0 s to 2.944 s (2.944 s)"));
-  EXPECT_THAT(r.out, ::testing::ContainsRegex("0  tone.frames +AudioFrame +1 +47 +0 +2.944"));
+  EXPECT_THAT(r.out, HasSubstr("2 streams, 58 packets, 0 s to 2.88 s (2.88 s)"));
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("0  tone.frames +AudioFrame +1 +46 +0 +2.88"));
   EXPECT_THAT(r.out, ::testing::ContainsRegex("1  thinned +AudioFrame +1 +12 +0 +2.816"));
 
   Write("replay.yaml", R"(pipeline: replay
@@ -118,14 +118,14 @@ TEST_F(RecordCli, InfoOnADamagedRecordingDescribesWhatPrecedesTheDamageAndExitsO
     std::ifstream in(dir_ / "rec.prec", std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
-  ASSERT_GT(bytes.size(), 100000u) << "47 frames of about 8 KB";
+  ASSERT_GT(bytes.size(), 100000u) << "46 frames of about 8 KB";
   bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5a);
   Write("damaged.prec", bytes);
   r = Shell("percept info damaged.prec");
   EXPECT_EQ(r.code, 1) << Show(r);
   EXPECT_THAT(r.out, HasSubstr("damaged"));
   EXPECT_THAT(r.err, HasSubstr("error: "));
-  EXPECT_THAT(r.out, ::testing::ContainsRegex("1 stream, (1[0-9]|2[0-9]|3[0-9]) packets")) << "about half of the 47 before the damage";
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("1 stream, (1[0-9]|2[0-9]|3[0-9]) packets")) << "about half of the 46 before the damage";
 }
 
 TEST_F(RecordCli, AKilledRecorderLeavesAFileThatReplaysUpToItsLastPacket) {
@@ -153,7 +153,7 @@ nodes:
   }
   EXPECT_EQ(reader.end(), percept::RecordingEnd::kCutShort) << reader.problem();
   EXPECT_GT(packets, 3) << "killed after about five 64-ms frames were recorded";
-  EXPECT_LT(packets, 47);
+  EXPECT_LT(packets, 46);
 
   r = Shell("percept info killed.prec");
   ASSERT_EQ(r.code, 0) << Show(r);

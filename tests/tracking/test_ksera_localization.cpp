@@ -138,12 +138,13 @@ TEST_F(KseraLocalization, PersonTrackNeverSitsOnTheMovingRobot) {
 TEST_F(KseraLocalization, CompareOfTrackerVariantsWritesTablesAndAReport) {
   scene_.write(root_ / "data" / "test" / "r1");
   const auto out = root_ / "cmp";
-  const std::string command = "cd '" + root_.string() + "' && PERCEPT_PLUGIN_PATH='" + PERCEPT_PLUGIN_DIR + "' '" + PERCEPT_CLI +
-                              "' compare '" + PERCEPT_SOURCE_DIR + "/pipelines/ksera_localization.yaml' --variants motion_only,product" +
-                              " --dataset data --out cmp --set camera= model=shape_nn.yml patch=32 nn_patch=32 box=32 match_rule=iou" +
-                              " robot_camera='" + (root_ / "test" / "robot_camera.yaml").string() +
-                              "' robot_template_width=" + std::to_string(SyntheticCeiling::kRobotTemplateWidth) + " robot_template='" +
-                              PERCEPT_SOURCE_DIR + "/config/ksera/robot_top.png'" + " > cmp.log 2>&1";
+  const std::string command =
+      "cd '" + root_.string() + "' && PERCEPT_PLUGIN_PATH='" + PERCEPT_PLUGIN_DIR + "' '" + PERCEPT_CLI + "' compare '" +
+      PERCEPT_SOURCE_DIR + "/pipelines/ksera_localization.yaml' --variants motion_only,product" +
+      " --dataset data --out cmp --set camera= --set model=shape_nn.yml --set patch=32 --set nn_patch=32 --set box=32" +
+      " --set match_rule=iou --set robot_camera='" + (root_ / "test" / "robot_camera.yaml").string() +
+      "' --set robot_template_width=" + std::to_string(SyntheticCeiling::kRobotTemplateWidth) + " --set robot_template='" +
+      PERCEPT_SOURCE_DIR + "/config/ksera/robot_top.png'" + " > cmp.log 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << read_file(root_ / "cmp.log");
   EXPECT_NE(read_file(out / "compare.md").find("| motion_only |"), std::string::npos);
   EXPECT_NE(read_file(out / "compare.csv").find("mota,product,all,1,"), std::string::npos) << read_file(out / "compare.csv");

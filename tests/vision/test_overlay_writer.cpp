@@ -119,7 +119,8 @@ TEST_F(OverlayWriter, AnOddFrameSizeIsPaddedNotCroppedAndATinyOneIsRefused) {
     EXPECT_EQ(first.rows, 240);
     EXPECT_GT(cv::mean(first(cv::Rect(300, 200, 20, 38)))[0], 150) << "the last real column and row are kept";
   }
-  NodeHarness tiny("overlay_writer", {{"path", (testing::fresh_temp_dir("overlay_tiny") / "o.avi").string()}});
+  NodeHarness tiny("overlay_writer",
+                   {{"path", (testing::fresh_temp_dir("overlay_tiny") / "o.avi").string()}, {"camera", vision_test::kHeadCamera}});
   tiny.feed("image", 0, vision_test::image_of(cv::Mat(1, 1, CV_8UC3, cv::Scalar(0, 0, 0))));
   vision_test::expect_run_error(tiny, "the frame at t = 0 s is 1×1: the video encoders need frames of at least 16×16");
 }
