@@ -1,5 +1,6 @@
 # The seed's speaker localizer end to end (algorithms.md §A1–A5; seed 000): on one recording folder
-# (conventions.md: `${input}/audio.wav`, `${input}/video.avi`, `${input}/head_camera.yaml`),
+# (conventions.md: `${input}/audio.wav`, `${input}/video.avi`, `${input}/head_camera.yaml`,
+# `${input}/microphones.yaml`; for a folder without the last, `--set microphones=config/arrays/robot_head.yaml`),
 #   wav_source → gcc_phat, energy_gate → doa_histogram ─┐ p(A)
 #   video_source → proto_objects → visual_histogram ────┤ p(V)   → fusion rule → estimates.csv
 #   (the gate's voice flags) ───────────────────────────┘

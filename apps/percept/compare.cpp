@@ -213,13 +213,7 @@ bool check_request(Comparison& cmp) {
     std::string rest = v;
     for (auto& c : rest) c = c == '+' ? ',' : c;  // a+b composes variants
     for (const auto& name : split_names(rest))
-      if (name == "base" && rest != "base") {
-        fmt::print(stderr,
-                   "error: --variants names '{}', which joins base with other variants, but base is the pipeline without any\n"
-                   "  fix: leave base out of it: the other variants already apply to the base pipeline\n",
-                   v);
-        return false;
-      } else if (!defined.count(name)) {
+      if (!defined.count(name)) {  // base joined with others is the loader's to refuse (every_variant_builds)
         const std::vector<std::string> names(defined.begin(), defined.end());
         const std::string hint = did_you_mean(name, names);
         fmt::print(stderr, "error: unknown variant '{}' of {}{}\n  fix: variants of this pipeline: {}\n", name, args.pipeline.path,

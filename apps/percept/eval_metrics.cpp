@@ -124,14 +124,18 @@ double ScoredPeriod::error_deg() const { return truth_deg && estimate_deg ? std:
 
 std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& rows, const std::filesystem::path& truth_csv, Timestamp period,
                                     ScoredSeconds scored, const std::filesystem::path& estimates_csv) {
-  // A run writes a row per period; estimates made with a longer period than the one scored would
-  // leave the periods between them to count as misses.
+  // A run writes a row per period; rows evenly spaced by more than the scored period come from a run
+  // with a longer one, and the periods between them would count as misses. (Uneven gaps are a rule
+  // that writes rows only where it has evidence, and are scored as they are.)
   if (rows.size() >= 3) {
-    Timestamp closest = kTimestampMax;
-    for (std::size_t i = 1; i < rows.size(); ++i) closest = std::min(closest, rows[i].t - rows[i - 1].t);
-    if (closest >= period + period / 2)
+    Timestamp closest = kTimestampMax, farthest = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      closest = std::min(closest, rows[i].t - rows[i - 1].t);
+      farthest = std::max(farthest, rows[i].t - rows[i - 1].t);
+    }
+    if (closest >= period + period / 2 && farthest - closest <= kNanosPerSecond / 1000)
       throw std::runtime_error(fmt::format(
-          "{}: no two rows are closer than {} s, but each {} s period is scored: the periods between them would count as misses; "
+          "{}: the rows are {} s apart, but each {} s period is scored: the periods between them would count as misses; "
           "score the run with --period {}, or run the pipeline with a period of {} s",
           estimates_csv.string(), format_seconds(closest), format_seconds(period), format_seconds(closest), format_seconds(period)));
   }

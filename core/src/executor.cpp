@@ -531,7 +531,8 @@ struct Executor::State {
       }
       if (n.inputs.empty() || n.policy->exhausted(n.inputs)) return Task{TaskKind::kClose, v, {}};
     }
-    if (stop_requested.load() && !interrupted && error.empty() && any_source_open()) {
+    // A close() failure on files lets the other streams run on (drain_until is unbounded): a stop still stops them.
+    if (stop_requested.load() && !interrupted && (error.empty() || drain_until == kTimestampMax) && any_source_open()) {
       interrupted = true;
       stop_at = options.live ? kTimestampMin : furthest_source_time();
     }

@@ -215,7 +215,7 @@ class Parser : public YamlReader {
     if (Yaml d = root["defaults"]; d && check_map(d, "defaults", {}, "`defaults`"))
       for (auto it = d.begin(); it != d.end(); ++it)
         if (auto v = scalar(it->second, "defaults." + it->first.Scalar(), "a default")) out.file.defaults.emplace(it->first.Scalar(), *v);
-    if (Yaml pp = root["plugin_path"]) {
+    if (Yaml pp = root["plugin_path"]; pp && !pp.IsNull()) {  // `plugin_path:` with nothing after it names no folder
       auto add_folder = [&](const Yaml& item, const std::string& path) {
         if (auto dir = scalar(item, path, "a plugin folder")) {
           out.file.plugin_path.push_back(*dir);
@@ -337,10 +337,22 @@ std::vector<std::string> referenced_variables(const std::string& text) {
   return names;
 }
 
+// One substitution: the variables being expanded (outermost first), each variable's expansion once
+// it is known (a value may name another many times), and the cycles already reported.
+struct Expansion {
+  std::vector<std::string> chain;
+  std::map<std::string, std::string> done;
+  std::set<std::string> cycles_reported;
+  bool failed = false, too_long = false;
+};
+
+// A value that expands past this is a mistake (variables doubling each other), not a parameter.
+constexpr std::size_t kLongestExpansion = 1 << 20;
+
 // Replaces ${name} in `text`, and in the values it brings in; reports undefined names and cycles at
-// `where`. `chain` holds the variables being expanded, outermost first.
+// `where`.
 std::string substitute(const std::string& text, const std::map<std::string, std::string>& vars, const SourceLocation& where,
-                       Diagnostics& diag, std::vector<std::string>& chain) {
+                       Diagnostics& diag, Expansion& x) {
   std::string out;
   std::size_t pos = 0;
   while (true) {
@@ -349,6 +361,7 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
     auto close = text.find('}', open);
     if (close == std::string::npos) {
       diag.error(where, fmt::format("unterminated variable reference in '{}'", text), "write variables as ${name}");
+      x.failed = true;
       return text;
     }
     out += text.substr(pos, open - pos);
@@ -356,22 +369,38 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
     auto it = vars.find(name);
     if (name.empty()) {
       diag.error(where, fmt::format("'{}' refers to a variable with no name ('${{}}')", text), "write variables as ${name}");
+      x.failed = true;
     } else if (it == vars.end()) {
       std::vector<std::string> names;
       for (const auto& [k, v] : vars) names.push_back(k);
       std::string hint = did_you_mean(name, names);
       diag.error(where, fmt::format("undefined variable '${{{}}}'{}", name, hint.empty() ? "" : "; " + hint),
                  fmt::format("pass `--set {}=<value>` or add `{}: <value>` under `defaults:`", name, name));
-    } else if (const auto loop = std::find(chain.begin(), chain.end(), name); loop != chain.end()) {
-      std::vector<std::string> cycle(loop, chain.end());
+      x.failed = true;
+    } else if (const auto loop = std::find(x.chain.begin(), x.chain.end(), name); loop != x.chain.end()) {
+      std::vector<std::string> cycle(loop, x.chain.end());
       cycle.push_back(name);
-      diag.error(where, fmt::format("variable '{}' refers to itself: {}", name, fmt::join(cycle, " -> ")),
-                 "give one of them a value that does not use the others");
-      return text;  // one report per cycle, however often the value repeats the reference
+      const std::string members = fmt::format("{}", fmt::join(cycle, " -> "));
+      if (x.cycles_reported.insert(members).second)
+        diag.error(where, fmt::format("variable '{}' refers to itself: {}", name, members),
+                   "give one of them a value that does not use the others");
+      x.failed = true;
+      return text;
+    } else if (const auto known = x.done.find(name); known != x.done.end()) {
+      out += known->second;
     } else {
-      chain.push_back(name);
-      out += substitute(it->second, vars, where, diag, chain);
-      chain.pop_back();
+      x.chain.push_back(name);
+      std::string value = substitute(it->second, vars, where, diag, x);
+      x.chain.pop_back();
+      if (!x.failed) x.done.emplace(name, value);
+      out += value;
+    }
+    if (out.size() > kLongestExpansion) {
+      if (!x.too_long)
+        diag.error(where, fmt::format("the value expands to more than {} characters", kLongestExpansion),
+                   "check the variables it refers to: one of them repeats another");
+      x.too_long = x.failed = true;
+      return text;
     }
     pos = close + 1;
   }
@@ -380,8 +409,8 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
 
 std::string substitute(const std::string& text, const std::map<std::string, std::string>& vars, const SourceLocation& where,
                        Diagnostics& diag) {
-  std::vector<std::string> chain;
-  return substitute(text, vars, where, diag, chain);
+  Expansion x;
+  return substitute(text, vars, where, diag, x);
 }
 
 }  // namespace
@@ -425,10 +454,11 @@ LoadedPipeline load_pipeline(const PipelineRequest& request, Diagnostics& diag) 
         continue;
       }
       auto v = std::find_if(parsed.variants.begin(), parsed.variants.end(), [&](const ParsedVariant& x) { return x.info.name == name; });
-      if (name == "base") {
-        diag.error(SourceLocation{"--variant " + request.variant, 0, 0, ""},
-                   fmt::format("'{}' joins base with other variants, but base is the pipeline without any", request.variant),
-                   "leave base out: the other variants already apply to the base pipeline");
+      if (name == "base") {  // alone (`base+` has had its error) it is the pipeline as written
+        if (request.variant.find_first_not_of('+', 4) != std::string::npos || request.variant.rfind("base", 0) != 0)
+          diag.error(SourceLocation{"--variant " + request.variant, 0, 0, ""},
+                     fmt::format("'{}' joins base with other variants, but base is the pipeline without any", request.variant),
+                     "leave base out: the other variants already apply to the base pipeline");
       } else if (v == parsed.variants.end()) {
         std::vector<std::string> names;
         for (const auto& x : parsed.variants) names.push_back(x.info.name);

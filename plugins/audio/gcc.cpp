@@ -119,8 +119,8 @@ Gcc::Gcc(int window_samples, int sample_rate, GccOptions options)
   // The search reaches ±max_lag; lags wrap at half the window.
   if (const double need = 2.0 * std::floor(options_.max_lag_samples) + 2; options_.max_lag_samples > 0 && window_ < need)
     throw std::invalid_argument(
-        fmt::format("a window of {} samples cannot hold lags of ±{:.3g} samples (the microphones' d/c at {} Hz): "
-                    "expected windows of at least {} samples (the audio source's `window`)",
+        fmt::format("a window of {} samples cannot hold lags of ±{:.3g} samples (`max_lag` when set, else the microphones' d/c at {} "
+                    "Hz): expected frames of at least {} samples (the audio source's window or frame size)",
                     window_, options_.max_lag_samples, rate_, need));
   const std::size_t n = fft_.size(), bins = fft_.bins();
   turn_re_.resize(n);

@@ -29,14 +29,14 @@ AngleHistogram AzimuthHistogramBuilder::take(double end_pan_deg) {
   std::fill(h.observed.begin(), h.observed.end(), 0);
   // A bin is observed when the view overlaps it at all, so that every vote lands in an observed bin;
   // a view that ends on a bin edge (a 60° camera on 10° bins) does not observe the bin beyond it.
-  auto ahead = [](double from, double to) { return std::fmod(std::fmod(to - from, 360.0) + 360.0, 360.0); };
   constexpr double kEdge = 1e-6;  // degrees: rounding at a shared edge is not overlap
   for (double pan : view_pans_) {
     const double lo = to_output(fov_deg_[0], pan, end_pan_deg), width = fov_deg_[1] - fov_deg_[0];
     for (int b = 0; b < h.bins(); ++b) {
       const double bin_lo = h.edges_deg[static_cast<std::size_t>(b)];
       const double bin_width = h.edges_deg[static_cast<std::size_t>(b) + 1] - bin_lo;
-      if (ahead(lo, bin_lo) < width - kEdge || ahead(bin_lo, lo) < bin_width - kEdge) h.observed[static_cast<std::size_t>(b)] = 1;
+      if (degrees_ahead(lo, bin_lo) < width - kEdge || degrees_ahead(bin_lo, lo) < bin_width - kEdge)
+        h.observed[static_cast<std::size_t>(b)] = 1;
     }
   }
   double total = 0;

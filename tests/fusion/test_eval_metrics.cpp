@@ -151,12 +151,18 @@ TEST_F(EvalMetrics, RowsFartherApartThanThePeriodAreAnErrorThatNamesThePeriodTha
     score_run(every_second, dir_ / "truth.csv", kNanosPerSecond / 2, ScoredSeconds::kPresent, dir_ / "run" / "estimates.csv");
     ADD_FAILURE() << "rows every 1 s were scored per 0.5 s";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr((dir_ / "run" / "estimates.csv").string() + ": no two rows are closer than 1 s"));
+    EXPECT_THAT(e.what(), HasSubstr((dir_ / "run" / "estimates.csv").string() + ": the rows are 1 s apart"));
     EXPECT_THAT(e.what(), HasSubstr("score the run with --period 1"));
   }
   const Metrics m = summarize(score_run(every_second, dir_ / "truth.csv"));
   EXPECT_EQ(m.periods, 4);
   EXPECT_EQ(m.estimated, 3);
+  // A rule that writes rows only where it has evidence leaves uneven gaps, 2 s and 3 s: scored as they are.
+  write_truth({45, 45, 95, 95, 95, 95, 95}, {1, 1, 1, 1, 1, 1, 1});
+  const auto sparse = read_estimates_csv(write_estimates("1,44,,0.9,audio\n3,94,,0.9,audio\n6,96,,0.9,audio\n"));
+  const Metrics s = summarize(score_run(sparse, dir_ / "truth.csv"));
+  EXPECT_EQ(s.periods, 7);
+  EXPECT_EQ(s.estimated, 3);
 }
 
 TEST_F(EvalMetrics, EstimatesWithoutRequiredColumnsOrWithBadCellsAreErrors) {

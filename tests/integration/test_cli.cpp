@@ -104,8 +104,8 @@ Result Cli::RunThatStopsBeforeStarting(const fs::path& pipeline, const std::stri
 
 // The tone demo writes the frames the throttle lets through. Frames are 1024 samples at 16 kHz,
 // i.e. 64 ms: frame k starts at t = 0.064 k s (sample 1024 k). `duration` s give
-// floor(16000 duration / 1024) whole frames (the tail shorter than a frame is not emitted). The throttle passes frame 0, then the first frame at least
-// `period` after the last one passed: every n-th frame with n = ceil(period / 0.064).
+// floor(16000 duration / 1024) whole frames (the tail shorter than a frame is not emitted). The throttle passes frame 0, then the first
+// frame at least `period` after the last one passed: every n-th frame with n = ceil(period / 0.064).
 std::vector<int> PassedFrames(double duration, double period) {
   const int frames = static_cast<int>(std::floor(16000 * duration / 1024));
   const int every = static_cast<int>(std::ceil(period / 0.064 - 1e-9));
@@ -581,8 +581,8 @@ TEST_F(Cli, FilesLeftFromAnEarlierRunAreNamedUnlessANodeWritesThemBesideItsOwn) 
 }
 
 TEST_F(Cli, BaseJoinedWithAnotherVariantIsNamedAsSuch) {
-  for (const std::string& command : {"run '" + kToneDemo + "' --variant base+noise", "compare '" + kToneDemo + "' --variants base+noise --dataset d"}) {
-    Result r = Percept(command + " --out '" + (dir_ / "out").string() + "'");
+  for (const std::string variant : {"base+noise", "noise+base"}) {
+    Result r = Percept("run '" + kToneDemo + "' --variant " + variant + " --out '" + (dir_ / "out").string() + "'");
     EXPECT_EQ(r.code, 2) << Show(r);
     EXPECT_THAT(r.err, HasSubstr("joins base with other variants, but base is the pipeline without any"));
     EXPECT_THAT(r.err, Not(HasSubstr("unknown variant")));

@@ -330,6 +330,31 @@ nodes:
   EXPECT_EQ(summary.nodes[1].packets_in, static_cast<std::int64_t>(lines.size() - 1)) << "every emitted frame reached the sink";
 }
 
+TEST(Executor, AStopRequestStillStopsARunWhoseOtherStreamsRunOnAfterAFailureInClose) {
+  auto out = fresh_temp_dir("stop_after_close_failure");
+  Graph graph = graph_from_yaml(R"(
+pipeline: long
+nodes:
+  long: {type: synthetic_source, params: {duration: 3600, frame: 160}}
+  short: {type: synthetic_source, params: {duration: 0.1, frame: 160}}
+  full: {type: csv_sink, inputs: {in: short.frames}, params: {path: /dev/full}}
+  kept: {type: csv_sink, inputs: {in: long.frames}, params: {path: "${out}/frames.csv"}}
+)",
+                                out);
+  ExecutorOptions options;
+  options.threads = 2;
+  Executor executor(graph, options);
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    executor.request_stop();
+  });
+  EXPECT_THROW(executor.run(), RunError) << "the close failure is still the run's error";
+  stopper.join();
+  const auto lines = read_lines(out / "frames.csv");
+  EXPECT_LT(lines.size(), 3600u * 100u) << "the hour-long stream was stopped";
+  EXPECT_EQ(read_file(out / "frames.csv").back(), '\n');
+}
+
 TEST(Executor, SummaryCountsPacketsPerNode) {
   auto run = run_yaml(two_sources_and_pair("[0, 1, 2, 3]", "[1, 3, 5]", ""));
   ASSERT_EQ(run.summary.nodes.size(), 4u);

@@ -117,7 +117,11 @@ TEST_F(OverlayWriter, AnOddFrameSizeIsPaddedNotCroppedAndATinyOneIsRefused) {
     ASSERT_TRUE(cap.read(first));
     EXPECT_EQ(first.cols, 322);
     EXPECT_EQ(first.rows, 240);
-    EXPECT_GT(cv::mean(first(cv::Rect(300, 200, 20, 38)))[0], 150) << "the last real column and row are kept";
+    // MJPG and MPEG-4 blur edges a little: read the last real column and row, and the padding, inside.
+    EXPECT_GT(cv::mean(first(cv::Rect(316, 0, 5, 239)))[0], 150) << "column 320, the last real one, is kept";
+    EXPECT_GT(cv::mean(first(cv::Rect(0, 234, 321, 5)))[0], 150) << "row 238, the last real one, is kept";
+    EXPECT_LT(cv::mean(first(cv::Rect(321, 0, 1, 230)))[0], 100) << "column 321 is the black padding";
+    EXPECT_LT(cv::mean(first(cv::Rect(0, 239, 310, 1)))[0], 100) << "row 239 is the black padding";
   }
   NodeHarness tiny("overlay_writer",
                    {{"path", (testing::fresh_temp_dir("overlay_tiny") / "o.avi").string()}, {"camera", vision_test::kHeadCamera}});

@@ -205,7 +205,7 @@ std::optional<PixelPoint> CameraModel::pixel_of_point(std::array<double, 3> head
 std::array<double, 2> CameraModel::azimuth_range_deg() const {
   const double right = direction_of({width_ - 0.5, cy_}).azimuth_deg;
   const double left = direction_of({-0.5, cy_}).azimuth_deg;
-  return {right, right + std::fmod(std::fmod(left - right, 360.0) + 360.0, 360.0)};
+  return {right, right + degrees_ahead(right, left)};
 }
 
 double CameraModel::body_azimuth_deg(double head_azimuth_deg, double head_pan_deg) { return wrap_deg(head_azimuth_deg + head_pan_deg); }

@@ -15,4 +15,10 @@ inline double wrap_deg(double deg) {
   return w;
 }
 
+// How far counter-clockwise `to_deg` lies from `from_deg`, in [0°, 360°).
+inline double degrees_ahead(double from_deg, double to_deg) {
+  const double w = std::fmod(to_deg - from_deg, 360.0);
+  return w < 0 ? w + 360.0 : w;
+}
+
 }  // namespace percept
