@@ -336,7 +336,8 @@ LagEstimate Gcc::peak_of(const std::complex<float>* cross, std::complex<float>* 
   // |lag| < N/2 here, so negative lags wrap once.
   auto at = [&](long lag) { return static_cast<double>(coarse_[static_cast<std::size_t>(lag < 0 ? lag + m : lag)]); };
   // Fine lags are in units of 1/factor sample; the search covers |lag| ≤ max_lag.
-  const long reach = static_cast<long>(std::floor(std::min(max_lag * factor, static_cast<double>(m * factor / 2 - 1))));
+  const long widest = m * factor / 2 - 1;  // lags wrap at half the (padded) window
+  const long reach = max_lag * factor < static_cast<double>(widest) ? static_cast<long>(std::floor(max_lag * factor)) : widest;
   // Integer lags within reach; the fine lags around the best one reach out to the fractional limit.
   const long coarse_reach = std::min<long>(reach / factor, m / 2 - 1);
   long best = -coarse_reach;
