@@ -304,24 +304,35 @@ nodes:
       RunError);
 }
 
+// Runs `yaml` on 2 threads and asks it to stop after `after`; the run's error, if any, is thrown on.
+RunSummary run_and_stop(const std::string& yaml, const std::filesystem::path& out, std::chrono::milliseconds after) {
+  Graph graph = graph_from_yaml(yaml, out);
+  ExecutorOptions options;
+  options.threads = 2;
+  Executor executor(graph, options);
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(after);
+    executor.request_stop();
+  });
+  try {
+    RunSummary summary = executor.run();
+    stopper.join();
+    return summary;
+  } catch (...) {
+    stopper.join();
+    throw;
+  }
+}
+
 TEST(Executor, StopRequestDrainsQueuedPacketsAndClosesEverySink) {
   auto out = fresh_temp_dir("stop");
-  Graph graph = graph_from_yaml(R"(
+  RunSummary summary = run_and_stop(R"(
 pipeline: long
 nodes:
   src: {type: synthetic_source, params: {duration: 3600, frame: 160}}
   sink: {type: csv_sink, inputs: {in: src.frames}, params: {path: "${out}/frames.csv"}}
 )",
-                                out);
-  ExecutorOptions options;
-  options.threads = 2;
-  Executor executor(graph, options);
-  std::thread stopper([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    executor.request_stop();
-  });
-  RunSummary summary = executor.run();
-  stopper.join();
+                                    out, std::chrono::milliseconds(100));
   EXPECT_TRUE(summary.interrupted);
   auto lines = read_lines(out / "frames.csv");
   ASSERT_GE(lines.size(), 2u);
@@ -332,24 +343,15 @@ nodes:
 
 TEST(Executor, AStopRequestStillStopsARunWhoseOtherStreamsRunOnAfterAFailureInClose) {
   auto out = fresh_temp_dir("stop_after_close_failure");
-  Graph graph = graph_from_yaml(R"(
+  const std::string yaml = R"(
 pipeline: long
 nodes:
   long: {type: synthetic_source, params: {duration: 3600, frame: 160}}
   short: {type: synthetic_source, params: {duration: 0.1, frame: 160}}
   full: {type: csv_sink, inputs: {in: short.frames}, params: {path: /dev/full}}
   kept: {type: csv_sink, inputs: {in: long.frames}, params: {path: "${out}/frames.csv"}}
-)",
-                                out);
-  ExecutorOptions options;
-  options.threads = 2;
-  Executor executor(graph, options);
-  std::thread stopper([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    executor.request_stop();
-  });
-  EXPECT_THROW(executor.run(), RunError) << "the close failure is still the run's error";
-  stopper.join();
+)";
+  EXPECT_THROW(run_and_stop(yaml, out, std::chrono::milliseconds(300)), RunError) << "the close failure is still the run's error";
   const auto lines = read_lines(out / "frames.csv");
   EXPECT_LT(lines.size(), 3600u * 100u) << "the hour-long stream was stopped";
   EXPECT_EQ(read_file(out / "frames.csv").back(), '\n');
