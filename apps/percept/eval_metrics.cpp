@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <numeric>
 #include <set>
 #include <stdexcept>
 
@@ -124,20 +125,19 @@ double ScoredPeriod::error_deg() const { return truth_deg && estimate_deg ? std:
 
 std::vector<ScoredPeriod> score_run(const std::vector<EstimateRow>& rows, const std::filesystem::path& truth_csv, Timestamp period,
                                     ScoredSeconds scored, const std::filesystem::path& estimates_csv) {
-  // A run writes a row per period; rows evenly spaced by more than the scored period come from a run
-  // with a longer one, and the periods between them would count as misses. (Uneven gaps are a rule
-  // that writes rows only where it has evidence, and are scored as they are.)
+  // A run writes a row per period, at the period's end: rows that all lie on a grid coarser than the
+  // scored period (gaps of 2 s and 4 s: a 2-s run, one row missing) come from a run with a longer one,
+  // and the periods between them would count as misses. Gaps of 2 s and 3 s are a 1-s run that wrote
+  // rows only where it had evidence, and are scored as they are.
   if (rows.size() >= 3) {
-    Timestamp closest = kTimestampMax, farthest = 0;
-    for (std::size_t i = 1; i < rows.size(); ++i) {
-      closest = std::min(closest, rows[i].t - rows[i - 1].t);
-      farthest = std::max(farthest, rows[i].t - rows[i - 1].t);
-    }
-    if (closest >= period + period / 2 && farthest - closest <= kNanosPerSecond / 1000)
+    constexpr Timestamp kMs = kNanosPerSecond / 1000;
+    std::int64_t grid_ms = 0;  // the gaps' greatest common divisor, in whole milliseconds
+    for (std::size_t i = 1; i < rows.size(); ++i) grid_ms = std::gcd(grid_ms, (rows[i].t - rows[i - 1].t + kMs / 2) / kMs);
+    if (const Timestamp grid = grid_ms * kMs; grid >= period + period / 2)
       throw std::runtime_error(fmt::format(
-          "{}: the rows are {} s apart, but each {} s period is scored: the periods between them would count as misses; "
-          "score the run with --period {}, or run the pipeline with a period of {} s",
-          estimates_csv.string(), format_seconds(closest), format_seconds(period), format_seconds(closest), format_seconds(period)));
+          "{}: the rows lie {} s apart or a multiple of it, but each {} s period is scored: the periods between them would count as "
+          "misses; score the run with --period {}, or run the pipeline with a period of {} s",
+          estimates_csv.string(), format_seconds(grid), format_seconds(period), format_seconds(grid), format_seconds(period)));
   }
   std::vector<EstimateRow> estimates;
   std::copy_if(rows.begin(), rows.end(), std::back_inserter(estimates), [](const EstimateRow& r) { return r.has_azimuth; });

@@ -379,10 +379,12 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
       x.failed = true;
     } else if (const auto loop = std::find(x.chain.begin(), x.chain.end(), name); loop != x.chain.end()) {
       std::vector<std::string> cycle(loop, x.chain.end());
+      // One cycle, whichever member it was entered by: known by its members from the smallest name on.
+      std::vector<std::string> canonical = cycle;
+      std::rotate(canonical.begin(), std::min_element(canonical.begin(), canonical.end()), canonical.end());
       cycle.push_back(name);
-      const std::string members = fmt::format("{}", fmt::join(cycle, " -> "));
-      if (x.cycles_reported.insert(members).second)
-        diag.error(where, fmt::format("variable '{}' refers to itself: {}", name, members),
+      if (x.cycles_reported.insert(fmt::format("{}", fmt::join(canonical, " "))).second)
+        diag.error(where, fmt::format("variable '{}' refers to itself: {}", name, fmt::join(cycle, " -> ")),
                    "give one of them a value that does not use the others");
       x.failed = true;
       return text;
@@ -392,7 +394,9 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
       x.chain.push_back(name);
       std::string value = substitute(it->second, vars, where, diag, x);
       x.chain.pop_back();
-      if (!x.failed) x.done.emplace(name, value);
+      if (x.too_long) return text;
+      // Kept even when it failed: its errors are reported, and expanding it again would cost as much.
+      x.done.emplace(name, value);
       out += value;
     }
     if (out.size() > kLongestExpansion) {

@@ -103,7 +103,7 @@ class FootPoint final : public Node {
 
   void open(Context& ctx) override {
     if (ctx.param<std::string>("camera").empty()) return;
-    camera_.emplace(ceiling_camera_of(ctx, {"target_height", "feet_height"}));
+    camera_.emplace(ceiling_camera_of(ctx, {"target_height", "feet_height", "lap_height"}));
     nadir_ = camera_->pixel_of_floor(camera_->below_lens(), 0.0);
   }
 

@@ -151,7 +151,7 @@ TEST_F(EvalMetrics, RowsFartherApartThanThePeriodAreAnErrorThatNamesThePeriodTha
     score_run(every_second, dir_ / "truth.csv", kNanosPerSecond / 2, ScoredSeconds::kPresent, dir_ / "run" / "estimates.csv");
     ADD_FAILURE() << "rows every 1 s were scored per 0.5 s";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr((dir_ / "run" / "estimates.csv").string() + ": the rows are 1 s apart"));
+    EXPECT_THAT(e.what(), HasSubstr((dir_ / "run" / "estimates.csv").string() + ": the rows lie 1 s apart or a multiple of it"));
     EXPECT_THAT(e.what(), HasSubstr("score the run with --period 1"));
   }
   const Metrics m = summarize(score_run(every_second, dir_ / "truth.csv"));
@@ -163,6 +163,9 @@ TEST_F(EvalMetrics, RowsFartherApartThanThePeriodAreAnErrorThatNamesThePeriodTha
   const Metrics s = summarize(score_run(sparse, dir_ / "truth.csv"));
   EXPECT_EQ(s.periods, 7);
   EXPECT_EQ(s.estimated, 3);
+  // A 2-s run with a row missing (gaps of 2 s and 4 s) is still a 2-s run.
+  EXPECT_THROW(score_run(read_estimates_csv(write_estimates("2,44,,0.9,audio\n4,94,,0.9,audio\n8,96,,0.9,audio\n")), dir_ / "truth.csv"),
+               std::runtime_error);
 }
 
 TEST_F(EvalMetrics, EstimatesWithoutRequiredColumnsOrWithBadCellsAreErrors) {

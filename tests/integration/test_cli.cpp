@@ -587,6 +587,18 @@ TEST_F(Cli, BaseJoinedWithAnotherVariantIsNamedAsSuch) {
     EXPECT_THAT(r.err, HasSubstr("joins base with other variants, but base is the pipeline without any"));
     EXPECT_THAT(r.err, Not(HasSubstr("unknown variant")));
   }
+  // `base+` is only a dangling '+'.
+  Result r = Percept("run '" + kToneDemo + "' --variant base+ --out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("'base+' ends with '+'"));
+  EXPECT_THAT(r.err, HasSubstr("1 error;"));
+  // compare builds every variant with the same loader.
+  fs::create_directories(dir_ / "d" / "test" / "r1");
+  std::ofstream(dir_ / "d" / "test" / "r1" / "truth.csv") << "t\n";
+  r = Percept("compare '" + kToneDemo + "' --variants base+noise --dataset '" + (dir_ / "d").string() + "' --out '" +
+              (dir_ / "cmp").string() + "'");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("joins base with other variants, but base is the pipeline without any"));
 }
 
 TEST_F(Cli, SetBeforeThePipelineTakesOneValue) {

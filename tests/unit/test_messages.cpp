@@ -70,6 +70,14 @@ TEST(DirectionEstimate, BodyAzimuthIsHeadAzimuthPlusPanWrapped) {
   EXPECT_DOUBLE_EQ(wrap_deg(-180), 180.0);
 }
 
+TEST(Angles, DegreesAheadIsCounterClockwiseInZeroTo360) {
+  EXPECT_DOUBLE_EQ(degrees_ahead(150, 210), 60.0);
+  EXPECT_DOUBLE_EQ(degrees_ahead(150, -150), 60.0) << "across ±180°";
+  EXPECT_DOUBLE_EQ(degrees_ahead(210, 150), 300.0);
+  EXPECT_LT(degrees_ahead(0.1 + 0.2, 0.3), 360.0) << "a rounding below zero is not a full turn";
+  EXPECT_LT(degrees_ahead(10, 10 - 1e-15), 360.0);
+}
+
 TEST(Time, SecondsAreFormattedExactly) {
   EXPECT_EQ(format_seconds(0), "0");
   EXPECT_EQ(format_seconds(1'250'000'000), "1.25");

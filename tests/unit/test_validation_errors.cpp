@@ -619,6 +619,33 @@ TEST_F(Validation, VariablesMayChainAnyDepthButACycleIsNamedOnce) {
              {"give one of them a value that does not use the others"});
 }
 
+TEST_F(Validation, ACycleEnteredByTwoMembersIsNamedOnceAndDoublingVariablesAreCut) {
+  auto with = [&](const std::string& defaults, const std::string& period) {
+    return Check("pipeline: p\ndefaults:\n" + defaults + R"yaml(nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {period: ")yaml" +
+                 period + "\"}\n");
+  };
+  const Diagnostics cycle = with("  a: ${b}\n  b: ${a}\n  c: ${b}\n", "${c}${a}");
+  ASSERT_EQ(cycle.size(), 1u) << cycle.format();
+  EXPECT_THAT(cycle.format(), HasSubstr("refers to itself: b -> a -> b"));
+  // Forty variables, each twice the next: 2^40 characters, refused long before, and at once even
+  // behind an undefined one (each expansion is kept, failed or not).
+  std::string doubling = "  v40: x\n";
+  for (int i = 39; i >= 0; --i)
+    doubling += "  v" + std::to_string(i) + ": \"${v" + std::to_string(i + 1) + "}${v" + std::to_string(i + 1) + "}\"\n";
+  const Diagnostics huge = with(doubling, "${nope}${v0}");
+  EXPECT_THAT(huge.format(), HasSubstr("undefined variable '${nope}'"));
+  EXPECT_THAT(huge.format(), HasSubstr("the value expands to more than 1048576 characters"));
+  // `plugin_path:` with nothing after it names no folder.
+  EXPECT_TRUE(Check("pipeline: p\nplugin_path:\nnodes:\n  src: {type: number_source, params: {times: [0.1]}}\n").empty());
+}
+
 TEST_F(Validation, ABadSubstitutedValueSaysWhereTheValueCameFrom) {
   // Line 11: `    params: {period: "${period}"}`, where the value is used (column 22); the value
   // itself came from --set in one run and from defaults: in the other.

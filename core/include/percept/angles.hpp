@@ -18,7 +18,7 @@ inline double wrap_deg(double deg) {
 // How far counter-clockwise `to_deg` lies from `from_deg`, in [0°, 360°).
 inline double degrees_ahead(double from_deg, double to_deg) {
   const double w = std::fmod(to_deg - from_deg, 360.0);
-  return w < 0 ? w + 360.0 : w;
+  return w < 0 ? std::fmod(w + 360.0, 360.0) : w;  // a tiny negative w would round to 360 otherwise
 }
 
 }  // namespace percept
