@@ -70,6 +70,20 @@ class Validation : public ::testing::Test {
     return diag;
   }
 
+  // A source and a throttle whose period is `period` (quoted), under `defaults` (each line indented
+  // two spaces); the period is on line 10 + the number of default lines, column 22.
+  Diagnostics CheckWithDefaults(const std::string& defaults, const std::string& period) {
+    return Check("pipeline: p\ndefaults:\n" + defaults + R"yaml(nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+    params: {period: ")yaml" +
+                 period + "\"}\n");
+  }
+
   // Checks one diagnostic against the expectation, and that the formatted report shows it as
   // `file:line:column: error: message` followed by its fix.
   void ExpectDiagnostic(const Diagnostics& diag, const Diagnostic& d, const Expected& e) {
@@ -599,39 +613,17 @@ nodes:
 }
 
 TEST_F(Validation, VariablesMayChainAnyDepthButACycleIsNamedOnce) {
-  auto with_defaults = [&](const std::string& defaults) {
-    return Check("pipeline: p\ndefaults:\n" + defaults + R"yaml(nodes:
-  src:
-    type: number_source
-    params: {times: [0.1, 0.2]}
-  thin:
-    type: throttle
-    inputs: {in: src.out}
-    params: {period: "${a}"}
-)yaml");
-  };
   // Nine variables, each the next's value: a chain, not a cycle.
   std::string chain;
   for (char c = 'a'; c < 'i'; ++c) chain += std::string("  ") + c + ": ${" + static_cast<char>(c + 1) + "}\n";
-  EXPECT_TRUE(with_defaults(chain + "  i: 0.5\n").empty());
+  EXPECT_TRUE(CheckWithDefaults(chain + "  i: 0.5\n", "${a}").empty());
   // Line 12: `    params: {period: "${a}"}` (column 22), with a and b defined by each other.
-  ExpectOnly(with_defaults("  a: ${b}\n  b: \"${a}${a}\"\n"), 12, 22, {"variable 'a' refers to itself: a -> b -> a"},
+  ExpectOnly(CheckWithDefaults("  a: ${b}\n  b: \"${a}${a}\"\n", "${a}"), 12, 22, {"variable 'a' refers to itself: a -> b -> a"},
              {"give one of them a value that does not use the others"});
 }
 
 TEST_F(Validation, ACycleEnteredByTwoMembersIsNamedOnceAndDoublingVariablesAreCut) {
-  auto with = [&](const std::string& defaults, const std::string& period) {
-    return Check("pipeline: p\ndefaults:\n" + defaults + R"yaml(nodes:
-  src:
-    type: number_source
-    params: {times: [0.1, 0.2]}
-  thin:
-    type: throttle
-    inputs: {in: src.out}
-    params: {period: ")yaml" +
-                 period + "\"}\n");
-  };
-  const Diagnostics cycle = with("  a: ${b}\n  b: ${a}\n  c: ${b}\n", "${c}${a}");
+  const Diagnostics cycle = CheckWithDefaults("  a: ${b}\n  b: ${a}\n  c: ${b}\n", "${c}${a}");
   ASSERT_EQ(cycle.size(), 1u) << cycle.format();
   EXPECT_THAT(cycle.format(), HasSubstr("refers to itself: b -> a -> b"));
   // Forty variables, each twice the next: 2^40 characters, refused long before, and at once even
@@ -639,7 +631,7 @@ TEST_F(Validation, ACycleEnteredByTwoMembersIsNamedOnceAndDoublingVariablesAreCu
   std::string doubling = "  v40: x\n";
   for (int i = 39; i >= 0; --i)
     doubling += "  v" + std::to_string(i) + ": \"${v" + std::to_string(i + 1) + "}${v" + std::to_string(i + 1) + "}\"\n";
-  const Diagnostics huge = with(doubling, "${nope}${v0}");
+  const Diagnostics huge = CheckWithDefaults(doubling, "${nope}${v0}");
   EXPECT_THAT(huge.format(), HasSubstr("undefined variable '${nope}'"));
   EXPECT_THAT(huge.format(), HasSubstr("the value expands to more than 1048576 characters"));
   // `plugin_path:` with nothing after it names no folder.
