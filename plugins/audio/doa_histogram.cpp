@@ -27,7 +27,14 @@ class DoaHistogram final : public Node {
         .param(ParamSpec::integer("bins", "number of equal bins").defaults_to(18).range(1, 3600))
         .param(ParamSpec::real("min_deg", "lower edge of the first bin").defaults_to(0.0).range(-180, 360).in_unit("deg"))
         .param(ParamSpec::real("max_deg", "upper edge of the last bin (closed)").defaults_to(180.0).range(-180, 360).in_unit("deg"))
-        .param(ParamSpec::choice("weighting", {"count", "confidence"}, "what each accepted estimate adds to its bin").defaults_to("count"));
+        .param(ParamSpec::choice("weighting", {"count", "confidence"}, "what each accepted estimate adds to its bin").defaults_to("count"))
+        .param(
+            ParamSpec::real_list("observed_deg",
+                                 "[low, high]: the directions the estimator can report (a microphone pair: [0, 180]); bins wholly outside "
+                                 "are marked unobserved, so fusion reads their emptiness as no evidence; empty: the whole histogram")
+                .defaults_to(std::vector<double>{})
+                .range(-180, 360)
+                .in_unit("deg"));
   }
 
   void open(Context& ctx) override {
@@ -35,6 +42,7 @@ class DoaHistogram final : public Node {
     empty_ = AngleHistogram::uniform(ctx.param<int>("bins"), ctx.param<double>("min_deg"), ctx.param<double>("max_deg"));
     if (empty_.edges_deg.front() >= empty_.edges_deg.back()) ctx.fail("min_deg must be below max_deg");
     by_confidence_ = ctx.param<std::string>("weighting") == "confidence";
+    mark_observed(ctx);
     current_ = empty_;
     // A period's histogram is emitted when the first window of a later period arrives, up to one
     // period after the period's end.
@@ -61,6 +69,11 @@ class DoaHistogram final : public Node {
                            format_seconds(t), d->confidence));
     const int bin = current_.bin_of(d->azimuth_head_deg);
     if (bin < 0) return;
+    if (!current_.observed[static_cast<std::size_t>(bin)])
+      ctx.fail(
+          fmt::format("the direction estimate at t = {} s points to {}°, outside `observed_deg` [{}, {}]: widen `observed_deg` to "
+                      "the estimator's range",
+                      format_seconds(t), d->azimuth_head_deg, observed_low_, observed_high_));
     current_.probability[static_cast<std::size_t>(bin)] += by_confidence_ ? d->confidence : 1.0;
     seen_any_ = true;
   }
@@ -70,6 +83,24 @@ class DoaHistogram final : public Node {
   }
 
  private:
+  void mark_observed(Context& ctx) {
+    const auto range = ctx.param<std::vector<double>>("observed_deg");
+    if (range.empty()) return;
+    if (range.size() != 2 || !(range[0] < range[1]))
+      ctx.fail(fmt::format("`observed_deg` expects [low, high] with low < high, got {} value(s)", range.size()));
+    observed_low_ = range[0];
+    observed_high_ = range[1];
+    bool any = false;
+    for (int b = 0; b < empty_.bins(); ++b) {
+      const auto i = static_cast<std::size_t>(b);
+      empty_.observed[i] = empty_.edges_deg[i + 1] > observed_low_ && empty_.edges_deg[i] < observed_high_ ? 1 : 0;
+      any = any || empty_.observed[i] != 0;
+    }
+    if (!any)
+      ctx.fail(fmt::format("`observed_deg` [{}, {}] overlaps no bin of the histogram's [{}, {}]", observed_low_, observed_high_,
+                           empty_.edges_deg.front(), empty_.edges_deg.back()));
+  }
+
   void flush(Context& ctx) {
     double total = 0;
     for (double v : current_.probability) total += v;
@@ -87,6 +118,7 @@ class DoaHistogram final : public Node {
 
   PeriodClock clock_;
   bool seen_any_ = false, by_confidence_ = false;
+  double observed_low_ = 0, observed_high_ = 0;
   AngleHistogram empty_, current_;
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <random>
 #include <tuple>
 
@@ -269,6 +270,39 @@ TEST_F(AudioNodes, DoaHistogramRefusesANonFiniteConfidenceWhenWeighingByIt) {
     FAIL() << "a NaN confidence was accepted";
   } catch (const RunError& e) {
     EXPECT_THAT(e.what(), HasSubstr("needs a finite value ≥ 0"));
+  }
+}
+
+TEST_F(AudioNodes, DoaHistogramMarksOnlyTheEstimatorsRangeObserved) {
+  // A pair reports [0°, 180°]; on a full-circle histogram of 10° bins, the 18 bins behind the head
+  // can never hold a vote and must not read as evidence against a speaker there.
+  const std::map<std::string, std::string> full_circle{
+      {"bins", "36"}, {"min_deg", "-180"}, {"max_deg", "180"}, {"observed_deg", "[0, 180]"}};
+  NodeHarness h("doa_histogram", full_circle);
+  h.feed("direction", seconds_to_ns(0.1), at_deg(95));
+  h.run();
+  const AngleHistogram first = h.values<AngleHistogram>("histogram").at(0);
+  for (std::size_t b = 0; b < 36; ++b) EXPECT_EQ(first.observed[b] != 0, b >= 18) << "bin " << b;
+  EXPECT_DOUBLE_EQ(first.probability[27], 1.0);
+
+  NodeHarness behind("doa_histogram", full_circle);
+  behind.feed("direction", seconds_to_ns(0.1), at_deg(-30));
+  try {
+    behind.run();
+    FAIL() << "an estimate outside observed_deg was counted";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("outside `observed_deg` [0, 180]"));
+  }
+}
+
+TEST_F(AudioNodes, DoaHistogramRefusesAnObservedRangeOutsideItsBins) {
+  NodeHarness h("doa_histogram", {{"observed_deg", "[-90, -10]"}});
+  h.feed("direction", seconds_to_ns(0.1), at_deg(95));
+  try {
+    h.run();
+    FAIL() << "an observed range beside the histogram was accepted";
+  } catch (const RunError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("overlaps no bin of the histogram's [0, 180]"));
   }
 }
 
