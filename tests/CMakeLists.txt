@@ -35,7 +35,8 @@ percept_test(test_sdk unit
   unit/test_sync_policies.cpp)
 percept_test(test_camera_model unit
   unit/test_camera_model.cpp)
-target_link_libraries(test_camera_model PRIVATE percept::camera)
+# OpenCV's own projection is the reference for both lens models.
+target_link_libraries(test_camera_model PRIVATE percept::camera opencv_calib3d)
 percept_test(test_pipelines unit
   unit/test_validation_errors.cpp
   unit/test_variants.cpp)

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -59,6 +60,9 @@ struct TargetResult {
   double overshoot_deg = 0;       // beyond the speaker in the direction of the turn
   double peak_to_peak_deg = 0;    // of the pan, from words + 3 s to `until`
   double worst_after_3s_deg = 0;  // largest |error| from words + 3 s to `until`
+  // The rows from words + 3 s to `until`: the checks above mean nothing unless they span that window.
+  std::size_t rows_after_3s = 0;
+  double first_after_3s = NAN, last_after_3s = NAN;
 };
 
 TargetResult evaluate(const Pointing& p, const Target& target) {
@@ -75,6 +79,8 @@ TargetResult evaluate(const Pointing& p, const Target& target) {
       r.worst_after_3s_deg = std::max(r.worst_after_3s_deg, std::fabs(p.error[i]));
       lo = std::min(lo, p.pan[i]);
       hi = std::max(hi, p.pan[i]);
+      if (r.rows_after_3s++ == 0) r.first_after_3s = p.t[i];
+      r.last_after_3s = p.t[i];
     }
   }
   r.settle_s = last_bad - target.words;
@@ -137,8 +143,13 @@ class SpeakerFollowing : public SceneTest {
                 what.c_str(), r.settle_s, r.overshoot_deg, r.peak_to_peak_deg, r.worst_after_3s_deg);
   }
 
-  static void expect_followed(const std::string& what, const TargetResult& r) {
+  static void expect_followed(const std::string& what, const Target& target, const TargetResult& r) {
     report(what, r);
+    // A pointing.csv that stops early or has holes would pass every bound below vacuously.
+    ASSERT_GT(r.rows_after_3s, 0u) << what << ": no pointing row from " << target.words + 3.0 << " s on";
+    EXPECT_LE(r.first_after_3s, target.words + 3.2) << what;
+    EXPECT_GE(r.last_after_3s, target.until - 0.2) << what << ": pointing.csv ends before the speaker moves on";
+    EXPECT_TRUE(std::isfinite(r.peak_to_peak_deg)) << what;
     EXPECT_LE(r.settle_s, 3.0) << what << ": the head must point within ±10° within 3 s of the first words";
     EXPECT_LT(r.overshoot_deg, 10.0) << what;
     EXPECT_LE(r.worst_after_3s_deg, 10.0) << what << ": once there, it stays within ±10°";
@@ -148,14 +159,16 @@ class SpeakerFollowing : public SceneTest {
 TEST_F(SpeakerFollowing, StepToANewPositionWithinThreeSecondsWithoutOvershoot) {
   const Pointing p = follow("following_step", 16.5);
   ASSERT_GT(p.t.size(), 400u);
-  expect_followed("step, first position (60°)", evaluate(p, {1.5, 5.8}));
-  expect_followed("step, new position (115°)", evaluate(p, {7.5, 16.5}));
+  const Target first{1.5, 5.8}, second{7.5, 16.5};
+  expect_followed("step, first position (60°)", first, evaluate(p, first));
+  expect_followed("step, new position (115°)", second, evaluate(p, second));
 }
 
 TEST_F(SpeakerFollowing, StandingSpeakerIsReachedOnceAndTheHeadDoesNotOscillate) {
   const Pointing p = follow("following_still", 14.0);
-  const TargetResult r = evaluate(p, {1.5, 14.0});
-  expect_followed("still speaker (70°)", r);
+  const Target still{1.5, 14.0};
+  const TargetResult r = evaluate(p, still);
+  expect_followed("still speaker (70°)", still, r);
   // No oscillation: after settling the head makes at most one small correction, never a swing
   // back and forth as large as the dead band on both sides.
   EXPECT_LT(r.peak_to_peak_deg, 5.0) << "the pan wanders while the speaker stands still";
@@ -163,13 +176,19 @@ TEST_F(SpeakerFollowing, StandingSpeakerIsReachedOnceAndTheHeadDoesNotOscillate)
 
 TEST_F(SpeakerFollowing, SilentWalkerDoesNotPullTheHeadAwayFromTheTalkingSpeaker) {
   const Pointing p = follow("following_walker", 17.5);
-  const TargetResult r = evaluate(p, {1.5, 17.5});
-  expect_followed("speaker at 110° with a silent walker", r);
+  const Target talking{1.5, 17.5};
+  const TargetResult r = evaluate(p, talking);
+  expect_followed("speaker at 110° with a silent walker", talking, r);
   // While the speaker talks, every truth row once the head has arrived.
   double worst = 0;
+  std::size_t scored = 0;
   for (std::size_t i = 0; i < p.t.size(); ++i)
-    if (p.t[i] >= 4.5 && p.speaking[i] == 1.0) worst = std::max(worst, std::fabs(p.error[i]));
-  std::printf("[following] walker: worst |error| while the speaker talks after 4.5 s: %.1f°\n", worst);
+    if (p.t[i] >= 4.5 && p.speaking[i] == 1.0) {
+      worst = std::max(worst, std::fabs(p.error[i]));
+      ++scored;
+    }
+  std::printf("[following] walker: worst |error| over %zu rows while the speaker talks after 4.5 s: %.1f°\n", scored, worst);
+  ASSERT_GT(scored, 0u) << "no row has the speaker talking after 4.5 s";
   EXPECT_LE(worst, 10.0);
 }
 
@@ -191,7 +210,17 @@ TEST_F(SpeakerFollowing, SigintHoldsTheCurrentPanAndLeavesCompleteOutputs) {
             "duration=16.5", "--rate", "1", "--out", out.string().c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::seconds(6));
+  // Interrupt once the head has been turning for a while, however loaded the machine: pan.csv is
+  // stored at least once a second while the run goes on.
+  const auto latest_pan_t = [&] {
+    const std::string text = test_support::slurp(out / "pan.csv");
+    const auto end = text.rfind('\n', text.empty() ? 0 : text.size() - 1);
+    const auto start = end == std::string::npos ? std::string::npos : text.rfind('\n', end - 1);
+    if (start == std::string::npos) return -1.0;
+    const std::string row = text.substr(start + 1, end - start - 1);
+    return std::isdigit(static_cast<unsigned char>(row.empty() ? ' ' : row[0])) != 0 ? std::stod(row) : -1.0;
+  };
+  for (int waited = 0; waited < 1200 && latest_pan_t() < 3.0; ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ::kill(child, SIGINT);
   int status = 0;
   ::waitpid(child, &status, 0);
@@ -223,6 +252,7 @@ TEST_F(SpeakerFollowing, SigintHoldsTheCurrentPanAndLeavesCompleteOutputs) {
   auto pan = read_csv_columns(out / "pan.csv");
   ASSERT_FALSE(pan["t"].empty());
   const double last_t = std::stod(pan["t"].back());
+  EXPECT_GT(last_t, 3.0) << "the interrupt was sent before the head had turned";
   EXPECT_LT(last_t, 16.0) << "the interrupt came after the run ended";
   // The final command holds the last measured pan.
   auto commands = read_csv_columns(out / "commands.csv");

@@ -1,5 +1,6 @@
 // The camera model against the conventions' closed forms: θ = 90° + atan((cx − u)/fx) for a head
-// camera, the floor under a straight-down ceiling camera, and round trips through both distortions.
+// camera, the floor under a straight-down ceiling camera, both lens models against OpenCV's own
+// projection, and round trips through them.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -7,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+
+#include <opencv2/calib3d.hpp>
 
 #include "percept/camera/camera_model.hpp"
 
@@ -82,6 +85,39 @@ TEST(CameraModel, PixelsAndDirectionsRoundTripWithMountingAndDistortion) {
   auto straight = CameraModel::from_intrinsics(640, 480, 480, 470, 315, 245).with_head_mounting({0, 0, 0}, 7.0, 0.0);
   EXPECT_NEAR(straight.direction_of({315, 245}).azimuth_deg, 97.0, 1e-9);
   EXPECT_FALSE(straight.pixel_of({270.0, 0.0}).has_value()) << "a direction behind the head has no pixel";
+}
+
+// A round trip cannot catch a wrong lens formula (the inverse reuses it), so the forward map is
+// checked against OpenCV's projection of the same rays with the same K and D.
+TEST(CameraModel, BothLensModelsProjectAsOpenCvDoes) {
+  const double fx = 480, fy = 470, cx = 315, cy = 245;
+  const cv::Matx33d k(fx, 0, cx, 0, fy, cy, 0, 0, 1);
+  std::vector<cv::Point3d> rays;
+  for (double x = -0.6; x <= 0.61; x += 0.15)
+    for (double y = -0.45; y <= 0.46; y += 0.15) rays.emplace_back(x, y, 1.0);
+  const cv::Vec3d no_rotation(0, 0, 0), no_translation(0, 0, 0);
+
+  const std::vector<double> radial_tangential{-0.2, 0.05, 0.001, -0.0005, 0.01};
+  auto pinhole =
+      CameraModel::from_intrinsics(640, 480, fx, fy, cx, cy).with_distortion(LensDistortion::kRadialTangential, radial_tangential);
+  std::vector<cv::Point2d> expected;
+  cv::projectPoints(rays, no_rotation, no_translation, k, radial_tangential, expected);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const PixelPoint p = pinhole.pixel_of_normalized({rays[i].x, rays[i].y});
+    EXPECT_NEAR(p.u, expected[i].x, 1e-9) << "ray (" << rays[i].x << ", " << rays[i].y << ")";
+    EXPECT_NEAR(p.v, expected[i].y, 1e-9) << "ray (" << rays[i].x << ", " << rays[i].y << ")";
+  }
+
+  const std::vector<double> fisheye{0.05, -0.01, 0.002, -0.0004};
+  auto wide =
+      CameraModel::from_intrinsics(640, 480, fx, fy, cx, cy, CameraMounting::kCeiling).with_distortion(LensDistortion::kFisheye, fisheye);
+  std::vector<cv::Point2d> expected_fisheye;
+  cv::fisheye::projectPoints(rays, expected_fisheye, no_rotation, no_translation, k, fisheye);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const PixelPoint p = wide.pixel_of_normalized({rays[i].x, rays[i].y});
+    EXPECT_NEAR(p.u, expected_fisheye[i].x, 1e-9) << "ray (" << rays[i].x << ", " << rays[i].y << ")";
+    EXPECT_NEAR(p.v, expected_fisheye[i].y, 1e-9) << "ray (" << rays[i].x << ", " << rays[i].y << ")";
+  }
 }
 
 TEST(CameraModel, PointsProjectFromTheMountingPosition) {
