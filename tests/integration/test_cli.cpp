@@ -4,16 +4,19 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -415,6 +418,114 @@ nodes:
     const std::string all = up_to_failure + "0.45,4\n0.55,5\n0.65,6\n0.75,7\n";
     EXPECT_TRUE(rows.starts_with(up_to_failure) && all.starts_with(rows) && rows.back() == '\n') << threads << " threads:\n" << rows;
   }
+}
+
+TEST_F(Cli, ANodeThatFailsInOpenIsNamedAndNothingRuns) {
+  const fs::path p = Write("broken_device.yaml", R"yaml(pipeline: broken_device
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1, 0.2]}
+  csv:
+    type: csv_sink
+    inputs: {in: src.out}
+    params: {path: "${out}/numbers.csv"}
+  device:
+    type: fail_at
+    inputs: {in: src.out}
+    params: {in_open: true}
+  device_csv:
+    type: csv_sink
+    inputs: {in: device.out}
+    params: {path: "${out}/device.csv"}
+)yaml");
+  const Result r = Percept("run '" + p.string() + "' --quiet --out '" + (dir_ / "out").string() + "'",
+                           std::string("PERCEPT_PLUGIN_PATH='") + PERCEPT_TEST_PLUGIN_DIR + "'");
+  EXPECT_EQ(r.code, 1) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("broken_device.yaml:10:3: node 'device' (fail_at) failed in open(): the device is not there")) << Show(r);
+  // No packet ran, so no sink holds a row (csv_sink writes its header with its first row).
+  for (const char* name : {"numbers.csv", "device.csv"}) {
+    if (fs::exists(dir_ / "out" / name)) {
+      EXPECT_EQ(Slurp(dir_ / "out" / name), "") << name;
+    }
+  }
+  EXPECT_THAT(Slurp(dir_ / "out/summary.json"), HasSubstr(R"("failed": true)"));
+}
+
+// A run on files paced at real time, as a child process the test can signal, so that a signal lands
+// while it is running: numbers once every 0.1 s for a minute, into numbers.csv, through `middle`.
+class CliSignals : public Cli {
+ protected:
+  pid_t Start(const std::string& middle) {
+    std::string times;
+    for (int k = 1; k <= 600; ++k) times += (k > 1 ? ", " : "") + std::to_string(0.1 * k);
+    const fs::path p =
+        Write("minute.yaml", "pipeline: minute\nnodes:\n  src:\n    type: number_source\n    params: {times: [" + times + "]}\n" + middle +
+                                 "  csv:\n    type: csv_sink\n    inputs: {in: last.out}\n"
+                                 "    params: {path: \"${out}/numbers.csv\"}\n");
+    const std::vector<std::string> args{PERCEPT_CLI, "run", p.string(), "--rate", "1", "--out", (dir_ / "out").string()};
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const std::string log = (dir_ / "run.log").string();
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::setenv("PERCEPT_PLUGIN_PATH", PERCEPT_TEST_PLUGIN_DIR, 1);
+      std::freopen(log.c_str(), "w", stdout);
+      std::freopen(log.c_str(), "a", stderr);
+      ::execv(PERCEPT_CLI, argv.data());
+      std::_Exit(127);
+    }
+    // numbers.csv is stored at least once a second while the run goes on: wait for a few rows.
+    for (int waited = 0; waited < 600 && Lines(Slurp(dir_ / "out/numbers.csv")).size() < 4; ++waited)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return child;
+  }
+  // The child's exit code, or -1 (after killing it) when it has not ended within `seconds`.
+  static int Wait(pid_t child, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    int status = 0;
+    while (::waitpid(child, &status, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        ::kill(child, SIGKILL);
+        ::waitpid(child, &status, 0);
+        return -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  // Every row of numbers.csv is whole and they count 1, 2, 3, ... without a gap: nothing was lost.
+  void ExpectCompleteRows(std::size_t fewer_than) {
+    const std::string text = Slurp(dir_ / "out/numbers.csv");
+    const auto lines = Lines(text);
+    ASSERT_GE(lines.size(), 4u) << text;
+    EXPECT_EQ(lines[0], "t,value");
+    EXPECT_EQ(text.back(), '\n');
+    for (std::size_t i = 1; i < lines.size(); ++i) ASSERT_EQ(Split(lines[i], ',').at(1), std::to_string(i)) << lines[i];
+    EXPECT_LT(lines.size(), fewer_than) << "the run was not cut short";
+  }
+};
+
+TEST_F(CliSignals, SigtermStopsARunOnFilesWithCompleteOutputsAndExitCode130) {
+  const pid_t child = Start("  last:\n    type: tee\n    inputs: {in: src.out}\n");
+  ::kill(child, SIGTERM);
+  EXPECT_EQ(Wait(child, 30), 130) << Slurp(dir_ / "run.log");
+  EXPECT_THAT(Slurp(dir_ / "run.log"), HasSubstr("(interrupted)"));
+  ExpectCompleteRows(601);
+  EXPECT_THAT(Slurp(dir_ / "out/summary.json"), HasSubstr(R"("interrupted": true)"));
+}
+
+TEST_F(CliSignals, ASecondSignalMoreThanASecondLaterAbortsAtOnce) {
+  // `last` takes a minute to close, so the first signal's orderly stop would take that long.
+  const pid_t child = Start("  last:\n    type: slow_close\n    inputs: {in: src.out}\n    params: {close_seconds: 60}\n");
+  ::kill(child, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(child, SIGINT);
+  EXPECT_EQ(Wait(child, 20), 130) << "the second signal did not end the run\n" << Slurp(dir_ / "run.log");
+  EXPECT_THAT(Slurp(dir_ / "run.log"), HasSubstr("a second Ctrl-C aborts at once"));
+  // What was stored before the abort is whole rows.
+  ExpectCompleteRows(601);
 }
 
 TEST_F(Cli, PluginPathInPipelineFileLoadsTestPlugins) {

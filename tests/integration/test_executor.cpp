@@ -338,7 +338,32 @@ nodes:
   ASSERT_GE(lines.size(), 2u);
   EXPECT_LT(lines.size(), 3600u * 100u) << "an hour of 10-ms frames cannot have been written in 100 ms";
   EXPECT_EQ(read_file(out / "frames.csv").back(), '\n');
-  EXPECT_EQ(summary.nodes[1].packets_in, static_cast<std::int64_t>(lines.size() - 1)) << "every emitted frame reached the sink";
+  EXPECT_EQ(summary.nodes[1].packets_in, static_cast<std::int64_t>(lines.size() - 1)) << "the sink wrote every frame it took";
+  EXPECT_EQ(summary.nodes[0].packets_out, summary.nodes[1].packets_in) << "every frame the source emitted reached the sink";
+}
+
+TEST(Executor, StopRequestDrainsThePacketsStillQueuedInFrontOfASlowNode) {
+  // jitter pauses up to 2 ms per packet while the source emits 1-ms frames as fast as it can, so a
+  // queue stands in front of it when the stop comes; draining means that queue is processed, not dropped.
+  auto out = fresh_temp_dir("stop_queue");
+  std::string ticks;
+  for (int k = 0; k < 20000; ++k) ticks += (k > 0 ? ", " : "") + std::to_string(0.001 * k);
+  RunSummary summary = run_and_stop(R"(
+pipeline: long
+nodes:
+  src: {type: number_source, params: {times: [)" +
+                                        ticks + R"(]}}
+  slow: {type: jitter, inputs: {in: src.out}, params: {max_pause_us: 2000}}
+  sink: {type: csv_sink, inputs: {in: slow.out}, params: {path: "${out}/numbers.csv"}}
+)",
+                                    out, std::chrono::milliseconds(200));
+  EXPECT_TRUE(summary.interrupted);
+  ASSERT_EQ(summary.nodes.size(), 3u);
+  EXPECT_GT(summary.nodes[0].packets_out, 0);
+  EXPECT_LT(summary.nodes[0].packets_out, 20000) << "the source was stopped";
+  EXPECT_EQ(summary.nodes[1].packets_in, summary.nodes[0].packets_out) << "jitter processed every queued number";
+  EXPECT_EQ(summary.nodes[2].packets_in, summary.nodes[0].packets_out);
+  EXPECT_EQ(read_lines(out / "numbers.csv").size(), static_cast<std::size_t>(summary.nodes[0].packets_out) + 1);
 }
 
 TEST(Executor, AStopRequestStillStopsARunWhoseOtherStreamsRunOnAfterAFailureInClose) {

@@ -153,7 +153,8 @@ class Follower final : public Node {
 };
 PERCEPT_REGISTER_NODE(Follower);
 
-// Throws on its `fail_at`-th packet (1-based), passing the earlier ones through.
+// Throws on its `fail_at`-th packet (1-based), passing the earlier ones through; or, with
+// `in_open`, in open(), before any packet.
 class FailAt final : public Node {
  public:
   static constexpr Input<Number> kIn{"in", "numbers"};
@@ -162,9 +163,13 @@ class FailAt final : public Node {
     return NodeContract("fail_at", "fails on a chosen packet")
         .input(kIn)
         .output(kOut)
-        .param(ParamSpec::integer("fail_at", "which packet fails").defaults_to(3).at_least(1));
+        .param(ParamSpec::integer("fail_at", "which packet fails").defaults_to(3).at_least(1))
+        .param(ParamSpec::boolean("in_open", "fail in open() instead").defaults_to(false));
   }
-  void open(Context& ctx) override { fail_at_ = ctx.param<int>("fail_at"); }
+  void open(Context& ctx) override {
+    if (ctx.param<bool>("in_open")) ctx.fail("the device is not there");
+    fail_at_ = ctx.param<int>("fail_at");
+  }
   void process(Context& ctx) override {
     if (++seen_ == fail_at_) ctx.fail(fmt::format("packet {} is poisoned", seen_));
     ctx.emit(kOut, ctx.input(kIn));
@@ -220,6 +225,26 @@ class Total final : public Node {
   bool seen_ = false;
 };
 PERCEPT_REGISTER_NODE(Total);
+
+// Passes numbers through and takes `close_seconds` to close, like a device that is slow to let go.
+class SlowClose final : public Node {
+ public:
+  static constexpr Input<Number> kIn{"in", "numbers"};
+  static constexpr Output<Number> kOut{"out", "the same numbers"};
+  static NodeContract contract() {
+    return NodeContract("slow_close", "passes numbers through; close() takes a while")
+        .input(kIn)
+        .output(kOut)
+        .param(ParamSpec::real("close_seconds", "how long close() takes").defaults_to(30.0).at_least(0).in_unit("s"));
+  }
+  void open(Context& ctx) override { close_seconds_ = ctx.param<double>("close_seconds"); }
+  void process(Context& ctx) override { ctx.emit(kOut, ctx.input(kIn)); }
+  void close(Context&) override { std::this_thread::sleep_for(std::chrono::duration<double>(close_seconds_)); }
+
+ private:
+  double close_seconds_ = 0;
+};
+PERCEPT_REGISTER_NODE(SlowClose);
 
 }  // namespace percept::testing
 
