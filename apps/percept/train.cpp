@@ -40,6 +40,11 @@ std::optional<std::vector<std::filesystem::path>> dataset_recordings(const std::
   std::vector<std::filesystem::path> skipped;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (!entry.is_directory()) continue;
+    if (entry.path().filename().string().starts_with(".")) {
+      // `.name.part`: what an interrupted `percept simulate` left of a recording.
+      fmt::print(stderr, "warning: skipping the hidden folder '{}' (an unfinished simulation leaves one)\n", entry.path().string());
+      continue;
+    }
     // truth.csv: a speaker recording; gt.txt: a ceiling (tracking) recording (conventions.md).
     if (std::filesystem::exists(entry.path() / "truth.csv") || std::filesystem::exists(entry.path() / "gt.txt"))
       out.push_back(entry.path());

@@ -30,7 +30,9 @@ class SimHeadCamera final : public Node {
         .param(ParamSpec::integer("seed", "random seed of the appearance and sensor noise; -1: the scene's own `seed`")
                    .defaults_to(-1)
                    .at_least(-1))
-        .param(ParamSpec::real("pan", "head pan, positive to the left, added to the scene's `head.pan`")
+        .param(ParamSpec::real("pan",
+                               "head pan offset, positive to the left, added to the scene's `head.pan`, or with `head_pan` connected to "
+                               "that absolute pan (start sim_head's `initial_pan` at the scene's `head.pan`)")
                    .defaults_to(0.0)
                    .range(-180.0, 180.0)
                    .in_unit("deg"))
@@ -45,7 +47,8 @@ class SimHeadCamera final : public Node {
         ctx.fail(fmt::format("the scene '{}' has no `camera`; add `camera: {{image_size: [640, 480], fps: 30}}`", path));
       const auto seed = ctx.param<std::int64_t>("seed");
       renderer_.emplace(s, seed < 0 ? s.seed : static_cast<std::uint64_t>(seed));
-      pan_ = s.head.pan_deg + ctx.param<double>("pan");
+      scene_pan_ = s.head.pan_deg;
+      pan_offset_ = ctx.param<double>("pan");
       double duration = ctx.param<double>("duration");
       if (duration <= 0) duration = s.duration ? *s.duration : scene::simulate(s, s.seed).duration;
       frames_ = renderer_->frame_count(duration);
@@ -54,7 +57,9 @@ class SimHeadCamera final : public Node {
 
   void process(Context& ctx) override {
     if (next_ >= frames_) return ctx.stop();
-    scene::HeadFrame f = renderer_->render(next_, pan_ + ctx.require(kPan).pan_deg);
+    // The head's pan as the rest of the graph knows it: sim_head reports the joint's absolute pan.
+    const double pan = ctx.connected(kPan.name) ? ctx.require(kPan).pan_deg : scene_pan_;
+    scene::HeadFrame f = renderer_->render(next_, pan_offset_ + pan);
     Image image;
     image.capture_time = renderer_->frame_time(next_);
     image.camera_id = "head";
@@ -66,7 +71,7 @@ class SimHeadCamera final : public Node {
 
  private:
   std::optional<scene::HeadCameraRenderer> renderer_;
-  double pan_ = 0;
+  double scene_pan_ = 0, pan_offset_ = 0;
   std::int64_t next_ = 0, frames_ = 0;
 };
 

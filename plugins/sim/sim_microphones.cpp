@@ -66,7 +66,9 @@ class SimMicrophones final : public Node {
         .param(ParamSpec::integer("seed", "random seed of the noise; -1: the scene's own `seed`").defaults_to(-1).at_least(-1))
         .param(ParamSpec::integer("window", "samples per frame").defaults_to(1024).range(1, 1 << 22))
         .param(ParamSpec::integer("hop", "samples between frame starts; 0: the window").defaults_to(512).range(0, 1 << 22))
-        .param(ParamSpec::real("pan", "head pan, positive to the left, added to the scene's `head.pan` (and to `head_pan`)")
+        .param(ParamSpec::real("pan",
+                               "head pan offset, positive to the left, added to the scene's `head.pan`, or with `head_pan` connected to "
+                               "that absolute pan (start sim_head's `initial_pan` at the scene's `head.pan`)")
                    .defaults_to(0.0)
                    .range(-180.0, 180.0)
                    .in_unit("deg"));
@@ -99,7 +101,9 @@ class SimMicrophones final : public Node {
     f.first_sample = next_first_;
     f.channel_names = names_;
     f.samples.resize(window * sim_.audio.size());
-    if (!people_.empty()) render_following(first + window, pan_offset_ + ctx.require(kPan).pan_deg);
+    // The head's pan as the rest of the graph knows it: sim_head reports the joint's absolute pan.
+    const double pan = ctx.connected(kPan.name) ? ctx.require(kPan).pan_deg : scene_.head.pan_deg;
+    if (!people_.empty()) render_following(first + window, pan_offset_ + pan);
     for (std::size_t c = 0; c < sim_.audio.size(); ++c)
       for (std::size_t i = 0; i < window; ++i) f.samples[c * window + i] = sample(c, first + i);
     const Timestamp t = sample_time(next_first_, sim_.sample_rate);
@@ -139,11 +143,10 @@ class SimMicrophones final : public Node {
     }
   }
 
-  // Renders every person up to sample `n` with the microphones at `pan` (deg, on the body) from the
-  // first anchor not rendered yet on.
+  // Renders every person up to sample `n` with the microphones at the absolute `pan` (deg, on the
+  // body) from the first anchor not rendered yet on.
   void render_following(std::size_t n, double pan) {
-    const scene::HeadPose& still = scene_.head;
-    const scene::HeadPose turned = still.panned(still.pan_deg + pan);
+    const scene::HeadPose turned = scene_.head.panned(pan);
     std::vector<acoustics::Vec3> turned_mics;
     for (const auto& p : scene_.microphones.positions) turned_mics.push_back(turned.to_room(p));
     for (auto& person : people_) {

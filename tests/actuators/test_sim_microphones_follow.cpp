@@ -26,7 +26,7 @@ class SimMicrophonesFollow : public SceneTest {
  protected:
   static void SetUpTestSuite() { setenv("PERCEPT_PLUGIN_PATH", PERCEPT_PLUGIN_DIR, 1); }
 
-  fs::path scene() {
+  fs::path scene(const std::string& head = "{position: [2.5, 1.5, 1.2], yaw: 0}") {
     std::mt19937 rng(5);
     std::normal_distribution<float> g(0.0f, 0.2f);
     std::vector<float> x(static_cast<std::size_t>(1.5 * kRate));
@@ -36,7 +36,7 @@ class SimMicrophonesFollow : public SceneTest {
 seed: 3
 duration: 3.0
 room: {size: [5, 4, 3], t60: 0.2}
-head: {position: [2.5, 1.5, 1.2], yaw: 0}
+head: )yaml" + head + R"yaml(
 people:
   - {name: s, position: {azimuth: 60, distance: 1.5}, utterances: [{start: 1.2, file: voice.wav}]}
 noise:
@@ -85,6 +85,23 @@ TEST_F(SimMicrophonesFollow, ConnectedButStillHeadEmitsExactlyTheSimulatedSample
   h.run();
   const auto ch = frames_to_channels(h);
   ASSERT_EQ(ch[0].size(), file.channels[0].size() / 512 * 512);
+  for (std::size_t c = 0; c < 2; ++c)
+    for (std::size_t i = 0; i < ch[c].size(); ++i) ASSERT_EQ(ch[c][i], file.channels[c][i]) << "channel " << c << ", sample " << i;
+}
+
+TEST_F(SimMicrophonesFollow, HeadPanIsTheAbsolutePanSimHeadReportsNotAnOffsetToTheScenes) {
+  // The scene starts the head at 30°; a head_pan of 30° (what sim_head with `initial_pan: 30`
+  // reports) is the same still head, so the samples are the recording's.
+  const fs::path s = scene("{position: [2.5, 1.5, 1.2], yaw: 0, pan: 30}");
+  const auto r = percept("simulate '" + s.string() + "' --out '" + (dir_ / "rec").string() + "'");
+  ASSERT_EQ(r.code, 0) << show(r);
+  const MultiAudio file = read_channels(dir_ / "rec" / "audio.wav");
+  NodeHarness h("sim_microphones", {{"scene", s.string()}, {"window", "512"}, {"hop", "512"}});
+  h.back_edge("head_pan");
+  h.feed("head_pan", 0, HeadCommand{30.0, 0.0, 90.0});
+  h.run();
+  const auto ch = frames_to_channels(h);
+  ASSERT_FALSE(ch[0].empty());
   for (std::size_t c = 0; c < 2; ++c)
     for (std::size_t i = 0; i < ch[c].size(); ++i) ASSERT_EQ(ch[c][i], file.channels[c][i]) << "channel " << c << ", sample " << i;
 }

@@ -301,5 +301,87 @@ light_switches: [{t: 1, lighting: night}]
   EXPECT_EQ(c.light_switches[0].lighting.preset, "night");
 }
 
+TEST_F(SceneParser, WallsThatBarelyAbsorbAreRefusedLikeAT60BeyondFiveSeconds) {
+  // 1% absorption in a 6 × 5 × 3 m room reverberates for over 10 s (image lattice), beyond `t60`'s 5 s.
+  expect_only(check(R"yaml(scene: s
+room: {size: [6, 5, 3], absorption: 0.01}
+head: {position: [3, 2, 1.2]}
+)yaml"),
+              2, 37, {"these walls give a T60 of", "at most 5 s"});
+  expect_only(check(R"yaml(scene: s
+room: {size: [6, 5, 3], absorption: {x0: 0, x1: 0, y0: 0.3, y1: 0.3, floor: 0.3, ceiling: 0.3}}
+head: {position: [3, 2, 1.2]}
+)yaml"),
+              2, 37, {"never let the sound die away"});
+}
+
+TEST_F(SceneParser, ASpeedOfSoundOutsideAirsIsRefused) {
+  expect_only(check(R"yaml(scene: s
+room: {size: [6, 5, 3], t60: 0.4}
+head: {position: [3, 2, 1.2]}
+speed_of_sound: 0.01
+)yaml"),
+              4, 17, {"the speed of sound must be within 290-390 m/s"});
+}
+
+TEST_F(SceneParser, AnUtteranceBeyondTheLongestSceneOrShorterThanAFrameIsRefused) {
+  expect_only(check(R"yaml(scene: s
+room: {size: [6, 5, 3], t60: 0.4}
+head: {position: [3, 2, 1.2]}
+people:
+  - name: a
+    target: true
+    position: {azimuth: 90, distance: 1.5}
+    utterances:
+      - {start: 20000, file: x.wav}
+)yaml"),
+              9, 17, {"starts at 20000 s; a scene lasts at most 3600 s"});
+  expect_only(check(R"yaml(scene: s
+room: {size: [6, 5, 3], t60: 0.4}
+head: {position: [3, 2, 1.2]}
+people:
+  - name: a
+    target: true
+    position: {azimuth: 90, distance: 1.5}
+    utterances:
+      - {start: 1.5, duration: 0.001, file: x.wav}
+)yaml"),
+              9, 32, {"an utterance must last at least 0.01 s"});
+}
+
+TEST_F(SceneParser, AnEmptyBabbleFileIsAnErrorNotADroppedTalker) {
+  expect_only(check(R"yaml(scene: s
+room: {size: [6, 5, 3], t60: 0.4}
+head: {position: [3, 2, 1.2]}
+noise:
+  - {type: babble, level_db: -30, files: [""]}
+)yaml"),
+              5, 43, {"a speech recording is an empty path"});
+}
+
+TEST_F(SceneParser, UtterancesInASceneWithoutMicrophonesAreRefusedInAnyForm) {
+  expect_only(check(R"yaml(scene: s
+duration: 5
+room: {size: [6, 5, 3]}
+ceiling_camera: {image_size: [320, 240], fps: 10, height: 2.8, position: [3, 2], horizontal_fov: 100}
+people:
+  - name: p
+    trajectory: [{t: 0, position: [1, 2]}]
+    utterances: hello
+)yaml"),
+              8, 17, {"nobody hears an utterance"});
+}
+
+TEST_F(SceneParser, ABackgroundFileThatIsNoImageIsRefusedAtItsKey) {
+  write("notimage.png", "this is text\n");
+  expect_only(check(R"yaml(scene: s
+room: {size: [6, 5, 3], t60: 0.4}
+head: {position: [3, 2, 1.2]}
+camera: {image_size: [640, 480], fps: 30}
+background: notimage.png
+)yaml"),
+              5, 13, {"is not an image OpenCV can read"});
+}
+
 }  // namespace
 }  // namespace percept::scene

@@ -5,6 +5,7 @@
 // seed gives the same bytes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <complex>
@@ -322,6 +323,59 @@ people:
   EXPECT_THAT(text, HasSubstr("distance: 0.135"));
   EXPECT_THAT(text, HasSubstr("{channel: 0, name: left, position: [-0.0675, 0, 0], room_position: [2.5, 1.9325, 1.2]}"));
   EXPECT_THAT(text, HasSubstr("{channel: 1, name: right, position: [0.0675, 0, 0], room_position: [2.5, 2.0675, 1.2]}"));
+}
+
+TEST_F(Simulate, MicrophoneNamesThatAreNoPlainYamlAreQuotedInMicrophonesYaml) {
+  write_noise_voice(dir_ / "voice.wav", 1.0, 6);
+  const fs::path scene = write("names.yaml", R"yaml(scene: names
+room: {size: [5, 4, 3], t60: 0}
+head: {position: [2.5, 2, 1.2]}
+microphones: {positions: [[-0.07, 0, 0], [0.07, 0, 0]], names: ["left, front}", "right: x"]}
+people:
+  - {name: s, position: {azimuth: 30, distance: 1.2}, utterances: [{start: 1.1, file: voice.wav}]}
+)yaml");
+  ASSERT_EQ(simulate(scene, dir_ / "out").code, 0);
+  const YAML::Node mics = YAML::LoadFile((dir_ / "out" / "microphones.yaml").string())["microphones"];
+  ASSERT_EQ(mics.size(), 2u);
+  EXPECT_EQ(mics[0]["name"].as<std::string>(), "left, front}");
+  EXPECT_EQ(mics[1]["name"].as<std::string>(), "right: x");
+}
+
+TEST_F(Simulate, ASceneSimulatedOverAnEarlierRecordingReplacesItAndAFailureLeavesNothing) {
+  write_noise_voice(dir_ / "voice.wav", 1.0, 6);
+  const fs::path out = dir_ / "rec";
+  const fs::path with_camera = write("camera.yaml", R"yaml(scene: camera
+duration: 2.5
+room: {size: [5, 4, 3], t60: 0}
+head: {position: [2.5, 2, 1.2]}
+camera: {image_size: [160, 120], fps: 10}
+people:
+  - {name: s, position: {azimuth: 100, distance: 1.2}, utterances: [{start: 1.1, file: voice.wav}]}
+)yaml");
+  ASSERT_EQ(simulate(with_camera, out).code, 0);
+  ASSERT_TRUE(fs::exists(out / "video.avi") && fs::exists(out / "faces.csv"));
+  const fs::path audio_only = write("audio.yaml", R"yaml(scene: audio
+room: {size: [5, 4, 3], t60: 0}
+head: {position: [2.5, 2, 1.2]}
+people:
+  - {name: s, position: {azimuth: 30, distance: 1.2}, utterances: [{start: 1.1, file: voice.wav}]}
+)yaml");
+  write(out.filename().string() + "/notes.txt", "mine\n");
+  const CliResult r = simulate(audio_only, out);
+  ASSERT_EQ(r.code, 0) << show(r);
+  for (const char* stale : {"video.avi", "faces.csv", "head_camera.yaml"})
+    EXPECT_FALSE(fs::exists(out / stale)) << stale << " of the earlier scene would pass for this one's";
+  EXPECT_TRUE(fs::exists(out / "audio.wav"));
+  EXPECT_EQ(slurp(out / "notes.txt"), "mine\n") << "a file the simulator never writes is not its to remove";
+
+  // A simulation that fails after it has written its files (here: they cannot be moved in, as the
+  // output is a file) leaves no staging folder beside it for `percept train` to find.
+  write("a_file", "not a folder\n");
+  const CliResult failed = simulate(audio_only, dir_ / "a_file");
+  EXPECT_EQ(failed.code, 1) << show(failed);
+  EXPECT_THAT(failed.err, HasSubstr("cannot create the output folder")) << show(failed);
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_FALSE(entry.path().filename().string().ends_with(".part")) << entry.path() << " was left behind";
 }
 
 }  // namespace

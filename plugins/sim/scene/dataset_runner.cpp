@@ -8,6 +8,7 @@
 #include <fstream>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -20,8 +21,38 @@ std::string path_from_to(const std::filesystem::path& target, const std::filesys
   return fs::weakly_canonical(fs::absolute(target)).lexically_relative(fs::weakly_canonical(fs::absolute(dir))).generic_string();
 }
 
+namespace {
+
+// A data set made again into the same folder (the full one after --quick, or one with fewer
+// recordings) must not keep the earlier one's recordings: `percept train` and `compare` take every
+// recording folder of a split. Only folders the simulator made (with conditions.json) are removed.
+void remove_recordings_not_planned(const std::vector<PlannedRecording>& plan) {
+  namespace fs = std::filesystem;
+  std::set<fs::path> planned, splits;
+  for (const auto& p : plan) {
+    const fs::path dir = fs::absolute(p.dir).lexically_normal();
+    planned.insert(dir);
+    splits.insert(dir.parent_path());
+  }
+  for (const auto& split : splits) {
+    std::error_code ec;
+    if (!fs::is_directory(split, ec)) continue;
+    std::vector<fs::path> stale;
+    for (const auto& entry : fs::directory_iterator(split))
+      if (entry.is_directory() && !planned.contains(entry.path().lexically_normal()) && fs::exists(entry.path() / "conditions.json"))
+        stale.push_back(entry.path());
+    for (const auto& dir : stale) {
+      fs::remove_all(dir, ec);
+      if (ec) throw std::runtime_error(fmt::format("cannot remove the earlier data set's recording '{}': {}", dir.string(), ec.message()));
+    }
+  }
+}
+
+}  // namespace
+
 void simulate_planned(const std::vector<PlannedRecording>& plan, int jobs,
                       const std::function<void(std::size_t done, std::size_t total)>& progress) {
+  remove_recordings_not_planned(plan);
   for (const auto& p : plan) {
     std::error_code ec;
     std::filesystem::create_directories(p.dir, ec);

@@ -223,8 +223,7 @@ HeadFrame HeadCameraRenderer::geometry(std::int64_t k, double pan_deg) const {
     face.y = cy0;
     face.w = std::max(0.0, cx1 - cx0);
     face.h = std::max(0.0, cy1 - cy0);
-    for (const auto& o : scene_.visuals.occluders)
-      if (o.person == person.name) face.occluded = o.fraction;
+    face.covered.assign(scene_.visuals.occluders.size(), 0.0);  // measured as each is drawn
     f.target_in_view = f.target_in_view || face.target;
     f.faces.push_back(face);
   }
@@ -408,7 +407,7 @@ void HeadCameraRenderer::draw_occluder(cv::Mat& img, const Placed& p, RenderedFa
     const cv::Rect box(static_cast<int>(std::lround(face.x)), static_cast<int>(std::lround(face.y)), static_cast<int>(std::lround(face.w)),
                        static_cast<int>(std::lround(face.h)));
     const double area = static_cast<double>(box.area());
-    face.occluded = area > 0 ? static_cast<double>((box & roi).area()) / area : 0.0;
+    face.covered[k] = area > 0 ? static_cast<double>((box & roi).area()) / area : 0.0;
   }
 }
 

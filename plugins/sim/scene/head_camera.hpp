@@ -37,7 +37,7 @@ struct RenderedFace {
   bool target = false;
   double x = 0, y = 0, w = 0, h = 0;  // the face box in the frame (clipped to it), pixels
   double u = 0, v = 0;                // where the face centre projects
-  double occluded = 0;                // fraction of the box an occluder covers
+  std::vector<double> covered;        // per occluder of the scene: the fraction of the box it covers
 };
 
 struct HeadFrame {

@@ -52,7 +52,7 @@ VideoReport write_head_video(const Scene& scene, std::uint64_t seed, double dura
     for (std::size_t o = 0; o < scene.visuals.occluders.size(); ++o)
       for (const auto& face : f.faces)
         if (face.person == scene.visuals.occluders[o].person) {
-          occluded[o] += face.occluded;
+          occluded[o] += face.covered.at(o);
           ++occluded_frames[o];
         }
   }

@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
 
 #include "acoustics/renderer.hpp"
+#include "percept/text_quoting.hpp"
 #include "scene/audio_file.hpp"
 #include "scene/ceiling_video.hpp"
 #include "scene/json_writer.hpp"
@@ -39,6 +41,15 @@ std::string yaml_number(double v) {
   const double x = std::fabs(v) < 5e-10 ? 0.0 : v;
   return fmt::format("{}", std::round(x * 1e9) / 1e9);
 }
+// A name as a YAML scalar: plain when that reads back as the same text, else double-quoted (a JSON
+// string is a valid YAML one), so that "left, front}" or "right: x" cannot break the file.
+std::string yaml_text(const std::string& name) {
+  const bool plain = !name.empty() && name.front() != '-' && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.';
+  });
+  return plain ? name : json_quote(name);
+}
+
 std::string yaml_vec(const Vec3& v) { return fmt::format("[{}, {}, {}]", yaml_number(v.x), yaml_number(v.y), yaml_number(v.z)); }
 
 enum class LightingView { kHead, kCeiling };
@@ -207,8 +218,8 @@ std::string microphones_yaml(const Scene& scene, const Simulation& sim) {
                      yaml_number(scene.head.pan_deg));
   out += "microphones:\n";
   for (std::size_t i = 0; i < m.positions.size(); ++i)
-    out += fmt::format("  - {{channel: {}, name: {}, position: {}, room_position: {}}}\n", i, m.names[i], yaml_vec(m.positions[i]),
-                       yaml_vec(sim.microphones[i]));
+    out += fmt::format("  - {{channel: {}, name: {}, position: {}, room_position: {}}}\n", i, yaml_text(m.names[i]),
+                       yaml_vec(m.positions[i]), yaml_vec(sim.microphones[i]));
   return out;
 }
 
@@ -305,10 +316,22 @@ fs::path staging_folder_of(const fs::path& dir) {
   return d.parent_path() / ("." + d.filename().string() + ".part");
 }
 
+// Every file a recording may hold (conventions.md, "Recording folders"). A scene simulated into a
+// folder that holds an earlier recording replaces it: the earlier one's files that the new scene
+// does not write (its video, when the new scene has no camera) would otherwise pass for the new one's.
+constexpr const char* kRecordingFiles[] = {"audio.wav",          "microphones.yaml", "truth.csv",           "video.avi", "faces.csv",
+                                           "head_camera.yaml",   "ceiling.avi",      "ceiling_camera.yaml", "gt.txt",    "robot_pose.csv",
+                                           "robot_commands.csv", "conditions.json",  "scene.yaml"};
+
 void move_files_into(const fs::path& from, const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(fmt::format("cannot create the output folder '{}': {}", dir.string(), ec.message()));
+  for (const char* name : kRecordingFiles)
+    if (!fs::exists(from / name)) {
+      fs::remove(dir / name, ec);
+      if (ec) throw std::runtime_error(fmt::format("cannot remove '{}' of the earlier recording: {}", (dir / name).string(), ec.message()));
+    }
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(from)) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
@@ -319,10 +342,28 @@ void move_files_into(const fs::path& from, const fs::path& dir) {
   fs::remove(from, ec);
 }
 
+// Removes the staging folder unless the recording was moved out of it: a failed simulation leaves
+// nothing behind (an interrupted one leaves a hidden folder, which `percept train` and `compare` skip).
+class StagingFolder {
+ public:
+  explicit StagingFolder(fs::path dir) : dir_(std::move(dir)) {}
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
+  ~StagingFolder() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  const fs::path& path() const { return dir_; }
+
+ private:
+  fs::path dir_;
+};
+
 }  // namespace
 
 void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t seed, const fs::path& out) {
-  const fs::path dir = staging_folder_of(out);
+  const StagingFolder staging(staging_folder_of(out));
+  const fs::path& dir = staging.path();
   std::error_code ec;
   fs::remove_all(dir, ec);
   fs::create_directories(dir, ec);

@@ -24,6 +24,9 @@
 
 namespace percept::scene {
 
+// The longest scene the simulator renders (its audio is held in memory whole).
+inline constexpr double kMaxSceneSeconds = 3600;
+
 enum class SampleFormat { kFloat32, kPcm16 };
 
 struct RoomSpec {

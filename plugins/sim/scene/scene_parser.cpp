@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -51,8 +52,8 @@ class SceneParser {
     }
     if (Yaml d = top["duration"]) {
       scene.duration = positive(d, "duration", "the duration (s)");
-      if (scene.duration && *scene.duration > 3600)
-        r_.error(d, "duration", "a scene may last at most 3600 s", "split it into several scenes");
+      if (scene.duration && *scene.duration > kMaxSceneSeconds)
+        r_.error(d, "duration", fmt::format("a scene may last at most {} s", kMaxSceneSeconds), "split it into several scenes");
     }
     if (Yaml s = top["sample_rate"]) {
       if (auto v = r_.integer(s, "sample_rate", "the sample rate (Hz)")) {
@@ -62,7 +63,15 @@ class SceneParser {
           scene.sample_rate = static_cast<int>(*v);
       }
     }
-    if (Yaml c = top["speed_of_sound"]) scene.speed_of_sound = positive(c, "speed_of_sound", "the speed of sound (m/s)").value_or(343.0);
+    if (Yaml c = top["speed_of_sound"]) {
+      // Air from −50 °C to +100 °C; far outside it the RIRs grow without bound (or to nothing).
+      const auto v = r_.real(c, "speed_of_sound", "the speed of sound (m/s)");
+      if (v && !(*v >= 290 && *v <= 390))
+        r_.error(c, "speed_of_sound", fmt::format("the speed of sound must be within 290-390 m/s (air), got {}", *v),
+                 "343 is air at 20 °C");
+      else if (v)
+        scene.speed_of_sound = *v;
+    }
     speed_of_sound_ = scene.speed_of_sound;
     if (Yaml f = top["sample_format"]) {
       auto v = choice(f, "sample_format", "the sample format", {"float32", "pcm16"});
@@ -143,7 +152,11 @@ class SceneParser {
   }
   fs::path file(Yaml& node, const std::string& path, const std::string& what) {
     auto v = r_.scalar(node, path, what);
-    if (!v || v->empty()) return {};
+    if (!v) return {};
+    if (v->empty()) {
+      r_.error(node, path, fmt::format("{} is an empty path", what), "name a file (relative paths are from the scene file's folder)");
+      return {};
+    }
     fs::path p(*v);
     return p.is_absolute() ? p : base_ / p;
   }
@@ -218,6 +231,17 @@ class SceneParser {
       } catch (const std::invalid_argument& e) {
         r_.error(t60, "room.t60", e.what(), "choose a longer T60 or t60_formula: image_lattice");
       }
+    }
+    if (ok && out.absorption) {
+      // The same 5-s bound as `t60`: walls that barely absorb make a reverberation that never
+      // (or only after minutes of rendering) dies away.
+      const double t = acoustics::ShoeboxRoom::from_absorption(out.size, *out.absorption)
+                           .predicted_t60(acoustics::T60Formula::kImageLattice, speed_of_sound_);
+      if (!(t <= 5.0))
+        r_.error(absorption, "room.absorption",
+                 std::isfinite(t) ? fmt::format("these walls give a T60 of {:.1f} s; at most 5 s can be rendered", t)
+                                  : "these walls never let the sound die away (an axis with no absorption at either end)",
+                 "absorb more, or give `t60` instead");
     }
     return ok;
   }
@@ -429,7 +453,7 @@ class SceneParser {
       if (Yaml u = node["utterances"]) {
         if (scene.has_head)
           parse_utterances(u, path + ".utterances", defaults, p);
-        else if (u.IsSequence() && u.size() > 0)
+        else if (!(u.IsSequence() && u.size() == 0))  // an empty list says "silent"; anything else is a mistake
           r_.error(u, path + ".utterances", "nobody hears an utterance: this ceiling scene has no `head` (microphones)",
                    "add `head: {position: [x, y, z]}`, or remove the utterances");
       }
@@ -522,8 +546,18 @@ class SceneParser {
       }
       auto s = at_least(start, upath + ".start", "the start (s)", 0.0);
       if (!s) continue;
+      if (*s >= kMaxSceneSeconds) {
+        r_.error(start, upath + ".start", fmt::format("the utterance starts at {} s; a scene lasts at most {} s", *s, kMaxSceneSeconds),
+                 "split it into several scenes");
+        continue;
+      }
       out.start = *s;
-      if (Yaml d = u["duration"]) out.duration = positive(d, upath + ".duration", "the duration (s)");
+      if (Yaml d = u["duration"]) {
+        out.duration = positive(d, upath + ".duration", "the duration (s)");
+        // Shorter than one analysis frame, an utterance is no speech to localize (nor to set an SNR by).
+        if (out.duration && *out.duration < 0.01)
+          r_.error(d, upath + ".duration", fmt::format("an utterance must last at least 0.01 s, got {}", *out.duration));
+      }
       if (f && text) {
         r_.error(text, upath + ".text", "give either `file` or `text`, not both");
         continue;
@@ -611,6 +645,10 @@ class SceneParser {
             n.random_offset = true;
           else
             n.offset = at_least(o, path + ".offset", "the offset into the recording (s)", 0.0).value_or(0.0);
+          if (n.offset > kMaxSceneSeconds) {
+            r_.error(o, path + ".offset", fmt::format("the offset must be at most {} s, got {}", kMaxSceneSeconds, n.offset));
+            n.offset = 0;
+          }
         }
       } else if (n.kind == NoiseKind::kDiffuse) {
         if (Yaml s = node["spectrum"]) n.spectrum = choice(s, path + ".spectrum", "noise spectrum", {"white", "pink"}).value_or(n.spectrum);
@@ -832,7 +870,11 @@ class SceneParser {
     }
     out.image = *name;
     out.file = file(image, ipath, "the background image");
-    if (!fs::exists(out.file)) r_.error(image, ipath, fmt::format("the background image '{}' does not exist", out.file.string()));
+    if (out.file.empty()) return;
+    if (!fs::exists(out.file))
+      r_.error(image, ipath, fmt::format("the background image '{}' does not exist", out.file.string()));
+    else if (!cv::haveImageReader(out.file.string()))
+      r_.error(image, ipath, fmt::format("'{}' is not an image OpenCV can read", out.file.string()), "give a PNG or JPEG photo");
   }
 
   std::optional<std::string> texture(Yaml& node, const std::string& path) { return choice(node, path, "texture", texture_names()); }

@@ -201,6 +201,13 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
       diag.error(SourceLocation{file, 0, 0, "duration"}, "the scene has no `duration` and no utterance to take it from",
                  "add `duration: <seconds>`");
     duration = std::ceil((last_end + 1.0) * 10.0) / 10.0;  // a second after the last word, in tenths
+    if (duration > kMaxSceneSeconds) {
+      diag.error(SourceLocation{file, 0, 0, "duration"},
+                 fmt::format("the scene has no `duration`, and its last words end at {:.1f} s; a scene lasts at most {} s", last_end,
+                             kMaxSceneSeconds),
+                 "split it into several scenes");
+      duration = kMaxSceneSeconds;
+    }
   }
   const Person* target = scene.target();
   if (target != nullptr && diag.empty())  // (with a voice missing, the duration is a guess)
@@ -304,6 +311,14 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
     if (n.snr_db) {
       std::vector<double> power(m);
       for (std::size_t c = 0; c < m; ++c) power[c] = power_over(y[c], mask);
+      for (std::size_t c = 0; c < m; ++c)
+        if (!(sim.speech_power[c] > 0)) {
+          Diagnostics silent;
+          silent.error(n.where,
+                       fmt::format("`snr_db` needs the speech's power, but microphone {} hears no speech while the target talks", c),
+                       "give the noise a `level_db` instead, or the target a longer utterance");
+          throw InvalidScene(std::move(silent));
+        }
       const double ratio = std::pow(10.0, *n.snr_db / 10.0);
       for (std::size_t c = 0; c < m; ++c) gains[c] = power[c] > 0 ? std::sqrt(sim.speech_power[c] / (power[c] * ratio)) : 0.0;
     }

@@ -117,7 +117,8 @@ SpeakerDatasetSummary make_speaker_dataset(const SpeakerDatasetOptions& options)
     for (int r = 0; r < 3; ++r) rooms.push_back({rooms_rng.uniform(5.0, 8.0), rooms_rng.uniform(4.5, 7.0), rooms_rng.uniform(2.6, 3.2)});
     std::vector<Recipe> recipes;
     if (sname == "train") {
-      // §A6: the speaker at each bin centre in turn, head still; day and night; each face.
+      // §A6: the speaker at each bin centre in turn, head still; day and night; five rounds, each
+      // recording with a face drawn from the training faces (docs/scenes.md).
       const std::size_t people = options.quick ? 1 : split.faces.size();
       for (std::size_t f = 0; f < people; ++f)
         for (const char* light : {"day", "night"}) {
