@@ -26,7 +26,7 @@ defaults:
   interpolation: 16
   microphones: ${input}/microphones.yaml
   margin_db: 10
-  geometry: config/arrays/robot_head.yaml
+  geometry: ${microphones}
 nodes:
   mic:
     type: wav_source
@@ -99,7 +99,7 @@ variants:
       hist: null
       histograms: {inputs: {in: doa.histogram}}
   srp:
-    doc: SRP-PHAT over the array of the `geometry` variable (set `channels` to its microphone count)
+    doc: SRP-PHAT over the array of the `geometry` variable, the recording's microphones.yaml (set `channels` to its microphone count)
     nodes:
       doa:
         type: srp_phat

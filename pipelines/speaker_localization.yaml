@@ -137,7 +137,7 @@ variants:
     nodes:
       fusion: {type: product}
   weighted_sum:
-    doc: untrained average of the histograms (the base pipeline; named for --variants lists)
+    doc: untrained weighted sum of the histograms, audio weighing `audio_weight` (0.8) (the base pipeline; named for --variants lists)
     nodes:
       fusion: {type: weighted_sum, params: {audio_hold: "${audio_hold}", audio_weight: "${audio_weight}"}}
   highest_peak:

@@ -1,5 +1,5 @@
-# The default job until the speaker localizer exists: a two-channel tone with a 0.2 ms inter-channel
-# delay, thinned to one frame per 0.25 s, written as CSV and JSON lines.
+# The smallest whole pipeline (the runtime's tests and `percept run` examples use it): a two-channel
+# tone with a 0.2 ms inter-channel delay, thinned to one frame per 0.25 s, written as CSV and JSON lines.
 pipeline: tone_demo
 doc: a synthetic two-channel tone, thinned out and written as CSV and JSON lines
 defaults:

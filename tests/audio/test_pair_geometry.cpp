@@ -23,15 +23,19 @@ class PairGeometry : public ::testing::Test {
 };
 
 TEST_F(PairGeometry, EveryPairOfASquareArrayIsSearchedAsFarAsItsOwnMicrophonesAllow) {
-  // config/arrays/square_4.yaml, 0.1 m on a side, and a plane wave from the front left along the
-  // diagonal: it reaches microphone 0 first, 1 and 3 three samples later (0.1·cos 45° / c = 3.3 at
-  // 16 kHz, rounded), 2 six samples later. Pair (0, 2), the diagonal, lags 6 samples, beyond the
-  // 4.7 that pair (0, 1)'s side allows, within its own 6.6.
+  // A square 0.1 m on a side, counter-clockwise from the front left, and a plane wave from the front
+  // left along the diagonal: it reaches microphone 0 first, 1 and 3 three samples later
+  // (0.1·cos 45° / c = 3.3 at 16 kHz, rounded), 2 six samples later. Pair (0, 2), the diagonal, lags
+  // 6 samples, beyond the 4.7 that pair (0, 1)'s side allows, within its own 6.6.
+  const auto square = testing::fresh_temp_dir("geometry") / "square_ccw.yaml";
+  std::ofstream(square) << "name: square_ccw\nmicrophones:\n  - {name: front_left, position: [-0.05, 0.05, 0]}\n"
+                           "  - {name: back_left, position: [-0.05, -0.05, 0]}\n  - {name: back_right, position: [0.05, -0.05, 0]}\n"
+                           "  - {name: front_right, position: [0.05, 0.05, 0]}\n";
   const auto source = testing::gaussian(8192, 0.1, 3);
   Audio a;
   a.rate = 16000;
   for (int d : {0, 3, 6, 3}) a.channels.push_back(testing::delayed(source, d));
-  NodeHarness h("gcc_phat", {{"geometry", kArrays + "square_4.yaml"}, {"interpolation", "1"}});
+  NodeHarness h("gcc_phat", {{"geometry", square.string()}, {"interpolation", "1"}});
   testing::feed_windows(h, a, 1024, 512);
   ::testing::internal::CaptureStderr();
   h.run();

@@ -71,7 +71,7 @@ Audio plane_wave(const std::vector<float>& source, double azimuth_deg, const std
 
 TEST_F(SrpPhat, TheSquareArrayFindsSourcesAllAroundIncludingBehind) {
   // config/arrays/square_4.yaml, written out here as the truth.
-  const std::vector<std::array<double, 2>> square = {{-0.05, 0.05}, {-0.05, -0.05}, {0.05, -0.05}, {0.05, 0.05}};
+  const std::vector<std::array<double, 2>> square = {{-0.0675, 0.0675}, {0.0675, 0.0675}, {0.0675, -0.0675}, {-0.0675, -0.0675}};
   const auto noise = testing::gaussian(16384, 0.1, 12);
   double worst = 0;
   for (double azimuth = -175.0; azimuth <= 180.0; azimuth += 20.0) {
@@ -108,7 +108,9 @@ TEST_F(SrpPhat, ShippedGeometriesReadAsDocumented) {
   const auto square = audio::load_array_geometry(kArrays + "square_4.yaml");
   ASSERT_EQ(square.size(), 4);
   EXPECT_FALSE(square.is_linear());
-  EXPECT_NEAR(square.distance(0, 2), 0.1 * std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(square.microphones[1].name, "front_right") << "the simulator's preset order";
+  EXPECT_NEAR(square.distance(0, 1), 0.135, 1e-12);
+  EXPECT_NEAR(square.distance(0, 2), 0.135 * std::sqrt(2.0), 1e-12);
 }
 
 TEST_F(SrpPhat, BadGeometriesAreClearErrors) {
