@@ -26,6 +26,7 @@ core=$(ldd "$percept" | awk '/libpercept_core/ {print $3}')
 cmake -S examples/out_of_tree -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_PREFIX_PATH="$prefix" \
   -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" > /dev/null
 cmake --build "$work/build" > /dev/null
+ctest --test-dir "$work/build" --output-on-failure > "$work/ctest.txt" || { cat "$work/ctest.txt" >&2; exit 1; }
 cmake --install "$work/build" --prefix "$work/plugin_prefix" > /dev/null
 test -f "$work/plugin_prefix/lib/percept/libpercept_loudness.so"
 

@@ -63,3 +63,9 @@ endforeach()
 add_test(NAME Docs.NodeReferenceMatchesTheDeclarations
   COMMAND sh -c "\"$<TARGET_FILE:percept>\" docs | diff -u \"${PROJECT_SOURCE_DIR}/docs/nodes.md\" - || { echo 'docs/nodes.md is stale: run build/bin/percept docs > docs/nodes.md'; exit 1; }")
 set_tests_properties(Docs.NodeReferenceMatchesTheDeclarations PROPERTIES LABELS unit ENVIRONMENT "PERCEPT_PLUGIN_PATH=")
+
+# docs/plugin-guide.md shows examples/level_flag/level_flag.cpp, which the tree builds and tests: the
+# page must show the file as it is (the first cpp block of the page).
+add_test(NAME Docs.PluginGuideShowsTheExampleAsBuilt
+  COMMAND sh -c "sed -n '/^```cpp/,/^```/{/^```/d;p;}' \"${PROJECT_SOURCE_DIR}/docs/plugin-guide.md\" | sed -n '1,/^PERCEPT_PLUGIN_LIBRARY/p' | diff -u \"${PROJECT_SOURCE_DIR}/examples/level_flag/level_flag.cpp\" - || { echo 'docs/plugin-guide.md section 1 differs from examples/level_flag/level_flag.cpp'; exit 1; }")
+set_tests_properties(Docs.PluginGuideShowsTheExampleAsBuilt PROPERTIES LABELS unit)

@@ -256,9 +256,14 @@ int run_pipeline(const RunArgs& args) {
   } catch (const RunError& e) {
     progress.finish();
     g_executor = nullptr;
+    write_failure_summary(out_dir / "summary.json", p, args.pipeline, e.what());
+    if (e.in_open()) {
+      // A configuration only the node itself could check: invalid input, as for the checks before.
+      fmt::print(stderr, "error: {}\nNothing was run.\n", e.what());
+      return kExitInvalid;
+    }
     fmt::print(stderr, "error: {}\nThe run stopped; every node was closed, so outputs written so far in {} are complete.\n", e.what(),
                out_dir.string());
-    write_failure_summary(out_dir / "summary.json", p, args.pipeline, e.what());
     return kExitFailure;
   }
   g_executor = nullptr;

@@ -769,6 +769,7 @@ RunSummary Executor::run() {
   const auto start = std::chrono::steady_clock::now();
   State state(graph_, options_, stop_requested_);
   std::string error;
+  bool in_open = false;
   for (int v : graph_.topological_order) {
     NodeRuntime& n = state.nodes[static_cast<std::size_t>(v)];
     try {
@@ -778,6 +779,7 @@ RunSummary Executor::run() {
       n.phase = Phase::kOpen;
     } catch (const std::exception& e) {
       error = failed(n, "open()", e.what());
+      in_open = true;
       break;
     }
   }
@@ -803,7 +805,7 @@ RunSummary Executor::run() {
     }
     n.phase = Phase::kClosed;
   }
-  if (!error.empty()) throw RunError(error);
+  if (!error.empty()) throw RunError(error, in_open);
   RunSummary summary;
   for (const auto& n : state.nodes) {
     summary.nodes.push_back(n.stats);

@@ -95,7 +95,11 @@ void Registry::load_from(const std::vector<fs::path>& dirs) {
 
 std::string Registry::unknown_type_fix() const {
   std::string where;
-  for (const auto& d : searched_) where += (where.empty() ? "" : ", ") + d.string();
+  for (const auto& d : searched_) {
+    std::error_code ec;
+    // A mistyped PERCEPT_PLUGIN_PATH entry is skipped while searching; here it is named as such.
+    where += (where.empty() ? "" : ", ") + d.string() + (fs::exists(d, ec) ? "" : " (does not exist)");
+  }
   std::string fix = fmt::format("`percept plugins` lists the node types found; searched: {}", where.empty() ? "(nothing)" : where);
   if (!problems_.empty())
     fix += fmt::format("; {} librar{} could not be loaded (warnings above)", problems_.size(), problems_.size() == 1 ? "y" : "ies");

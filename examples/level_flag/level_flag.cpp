@@ -1,5 +1,6 @@
 // An example plugin, complete: one node that raises a flag when an audio frame is loud.
 // The walkthrough is docs/plugin-guide.md.
+#include <algorithm>
 #include <cmath>
 
 #include "percept/node.hpp"

@@ -441,8 +441,9 @@ nodes:
 )yaml");
   const Result r = Percept("run '" + p.string() + "' --quiet --out '" + (dir_ / "out").string() + "'",
                            std::string("PERCEPT_PLUGIN_PATH='") + PERCEPT_TEST_PLUGIN_DIR + "'");
-  EXPECT_EQ(r.code, 1) << Show(r);
+  EXPECT_EQ(r.code, 2) << "a configuration the node refuses is invalid input\n" << Show(r);
   EXPECT_THAT(r.err, HasSubstr("broken_device.yaml:10:3: node 'device' (fail_at) failed in open(): the device is not there")) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("Nothing was run.")) << Show(r);
   // No packet ran, so no sink holds a row (csv_sink writes its header with its first row).
   for (const char* name : {"numbers.csv", "device.csv"}) {
     if (fs::exists(dir_ / "out" / name)) {
@@ -589,6 +590,10 @@ TEST_F(Cli, InspectUnknownTypeExitsTwoWithSuggestion) {
   r = Percept("inspect throtle");
   EXPECT_EQ(r.code, 2) << Show(r);
   EXPECT_THAT(r.err, HasSubstr("unknown node type 'throtle'; did you mean 'throttle'?"));
+  // A mistyped plugin folder is named as one that does not exist.
+  r = Percept("inspect level_flag", "PERCEPT_PLUGIN_PATH=/nonexistent/plugin");
+  EXPECT_EQ(r.code, 2) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("/nonexistent/plugin (does not exist)"));
 }
 
 TEST_F(Cli, GraphPrintsDotWithEveryEdge) {

@@ -58,7 +58,13 @@ struct ExecutorOptions {
 // A failure while running: names the node and what went wrong. Outputs written so far are closed.
 class RunError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit RunError(const std::string& what, bool in_open = false) : std::runtime_error(what), in_open_(in_open) {}
+  // A node's open() failed, so nothing ran: a configuration the checks before the run could not
+  // see (a file that is no audio, a device that is not there), not a failure while running.
+  bool in_open() const { return in_open_; }
+
+ private:
+  bool in_open_ = false;
 };
 
 class Executor {
