@@ -59,7 +59,7 @@ void BM_TenHopChain(benchmark::State& state) {
     benchmark::DoNotOptimize(executor.run());
   }
   const double hops = static_cast<double>(packets) * kHops * static_cast<double>(state.iterations());
-  state.counters["ns_per_hop"] = benchmark::Counter(hops * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["time_per_hop"] = benchmark::Counter(hops, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_TenHopChain)->Args({20000, 1})->Args({20000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -73,7 +73,7 @@ void BM_TenHopChainBesideIdleNodes(benchmark::State& state) {
   }
   // Every hop counts, the idle chain's too (one frame per 1000 of the busy chain).
   const double hops = (static_cast<double>(packets) * kHops + packets / 1000.0 * kIdleHops) * static_cast<double>(state.iterations());
-  state.counters["ns_per_hop"] = benchmark::Counter(hops * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["time_per_hop"] = benchmark::Counter(hops, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_TenHopChainBesideIdleNodes)->Args({20000})->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 N=${N:-20000}
 build=${1:-build}
-"$build/bin/bench_executor" --benchmark_format=console 2>/dev/null | grep -E "BM_|ns_per_hop" || true
+"$build/bin/bench_executor" --benchmark_format=console 2>/dev/null | grep -E "BM_|time_per_hop" || true
 if ! command -v gst-launch-1.0 >/dev/null; then echo "gst-launch-1.0 not found: apt-get install gstreamer1.0-tools"; exit 0; fi
 chain="fakesrc num-buffers=$N"
 for _ in $(seq 10); do chain="$chain ! identity"; done

@@ -24,6 +24,9 @@ set_tests_properties(DoaAccuracy.QuickDatasetsMeetTheFloor PROPERTIES LABELS acc
 # RealFft's plans: built-in FFTW wisdom, FFTW_ESTIMATE fallback, bit-identical instances (fft.hpp).
 percept_test(test_fft_wisdom unit test_fft_wisdom.cpp)
 target_link_libraries(test_fft_wisdom PRIVATE percept::dsp)
+add_test(NAME FftWisdomMeasure.MeasuredInAProcessOfItsOwn
+  COMMAND test_fft_wisdom --gtest_also_run_disabled_tests --gtest_filter=DISABLED_FftWisdomMeasure.*)
+set_tests_properties(FftWisdomMeasure.MeasuredInAProcessOfItsOwn PROPERTIES LABELS unit)
 add_test(NAME FftWisdomEnv.NoneMeansEstimatePlans COMMAND test_fft_wisdom --gtest_also_run_disabled_tests --gtest_filter=DISABLED_FftWisdomEnv.*)
 set_tests_properties(FftWisdomEnv.NoneMeansEstimatePlans PROPERTIES LABELS unit ENVIRONMENT PERCEPT_FFT_WISDOM=none)
 add_test(NAME FftWisdomEnv.AMissingFileMeansEstimatePlans COMMAND test_fft_wisdom --gtest_also_run_disabled_tests --gtest_filter=DISABLED_FftWisdomEnv.*)

@@ -122,8 +122,9 @@ TEST(FftWisdom, TheUnscaledInverseIsNTimesTheInverse) {
   EXPECT_THROW(fft.inverse_unscaled_destroying_input(wrong, out), std::invalid_argument);
 }
 
-TEST(FftWisdom, MeasuredWisdomIsFftwWisdomText) {
-  // Last in this file: it replaces the process's wisdom (each ctest runs one test per process).
+// Run by ctest in a process of its own: measuring replaces the process's wisdom, which would change
+// the plans of any test after it in the same process (--gtest_shuffle, or the binary run by hand).
+TEST(DISABLED_FftWisdomMeasure, MeasuredWisdomIsFftwWisdomText) {
   if (!fft_backend_available(FftBackend::kFftw)) {
     const std::size_t sizes[] = {64};
     EXPECT_TRUE(measure_fft_wisdom(sizes).empty());

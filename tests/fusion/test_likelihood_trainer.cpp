@@ -5,6 +5,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <map>
+
 #include "fusion_test_support.hpp"
 #include "likelihood_tables.hpp"
 
@@ -75,9 +79,32 @@ TEST_F(LikelihoodTrainer, RowsAreTheMeanHistogramsOfEachTrueBin) {
   EXPECT_EQ(t.provenance.at("dataset"), "synthetic");
   EXPECT_EQ(t.provenance.at("revision"), "r1");
   EXPECT_EQ(t.provenance.at("recordings"), "a");
-  for (const auto& [key, value] : t.provenance) EXPECT_EQ(key.find("date"), std::string::npos) << key;
   EXPECT_TRUE(std::filesystem::exists(dir_ / "tables_audio.png"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "tables_vision.png"));
+}
+
+TEST_F(LikelihoodTrainer, TrainingTheSameSessionAgainWritesTheSameBytes) {
+  // No clock, host or path in what it writes: tables and heat maps are reproducible byte for byte.
+  const std::map<std::string, std::string> params{{"dataset", "synthetic"}, {"revision", "r1"}, {"recording", "a"}};
+  std::string texts[2][3];
+  for (int run = 0; run < 2; ++run) {
+    const auto folder = dir_ / ("run" + std::to_string(run));
+    std::filesystem::create_directories(folder);
+    auto with_path = params;
+    with_path["path"] = (folder / "tables.yaml").string();
+    NodeHarness h("likelihood_trainer", with_path);
+    feed_session(h, 0, 36);
+    h.run();
+    int i = 0;
+    for (const char* name : {"tables.yaml", "tables_audio.png", "tables_vision.png"}) {
+      std::ifstream in(folder / name, std::ios::binary);
+      texts[run][i++] = std::string(std::istreambuf_iterator<char>(in), {});
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FALSE(texts[0][i].empty()) << i;
+    EXPECT_EQ(texts[0][i], texts[1][i]) << "file " << i << " differs between two trainings of the same session";
+  }
 }
 
 TEST_F(LikelihoodTrainer, TwoAccumulatedRunsGiveTheTablesOfOne) {

@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -385,6 +386,28 @@ TEST(PfNodes, ZeroParticlesIsRejectedBeforeAnythingRuns) {
     FAIL() << "particles: 0 was accepted";
   } catch (const std::exception& e) {
     EXPECT_THAT(e.what(), HasSubstr("particles"));
+  }
+}
+
+TEST(PfNodes, ThePersonsRandomWalkIsWideWhileTheMotionCueSaysMoving) {
+  // 4,000 particles at one point move by N(0, σ²) per axis: the spread of x is σ_still (2 px) after
+  // a still frame and σ_moving (8 px) after a moving one (within 5%: the standard error is 1.1%).
+  for (const bool moving : {false, true}) {
+    NodeHarness h("pf_predict", {{"model", "person"}, {"particles", "4000"}, {"reseed_fraction", "0"}, {"seed", "3"}});
+    h.back_edge("posterior");
+    h.back_edge("moving");
+    std::vector<cv::Point2d> one_point(4000, cv::Point2d(160, 120));
+    h.feed("posterior", 0, particles_at(one_point));
+    h.feed("moving", 0, Flag{moving});
+    h.feed("image", 1, image_of(cv::Mat(240, 320, CV_8UC3, cv::Scalar(0, 0, 0))));
+    h.run();
+    const auto out = h.values<ParticleSet>("particles");
+    ASSERT_EQ(out.size(), 1u);
+    double sum = 0, squares = 0;
+    for (const Particle& p : out[0].particles) sum += p.x, squares += p.x * p.x;
+    const double n = static_cast<double>(out[0].particles.size()), mean = sum / n;
+    const double spread = std::sqrt(squares / n - mean * mean);
+    EXPECT_NEAR(spread, moving ? 8.0 : 2.0, moving ? 0.4 : 0.1) << (moving ? "moving" : "still");
   }
 }
 
