@@ -9,6 +9,6 @@ percept_test(test_vision integration
 percept_test(test_vision_accuracy accuracy
   test_vision_accuracy.cpp)
 foreach(t test_vision test_vision_accuracy)
-  target_link_libraries(${t} PRIVATE percept_vision_core opencv_videoio opencv_imgcodecs)
+  target_link_libraries(${t} PRIVATE percept_vision_core opencv_videoio opencv_imgcodecs opencv_objdetect)
   add_dependencies(${t} percept_vision)
 endforeach()

@@ -3,7 +3,10 @@
 // and precision at IoU ≥ 0.5, the skin model under four lightings, and how often the strongest
 // proto-object lies on a labelled face. Skips with a message when the photos are absent.
 #include <algorithm>
+#include <array>
 #include <map>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
 
 #include "face_detection.hpp"
 #include "saliency.hpp"
@@ -64,6 +67,26 @@ TEST_F(VisionAccuracy, FaceDetectorRecallAndPrecisionAtIoU50) {
   // Measured: recall 0.700 (14/20), precision 0.824 (14/17); plugins/vision/README.md.
   EXPECT_GE(recall, 0.70);
   EXPECT_GE(precision, 0.82);
+
+  // The peer: OpenCV's cascade called directly as its documentation shows (grey, equalized,
+  // detectMultiScale with the node's documented defaults 1.1, 4 and 24 px). The node must find
+  // exactly its faces, so the numbers above are OpenCV's detector's, not the node's own.
+  cv::CascadeClassifier peer("/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml");
+  ASSERT_FALSE(peer.empty());
+  for (std::size_t i = 0; i < images_.size(); ++i) {
+    cv::Mat grey;
+    cv::cvtColor(images_[i].bgr, grey, cv::COLOR_BGR2GRAY);
+    cv::equalizeHist(grey, grey);
+    std::vector<cv::Rect> expected;
+    peer.detectMultiScale(grey, expected, 1.1, 4, 0, cv::Size(24, 24));
+    std::vector<std::array<double, 4>> theirs, ours;
+    for (const auto& r : expected)
+      theirs.push_back({static_cast<double>(r.x), static_cast<double>(r.y), static_cast<double>(r.width), static_cast<double>(r.height)});
+    for (const Detection& d : out[i].items) ours.push_back({d.box.x, d.box.y, d.box.width, d.box.height});
+    std::sort(theirs.begin(), theirs.end());
+    std::sort(ours.begin(), ours.end());
+    EXPECT_EQ(ours, theirs) << images_[i].name;
+  }
 }
 
 // Attention-gated detection (`regions`), searched around the labelled faces only: it finds about as
