@@ -188,18 +188,33 @@ TEST_F(GccPhat, FractionalDelaysOfNoiseGiveTheAzimuthAtEveryBinCentre) {
   }
 }
 
-TEST_F(GccPhat, FractionalDelaysOfSpeechGiveTheAzimuth) {
+TEST_F(GccPhat, FractionalDelaysOfSpeechGiveTheAzimuthInEveryVoicedWindow) {
   Audio speech = read_audio(kData + "/speech/cmu_arctic_us_aew_a0001.wav");
   if (speech.channels == 0) GTEST_SKIP() << "shared data not found under " << kData;
-  // Keep the voiced middle of the utterance: frames of silence have no direction to find.
+  // Keep the voiced middle of the utterance, and score every window holding speech (its RMS at least
+  // a tenth of the loudest window's): a pause has no direction to find. The bounds: 0.5° over
+  // 35°–145°, 2° at 15°–25° and 155°–165°, where arccos stretches a lag error.
   std::vector<float> voiced(speech.samples[0].begin() + 8000, speech.samples[0].begin() + 8000 + 16384);
-  for (double theta : {35.0, 65.0, 95.0, 125.0, 145.0}) {
-    Audio a = delayed_pair(voiced, -lag_for(theta), speech.rate);
-    auto h = run_gcc(a, 1024, 512, {{"interpolation", "16"}});
-    std::vector<double> errors;
-    for (const auto& d : h.values<DirectionEstimate>("direction")) errors.push_back(std::fabs(d.azimuth_head_deg - theta));
-    std::sort(errors.begin(), errors.end());
-    EXPECT_LE(errors[errors.size() / 2], 0.5) << "median error at θ = " << theta << "°";
+  std::vector<double> rms;
+  for (std::size_t start = 0; start + 1024 <= voiced.size(); start += 512) {
+    double e = 0;
+    for (std::size_t i = start; i < start + 1024; ++i) e += static_cast<double>(voiced[i]) * voiced[i];
+    rms.push_back(std::sqrt(e / 1024));
+  }
+  const double loudest = *std::max_element(rms.begin(), rms.end());
+  for (int bin = 1; bin <= 16; ++bin) {
+    const double theta = 5.0 + 10.0 * bin;
+    const double allowed = theta >= 35.0 && theta <= 145.0 ? 0.5 : 2.0;
+    auto h = run_gcc(delayed_pair(voiced, -lag_for(theta), speech.rate), 1024, 512, {{"interpolation", "16"}});
+    const auto directions = h.values<DirectionEstimate>("direction");
+    ASSERT_EQ(directions.size(), rms.size());
+    std::size_t scored = 0;
+    for (std::size_t w = 0; w < directions.size(); ++w) {
+      if (rms[w] < 0.1 * loudest) continue;
+      ++scored;
+      EXPECT_LE(std::fabs(directions[w].azimuth_head_deg - theta), allowed) << "θ = " << theta << "°, window " << w;
+    }
+    EXPECT_GE(scored, directions.size() / 2) << "most of the voiced middle is speech";
   }
 }
 
