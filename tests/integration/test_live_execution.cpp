@@ -105,11 +105,12 @@ TEST(LiveExecution, RateReplaysAtTheRequestedMultipleOfRealTime) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   // The last packet is stamped 0.3 s: at rate 1 the run cannot end before 0.3 s; at rate 3 it
-  // cannot end before 0.1 s and should not take the full 0.3 s.
+  // cannot end before 0.1 s, and it sleeps 0.2 s less than at rate 1 (compared with each other, so
+  // that a loaded or sanitized machine's overhead, which both runs pay, does not count).
   const double real_time = elapsed(1.0), triple = elapsed(3.0);
   EXPECT_GE(real_time, 0.3);
   EXPECT_GE(triple, 0.1);
-  EXPECT_LT(triple, 0.3);
+  EXPECT_LT(triple, real_time - 0.1);
 }
 
 TEST(LiveExecution, SinksReportEndToEndLatency) {

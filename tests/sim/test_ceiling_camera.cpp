@@ -256,6 +256,27 @@ light_switches: [{t: 1.2, lighting: night}]
   ASSERT_EQ(luminance.size(), 2u);
   EXPECT_GT(luminance[1] / luminance[0], 0.15);
   EXPECT_LT(luminance[1] / luminance[0], 0.35);
+  // And the video says so, not only the simulator's bookkeeping: the decoded frames' mean grey level
+  // after the switch against before it.
+  cv::VideoCapture video((dir_ / "one" / "ceiling.avi").string());
+  ASSERT_TRUE(video.isOpened());
+  const double fps = video.get(cv::CAP_PROP_FPS);
+  ASSERT_GT(fps, 0);
+  double day = 0, night = 0;
+  int day_frames = 0, night_frames = 0;
+  cv::Mat frame, grey;
+  for (int k = 0; video.read(frame); ++k) {
+    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+    const double t = k / fps, mean = cv::mean(grey)[0];
+    if (t < 1.2) day += mean, ++day_frames;
+    if (t >= 1.2 + 1.0 / fps) night += mean, ++night_frames;
+  }
+  ASSERT_GT(day_frames, 0);
+  ASSERT_GT(night_frames, 0);
+  const double decoded = (night / night_frames) / (day / day_frames);
+  EXPECT_GT(decoded, 0.15);
+  EXPECT_LT(decoded, 0.35);
+  EXPECT_NEAR(decoded, luminance[1] / luminance[0], 0.03) << "conditions.json's luminance is the video's";
 }
 
 // A controller for the closed loop: steers the robot toward the pixel (520, 120) at 0.4 m/s,
