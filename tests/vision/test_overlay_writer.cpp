@@ -4,6 +4,7 @@
 // ceiling view, tracks, ground truth and both particle clouds (the robot's with headings).
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "vision_test_support.hpp"
@@ -37,6 +38,12 @@ TEST_F(OverlayWriter, DrawsTheEstimateFacesAndStripsOnACopy) {
   visual.probability[7] = 1;
   visual.has_evidence = true;
   h.feed("visual", 0, visual);
+  AngleHistogram audio = AngleHistogram::uniform(), fused = AngleHistogram::uniform();
+  audio.probability[3] = 1;
+  fused.probability[12] = 1;
+  audio.has_evidence = fused.has_evidence = true;
+  h.feed("audio", 0, audio);
+  h.feed("fused", 0, fused);
   h.run();
 
   cv::VideoCapture cap((dir / "overlay.avi").string());
@@ -53,11 +60,25 @@ TEST_F(OverlayWriter, DrawsTheEstimateFacesAndStripsOnACopy) {
   EXPECT_TRUE(reddish(first.at<cv::Vec3b>(240 - 30, 468)) || reddish(first.at<cv::Vec3b>(240 - 29, 468)));
   EXPECT_FALSE(reddish(first.at<cv::Vec3b>(240, 468)));
   EXPECT_TRUE(bluish(first.at<cv::Vec3b>(230, 150 - 30)) || bluish(first.at<cv::Vec3b>(230, 150 - 29)));
-  // The visual strip: bin 7 (70°–80°) is drawn at x = (180 − 80)/180·640 … (180 − 70)/180·640 = 355 … 391.
-  const cv::Vec3b bar = first.at<cv::Vec3b>(475, 373);
-  EXPECT_GT(bar[1], 150);
-  EXPECT_GT(bar[2], 150);
-  EXPECT_LT(bar[0], 100);
+  // Three strips of 480/12 = 40 rows from the bottom up: fused (red), visual (yellow), audio (green).
+  // Bin b spans x = (180 − edge_{b+1})/180·640 … (180 − edge_b)/180·640: the fused bin 12 (120°–130°)
+  // 178 … 213, the visual bin 7 (70°–80°) 355 … 391, the audio bin 3 (30°–40°) 497 … 533.
+  const cv::Vec3b fused_bar = first.at<cv::Vec3b>(475, 195), visual_bar = first.at<cv::Vec3b>(435, 373),
+                  audio_bar = first.at<cv::Vec3b>(395, 515);
+  EXPECT_TRUE(reddish(fused_bar)) << fused_bar;
+  EXPECT_GT(visual_bar[1], 150);
+  EXPECT_GT(visual_bar[2], 150);
+  EXPECT_LT(visual_bar[0], 100);
+  EXPECT_GT(audio_bar[1], 150);
+  EXPECT_LT(audio_bar[2], 100);
+  EXPECT_LT(audio_bar[0], 100);
+  // Elsewhere in a strip, no bar: the grey frame darkened behind it (128 × 0.35).
+  for (const cv::Point at : {cv::Point(373, 475), cv::Point(515, 435), cv::Point(195, 395)})
+    EXPECT_LT(first.at<cv::Vec3b>(at)[1], 80) << "a bar where its strip has no mass, at " << at;
+  // The time in white at the top left (t = 0.000 s in the first frame).
+  cv::Mat text_grey;
+  cv::cvtColor(first(cv::Rect(0, 0, 160, 24)), text_grey, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(text_grey > 220), 40) << "no time stamp drawn";
   for (const Image& img : fed) EXPECT_EQ(cv::mean(img.pixels.input()), cv::Scalar(128, 128, 128, 0)) << "the shared frame was drawn on";
   std::vector<std::string> stills;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
