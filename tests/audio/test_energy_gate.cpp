@@ -56,7 +56,9 @@ nodes:
 TEST_F(EnergyGate, DigitalSilenceKeepsTheGateClosedAndTheBranchWithoutEvidence) {
   Audio silence;
   silence.channels.assign(2, std::vector<float>(5 * 16000, 0.0f));
-  for (bool open : gate(silence)) EXPECT_FALSE(open);
+  const auto flags = gate(silence);
+  EXPECT_EQ(flags.size(), (5u * 16000 - 1024) / 512 + 1) << "one flag per window";
+  for (bool open : flags) EXPECT_FALSE(open);
   const auto hists = branch_histograms(silence);
   ASSERT_EQ(hists.size(), 5u);
   for (const auto& h : hists) EXPECT_FALSE(h.has_evidence);

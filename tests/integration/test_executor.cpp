@@ -441,10 +441,13 @@ nodes:
     EXPECT_THAT(event_details(run.files["sets.jsonl"]), ElementsAre("0 1@0 1@0", "1 2@1 1@0", "2 3@2 1@0", "3 4@3 2@5", "4 5@4 2@5",
                                                                     "5 6@5 2@5", "6 7@6 2@5", "7 8@7 2@5", "8 9@8 3@10", "9 10@9 3@10"))
         << threads << " threads";
+    int bounded = 0;
     for (const auto& e : run.summary.edges)
       if (e.capacity > 0) {
         EXPECT_LE(e.max_queued, e.capacity) << e.to;
+        ++bounded;
       }
+    EXPECT_GT(bounded, 0) << "no bounded queue was checked";
   }
 }
 

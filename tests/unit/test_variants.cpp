@@ -309,11 +309,14 @@ TEST(Overrides, ListValuesAreGivenInFlowStyle) {
   r.overrides["src.times"] = "[0.5, 1.5]";
   Loaded l = Load(r);
   ASSERT_TRUE(l.diag.empty()) << l.diag.format();
+  int found = 0;
   for (const auto& p : Node(l.pipeline, "src").params)
     if (p.name == "times") {
       EXPECT_TRUE(p.is_list);
       EXPECT_EQ(p.items, (std::vector<std::string>{"0.5", "1.5"}));
+      ++found;
     }
+  EXPECT_EQ(found, 1) << "the override did not reach src.times";
   Build(l.pipeline);
 }
 
