@@ -51,7 +51,8 @@ std::map<std::string, std::string> tree(const fs::path& root) {
 class AudioDataset : public SceneTest {};
 
 TEST_F(AudioDataset, QuickSubsetIsCompleteSeparatedAndReproducible) {
-  if (!fs::exists(test_support::kDishes)) GTEST_SKIP() << "the shared data is absent: " << test_support::kData;
+  if (!fs::exists(test_support::kDishes) || !fs::exists(test_support::kSpeech))
+    GTEST_SKIP() << "the shared noise or speech data is absent under " << test_support::kData;
   const std::string data = " --data '" + test_support::kData.string() + "'";
   const CliResult a = percept("simulate --dataset audio --quick --jobs 1 --out '" + (dir_ / "a").string() + "'" + data);
   ASSERT_EQ(a.code, 0) << show(a);

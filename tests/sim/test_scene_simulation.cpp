@@ -117,7 +117,8 @@ duration: 3.0
 
 TEST_F(Simulate, SnrOfTheWrittenFileIsTheRequestedOneWithinHalfADecibel) {
   const std::string speech = (test_support::kSpeech / "cmu_arctic_us_aew_a0001.wav").string();
-  if (!fs::exists(speech)) GTEST_SKIP() << "the shared speech data is absent: " << speech;
+  if (!fs::exists(speech) || !fs::exists(test_support::kDishes))
+    GTEST_SKIP() << "the shared speech or noise data is absent: " << speech << ", " << test_support::kDishes;
   const std::string dishes = test_support::kDishes.string();
   struct Case {
     std::string name, noise;
@@ -208,7 +209,8 @@ duration: 4.5
 
 TEST_F(Simulate, SameSeedGivesByteIdenticalFilesAndAnotherSeedOtherNoise) {
   const fs::path scene = fs::path(PERCEPT_SOURCE_DIR) / "config" / "scenes" / "speaker_static.yaml";
-  if (!fs::exists(test_support::kDishes)) GTEST_SKIP() << "the shared noise data is absent";
+  if (!fs::exists(test_support::kDishes) || !fs::exists(test_support::kSpeech))
+    GTEST_SKIP() << "the shared noise or speech data is absent under " << test_support::kData;
   ASSERT_EQ(simulate(scene, dir_ / "a", "--seed 11").code, 0);
   ASSERT_EQ(simulate(scene, dir_ / "b", "--seed 11").code, 0);
   ASSERT_EQ(simulate(scene, dir_ / "c", "--seed 12").code, 0);
