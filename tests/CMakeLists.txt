@@ -47,6 +47,10 @@ percept_test(test_runtime integration
   integration/test_live_execution.cpp)
 percept_test(test_cli integration
   integration/test_cli.cpp)
+# Both check every shipped pipeline and variant, whose nodes come from every plugin family.
+foreach(t test_pipelines test_cli)
+  add_dependencies(${t} percept_sim percept_audio percept_vision percept_fusion percept_tracking percept_actuators)
+endforeach()
 # The shipped pipelines on simulated scenes, with 1 and 3 threads: about a minute.
 percept_test(test_pipeline_determinism determinism
   integration/test_pipeline_determinism.cpp)
