@@ -32,6 +32,7 @@ add_dependencies(test_audio_dataset percept_sim)
 percept_test(test_head_camera integration
   test_head_camera.cpp)
 target_link_libraries(test_head_camera PRIVATE percept_scene fmt::fmt opencv_objdetect opencv_videoio)
+add_dependencies(test_head_camera percept_sim)
 
 # The ceiling camera: geometry against a hand-computed pinhole, the robot's arcs, gt.txt boxes, the
 # fish-eye calibration, determinism, sim_ceiling_camera against `percept simulate`, the closed loop.
