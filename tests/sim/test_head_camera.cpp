@@ -9,10 +9,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <opencv2/videoio.hpp>
+#include <set>
+#include <sstream>
 
 #include "percept/harness.hpp"
 #include "percept/messages/actuator_commands.hpp"
@@ -181,6 +184,38 @@ TEST_F(HeadCamera, SimHeadCameraNodeRendersTheSceneAtThePanItIsSent) {
       EXPECT_EQ(cv::norm(frames[k].get<Image>().pixels.clone(), expected, cv::NORM_INF), 0.0) << "pan " << pan << ", frame " << k;
     }
   }
+}
+
+// docs/scenes.md: the speaker data set's splits share no face, background, utterance or seed.
+TEST_F(HeadCamera, SpeakerDatasetKeepsItsSplitsApart) {
+  REQUIRE_PHOTOS();
+  const auto r = percept(fmt::format("simulate --dataset speaker --quick --jobs 2 --out '{}'", (dir_ / "ds").string()));
+  ASSERT_EQ(r.code, 0) << show(r);
+  const auto index = test_support::read_csv_columns(dir_ / "ds" / "index.csv");
+  ASSERT_EQ(index.at("split").size(), 44u) << "the documented --quick size";
+  std::map<std::string, std::map<std::string, std::set<std::string>>> used;  // split -> what -> values
+  for (std::size_t i = 0; i < index.at("split").size(); ++i) {
+    const std::string split = index.at("split")[i];
+    const fs::path rec = dir_ / "ds" / split / index.at("recording")[i];
+    for (const char* file : {"audio.wav", "video.avi", "truth.csv", "faces.csv", "head_camera.yaml", "conditions.json"})
+      EXPECT_TRUE(fs::exists(rec / file)) << rec / file;
+    used[split]["face"].insert(index.at("face")[i]);
+    used[split]["background"].insert(index.at("background")[i]);
+    used[split]["seed"].insert(test_support::json_field(test_support::slurp(rec / "conditions.json"), "seed"));
+    std::istringstream scene(test_support::slurp(rec / "scene.yaml"));
+    for (std::string line; std::getline(scene, line);)
+      if (const auto at = line.find("/speech/"); at != std::string::npos)
+        used[split]["utterance"].insert(line.substr(at, line.find(',', at) - at));
+  }
+  ASSERT_EQ(used.size(), 3u);
+  for (const auto& [a, mine] : used)
+    for (const auto& [b, theirs] : used) {
+      if (a >= b) continue;
+      for (const auto& [what, values] : mine) {
+        EXPECT_FALSE(values.empty()) << a << " " << what;
+        for (const auto& v : values) EXPECT_FALSE(theirs.at(what).contains(v)) << a << " and " << b << " share the " << what << " " << v;
+      }
+    }
 }
 
 TEST_F(HeadCamera, NightIsTwentyToThirtyPercentOfTheDaysLight) {
