@@ -5,11 +5,13 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
 
 #include "scene/dataset_runner.hpp"
 #include "scene/image_library.hpp"
 #include "scene/json_writer.hpp"
 #include "scene/random.hpp"
+#include "scene/robot_motion.hpp"
 
 namespace percept::scene {
 
@@ -42,23 +44,68 @@ std::array<int, 3> close_in_hue(const std::array<int, 3>& c, Rng& rng) {
   return out;
 }
 
-// A walk of `legs` legs between random points at least 0.6 m from the walls, at 0.4-0.7 m/s, with
-// pauses, over [t0, t1].
-std::string walk(Rng& rng, double lx, double ly, double t0, double t1, const std::string& indent) {
-  std::string out;
+struct Spot {
+  double x = 0, y = 0;
+};
+
+// A walk between random points at least 0.8 m from the walls, at 0.4-0.7 m/s, with pauses, over
+// [t0, t1]; its waypoints go to `out`. Without `to`, the leg under way at t1 stops where the walker
+// has got to then. With `to`, the walk heads there to arrive at t1 (the caller writes that
+// waypoint): a leg or a pause is taken only if the walker can still get there in time at 0.55 m/s,
+// and then it waits and walks over. A walker is never faster than 0.7 m/s.
+void walk(Rng& rng, double lx, double ly, double t0, double t1, const std::string& indent, std::string& out,
+          std::optional<Spot> to = std::nullopt) {
   double x = rng.uniform(0.8, lx - 0.8), y = rng.uniform(0.8, ly - 0.8), t = t0;
-  out += fmt::format("{}- {{t: {}, position: [{}, {}]}}\n", indent, num(t), num(x), num(y));
+  if (to && std::hypot(to->x - x, to->y - y) > 0.7 * (t1 - t0)) {  // too far to start from: start nearer
+    const double f = 0.7 * (t1 - t0) / std::hypot(to->x - x, to->y - y);
+    x = to->x + f * (x - to->x), y = to->y + f * (y - to->y);
+  }
+  const auto waypoint = [&] { out += fmt::format("{}- {{t: {}, position: [{}, {}]}}\n", indent, num(t), num(x), num(y)); };
+  waypoint();
   while (t < t1) {
     const double nx = rng.uniform(0.8, lx - 0.8), ny = rng.uniform(0.8, ly - 0.8);
     const double d = std::hypot(nx - x, ny - y);
-    t = std::min(t1, t + std::max(0.5, d / rng.uniform(0.4, 0.7)));
-    x = nx;
-    y = ny;
-    out += fmt::format("{}- {{t: {}, position: [{}, {}]}}\n", indent, num(t), num(x), num(y));
+    const double leg = std::max(0.5, d / rng.uniform(0.4, 0.7));
+    if (to && t + leg + std::hypot(to->x - nx, to->y - ny) / 0.55 > t1) break;
+    const double reached = std::min(1.0, (t1 - t) / leg);
+    x += reached * (nx - x);
+    y += reached * (ny - y);
+    t = reached < 1.0 ? t1 : t + leg;
+    waypoint();
     if (t < t1 && rng.uniform() < 0.3) {
-      t = std::min(t1, t + rng.uniform(1.0, 3.0));
-      out += fmt::format("{}- {{t: {}, position: [{}, {}]}}\n", indent, num(t), num(x), num(y));
+      const double pause = rng.uniform(1.0, 3.0);
+      if (to && t + pause + std::hypot(to->x - x, to->y - y) / 0.55 > t1) continue;
+      t = std::min(t1, t + pause);
+      waypoint();
     }
+  }
+  if (!to) return;
+  const double go = std::hypot(to->x - x, to->y - y) / 0.55;
+  if (t < t1 - go) {  // wait, then walk over at 0.55 m/s (faster, never beyond 0.7, only from the start)
+    t = t1 - go;
+    waypoint();
+  }
+}
+
+// The robot's velocity schedule: from a corner, six random commands; one that would take it within
+// `margin` of a wall is a turn on the spot instead (speed 0), as a robot stops before an obstacle.
+std::string robot_schedule(Rng& rng, double lx, double ly, double duration, double margin) {
+  const double heading_deg = rng.uniform(20, 70);
+  std::string out = fmt::format("robot:\n  start: {{x: 0.7, y: 0.7, heading: {}}}\n  commands:\n", num(heading_deg));
+  RobotMotion motion({0.0, 0.7, 0.7, heading_deg * std::numbers::pi / 180.0});
+  const double step = duration / 6;
+  for (int k = 0; k < 6; ++k) {
+    const double c = k * step;
+    double speed = rng.uniform(0.0, 0.12);
+    const double turn = rng.uniform(-0.15, 0.15);
+    RobotMotion trial = motion;
+    for (double t = c; t < c + step && speed > 0; t += 0.1) {
+      trial.advance(std::min(c + step, t + 0.1), speed, turn);
+      const RobotState& s = trial.state();
+      if (s.x < margin || s.y < margin || s.x > lx - margin || s.y > ly - margin) speed = 0;
+    }
+    motion.advance(c + step, speed, turn);
+    out += fmt::format("    - {{t: {}, speed: {}, turn_rate: {}}}\n", num(c), num(speed), num(turn));
   }
   return out;
 }
@@ -152,7 +199,7 @@ KseraDatasetSummary make_ksera_dataset(const KseraDatasetOptions& options) {
         if (scenario == "moving_and_sitting") {
           // Walk, reach the armchair at 30% of the recording, sit down, stand up at 70%, walk off.
           const double arrive = duration * 0.3, up = duration * 0.7, change = std::min(1.5, duration * 0.1);
-          t += walk(rng, lx, ly, 0, arrive - change, "      ");
+          walk(rng, lx, ly, 0, arrive, "      ", t, Spot{chair_x - 0.1, chair_y - 0.1});
           t += fmt::format("      - {{t: {}, position: [{}, {}], facing: 225}}\n", num(arrive), num(chair_x - 0.1), num(chair_y - 0.1));
           t += fmt::format("      - {{t: {}, position: [{}, {}], facing: 225, posture: sitting}}\n", num(arrive + change),
                            num(chair_x - 0.1), num(chair_y - 0.1));
@@ -160,21 +207,21 @@ KseraDatasetSummary make_ksera_dataset(const KseraDatasetOptions& options) {
                            num(chair_y - 0.1));
           t +=
               fmt::format("      - {{t: {}, position: [{}, {}], facing: 225}}\n", num(up + change), num(chair_x - 0.1), num(chair_y - 0.1));
-          t += fmt::format("      - {{t: {}, position: [{}, {}]}}\n", num(duration), num(lx / 2), num(ly / 2));
+          // Off toward the middle of the room at 0.55 m/s, as far as the recording lasts.
+          const double sx = chair_x - 0.1, sy = chair_y - 0.1, off = std::hypot(lx / 2 - sx, ly / 2 - sy);
+          const double f = std::min(1.0, 0.55 * (duration - up - change) / off);
+          t += fmt::format("      - {{t: {}, position: [{}, {}]}}\n", num(duration), num(sx + f * (lx / 2 - sx)), num(sy + f * (ly / 2 - sy)));
         } else {
-          t += walk(rng, lx, ly, 0, duration, "      ");
+          walk(rng, lx, ly, 0, duration, "      ", t);
         }
         if (scenario == "distracter") {
           const auto other = close_in_hue(clothing, rng);
           t += fmt::format("  - name: distracter\n    appearance: {{clothing: [{}, {}, {}], height: {}}}\n    trajectory:\n", other[0],
                            other[1], other[2], num(rng.uniform(1.55, 1.85)));
-          t += walk(rng, lx, ly, 0, duration, "      ");
+          walk(rng, lx, ly, 0, duration, "      ", t);
         }
-        // The robot: from a corner, a few random velocity commands (it stays inside the room for the first tens of seconds).
-        t += fmt::format("robot:\n  start: {{x: 0.7, y: 0.7, heading: {}}}\n  commands:\n", num(rng.uniform(20, 70)));
-        for (double c = 0; c < duration; c += duration / 6)
-          t += fmt::format("    - {{t: {}, speed: {}, turn_rate: {}}}\n", num(c), num(rng.uniform(0.0, 0.12)),
-                           num(rng.uniform(-0.15, 0.15)));
+        // The robot (radius 0.2 m) stays 0.4 m from the walls.
+        t += robot_schedule(rng, lx, ly, duration, 0.4);
         t += fmt::format("conditions: {{split: {}, scenario: {}, floor: {}, lighting: {}}}\n", sname, scenario, p.floor,
                          night ? "night" : "day");
         p.text = std::move(t);
