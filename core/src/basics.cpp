@@ -39,6 +39,14 @@ std::string Context::missing_input_message(std::string_view port) const {
       port, format_seconds(timestamp()));
 }
 
+std::string Context::wrong_type_message(std::string_view port, std::string_view got, std::string_view expected) const {
+  return fmt::format(
+      "input '{}' received a {} at t = {} s, but it takes {}: an untyped output (a player's out<N>) is connected to it; connect "
+      "the stream recorded as {} (`percept info RECORDING` lists each stream's type), or give the player's `types:` the type it "
+      "must hold",
+      port, got, format_seconds(timestamp()), expected, expected);
+}
+
 namespace {
 template <class Specs>
 auto find_named(const Specs& specs, std::string_view name) -> decltype(&specs.front()) {

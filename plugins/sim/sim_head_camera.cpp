@@ -8,6 +8,7 @@
 // the head reported before it. Left unconnected, the head stays at the scene's pan plus `pan`.
 #include <fmt/format.h>
 
+#include "head_pan.hpp"
 #include "percept/node.hpp"
 #include "percept/plugin.hpp"
 #include "scene/head_camera.hpp"
@@ -57,8 +58,7 @@ class SimHeadCamera final : public Node {
 
   void process(Context& ctx) override {
     if (next_ >= frames_) return ctx.stop();
-    // The head's pan as the rest of the graph knows it: sim_head reports the joint's absolute pan.
-    const double pan = ctx.connected(kPan.name) ? ctx.require(kPan).pan_deg : scene_pan_;
+    const double pan = reported_pan(ctx, kPan, scene_pan_, first_pan_seen_);
     scene::HeadFrame f = renderer_->render(next_, pan_offset_ + pan);
     Image image;
     image.capture_time = renderer_->frame_time(next_);
@@ -72,6 +72,7 @@ class SimHeadCamera final : public Node {
  private:
   std::optional<scene::HeadCameraRenderer> renderer_;
   double scene_pan_ = 0, pan_offset_ = 0;
+  bool first_pan_seen_ = false;
   std::int64_t next_ = 0, frames_ = 0;
 };
 

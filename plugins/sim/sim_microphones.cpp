@@ -20,6 +20,7 @@
 #include <numbers>
 
 #include "acoustics/renderer.hpp"
+#include "head_pan.hpp"
 #include "percept/node.hpp"
 #include "percept/plugin.hpp"
 #include "scene/audio_file.hpp"
@@ -101,8 +102,7 @@ class SimMicrophones final : public Node {
     f.first_sample = next_first_;
     f.channel_names = names_;
     f.samples.resize(window * sim_.audio.size());
-    // The head's pan as the rest of the graph knows it: sim_head reports the joint's absolute pan.
-    const double pan = ctx.connected(kPan.name) ? ctx.require(kPan).pan_deg : scene_.head.pan_deg;
+    const double pan = reported_pan(ctx, kPan, scene_.head.pan_deg, first_pan_seen_);
     if (!people_.empty()) render_following(first + window, pan_offset_ + pan);
     for (std::size_t c = 0; c < sim_.audio.size(); ++c)
       for (std::size_t i = 0; i < window; ++i) f.samples[c * window + i] = sample(c, first + i);
@@ -115,6 +115,7 @@ class SimMicrophones final : public Node {
   }
 
  private:
+  bool first_pan_seen_ = false;
   struct PersonStreams {
     acoustics::Trajectory path;
     acoustics::StreamingRender at_scene_pan, turning;

@@ -25,6 +25,7 @@
 #include "scene/ceiling_camera.hpp"
 #include "scene/image_library.hpp"
 #include "scene/recording.hpp"
+#include "scene/robot_motion.hpp"
 #include "scene/scene_parser.hpp"
 #include "scene_test_support.hpp"
 
@@ -484,6 +485,42 @@ TEST_F(CeilingCamera, KseraDatasetKeepsItsSplitsApart) {
       for (const auto& f : floors[a]) EXPECT_FALSE(floors[b].count(f)) << a << " and " << b << " share the floor " << f;
       for (const auto& c : clothing[a]) EXPECT_FALSE(clothing[b].count(c)) << a << " and " << b << " share a target's clothing";
     }
+}
+
+// The data set's people walk at 0.4-0.7 m/s and its robot keeps 0.4 m from the walls
+// (docs/scenes.md), as the simulator reads each scene file: never faster between two waypoints,
+// and the robot's arcs sampled every 10 ms. (Session 26's generator squeezed the last leg of a walk
+// into the time left, at up to 16 m/s, and let the robot drive through walls.)
+TEST_F(CeilingCamera, KseraDatasetWalkersAndRobotMoveAsARoomAllows) {
+  REQUIRE_PHOTOS();
+  const auto r = percept(fmt::format("simulate --dataset ksera --quick --jobs 2 --out '{}'", (dir_ / "ds").string()));
+  ASSERT_EQ(r.code, 0) << show(r);
+  int recordings = 0;
+  for (const auto& split : fs::directory_iterator(dir_ / "ds")) {
+    if (!split.is_directory()) continue;
+    for (const auto& rec : fs::directory_iterator(split.path())) {
+      const Scene s = read_scene(rec.path() / "scene.yaml");
+      ++recordings;
+      for (const auto& person : s.people)
+        for (std::size_t i = 1; i < person.trajectory.size(); ++i) {
+          const auto &a = person.trajectory[i - 1], &b = person.trajectory[i];
+          ASSERT_GT(b.t, a.t) << rec.path() << " " << person.name;
+          const double speed = std::hypot(b.position.x - a.position.x, b.position.y - a.position.y) / (b.t - a.t);
+          EXPECT_LE(speed, 0.7 + 1e-9) << rec.path() << " " << person.name << " at " << a.t << " s";
+        }
+      ASSERT_TRUE(s.ceiling && s.ceiling->robot && s.ceiling->robot->start_floor);
+      const RobotSpec& robot = *s.ceiling->robot;
+      RobotMotion motion({0.0, (*robot.start_floor)[0], (*robot.start_floor)[1], robot.heading_deg * kPi / 180.0});
+      double closest = 1e9;
+      for (double t = 0.01; t <= *s.duration + 1e-9; t += 0.01) {
+        motion.advance(t, robot.commands);
+        const RobotState& at = motion.state();
+        closest = std::min({closest, at.x, at.y, s.room.size.x - at.x, s.room.size.y - at.y});
+      }
+      EXPECT_GE(closest, 0.4 - 1e-6) << rec.path() << ": the robot's centre came that close to a wall";
+    }
+  }
+  EXPECT_EQ(recordings, 18);
 }
 
 TEST_F(CeilingCamera, ShippedKseraPresetsParse) {

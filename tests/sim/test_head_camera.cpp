@@ -160,28 +160,31 @@ TEST_F(HeadCamera, ViewFollowsTheHeadPan) {
   EXPECT_NEAR(best, expected, 3.0) << "the background moved " << best << " px";
 }
 
-// The node on simulated time: its frames are the renderer's for the scene's seed, at the absolute
-// pan it is sent through the `head_pan` back-edge (0 until something is sent).
+// The node on simulated time: its frames are the renderer's for the scene's seed, at the scene's
+// pan until a pan is reported through the `head_pan` back-edge, then at that absolute pan (not the
+// scene's plus it).
 TEST_F(HeadCamera, SimHeadCameraNodeRendersTheSceneAtThePanItIsSent) {
   REQUIRE_PHOTOS();
   setenv("PERCEPT_PLUGIN_PATH", PERCEPT_PLUGIN_DIR, 1);
-  const fs::path file = write("scene.yaml", scene_text(person("alice", 90, 2.0)));
+  std::string text = scene_text(person("alice", 90, 2.0));
+  text.replace(text.find("head: {position: [4, 1, 1.2]}"), 29, "head: {position: [4, 1, 1.2], pan: 30}");
+  const fs::path file = write("scene.yaml", text);
   const Scene s = read_scene(file);
-  for (const double pan : {0.0, 12.0}) {
+  ASSERT_EQ(s.head.pan_deg, 30.0);
+  for (const double sent : {30.0, 18.0}) {
     NodeHarness h("sim_head_camera", {{"scene", file.string()}, {"duration", "0.2"}});
-    h.back_edge("head_pan");  // nothing sent: the port's initial value, pan 0
-    if (pan != 0.0) h.feed("head_pan", -1, HeadCommand{pan, 0.0, 90.0});
+    h.back_edge("head_pan");
+    h.feed("head_pan", 0, HeadCommand{sent, 0.0, 90.0});
     h.run();
     const auto& frames = h.outputs("image");
     ASSERT_EQ(frames.size(), 6u) << "0.2 s at 30 fps";
     HeadCameraRenderer renderer(s, 5);
     for (std::size_t k = 0; k < frames.size(); ++k) {
       EXPECT_EQ(frames[k].timestamp(), renderer.frame_time(static_cast<std::int64_t>(k)));
-      // A back-edge delivers what was sent before the frame's time; the first frame, at t = 0, is
-      // rendered before anything can have been, at the initial pan (as sim_microphones: the
-      // SimMicrophonesFollow tests).
-      const cv::Mat expected = renderer.render(static_cast<std::int64_t>(k), k == 0 ? 0.0 : pan).bgr;
-      EXPECT_EQ(cv::norm(frames[k].get<Image>().pixels.clone(), expected, cv::NORM_INF), 0.0) << "pan " << pan << ", frame " << k;
+      // Frame 0, at t = 0, comes before the report stamped 0 (a back-edge delivers what came
+      // strictly before): the scene's pan.
+      const cv::Mat expected = renderer.render(static_cast<std::int64_t>(k), k == 0 ? 30.0 : sent).bgr;
+      EXPECT_EQ(cv::norm(frames[k].get<Image>().pixels.clone(), expected, cv::NORM_INF), 0.0) << "pan " << sent << ", frame " << k;
     }
   }
 }

@@ -192,7 +192,10 @@ class Context {
   template <class T>
   const T* get(const Input<T>& port) const {
     const Packet& p = input(port.name);
-    return p.empty() ? nullptr : &p.get<T>();
+    if (p.empty()) return nullptr;
+    // Only an untyped producer (a player's `Any` output) can deliver another type than the port's.
+    if (!p.holds<T>()) fail(wrong_type_message(port.name, p.type().name, message_type<T>().name));
+    return &p.get<T>();
   }
   // The payload on `port` when the node cannot go on without it: a failure naming the port and the
   // time when the set has none (streams stamped differently under the default `exact` sync).
@@ -234,6 +237,7 @@ class Context {
 
  private:
   std::string missing_input_message(std::string_view port) const;
+  std::string wrong_type_message(std::string_view port, std::string_view got, std::string_view expected) const;
 };
 
 class Node {

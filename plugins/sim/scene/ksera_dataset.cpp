@@ -44,67 +44,80 @@ std::array<int, 3> close_in_hue(const std::array<int, 3>& c, Rng& rng) {
   return out;
 }
 
+// What num() writes: every number of a generated scene has 1 ms or 1 mm resolution, so the plans
+// below are made with rounded numbers, and the scene file says exactly what was planned.
+double milli(double v) { return std::round(v * 1000) / 1000; }
+double milli_up(double v) { return std::ceil(v * 1000 - 1e-6) / 1000; }
+double milli_down(double v) { return std::floor(v * 1000 + 1e-6) / 1000; }
+
 struct Spot {
   double x = 0, y = 0;
 };
 
 // A walk between random points at least 0.8 m from the walls, at 0.4-0.7 m/s, with pauses, over
-// [t0, t1]; its waypoints go to `out`. Without `to`, the leg under way at t1 stops where the walker
-// has got to then. With `to`, the walk heads there to arrive at t1 (the caller writes that
-// waypoint): a leg or a pause is taken only if the walker can still get there in time at 0.55 m/s,
-// and then it waits and walks over. A walker is never faster than 0.7 m/s.
+// [t0, t1]; its waypoints go to `out`, their times strictly increasing. Without `to`, the leg under
+// way at t1 stops where the walker has got to then. With `to`, the walk heads there to arrive at t1
+// (the caller writes that waypoint): a leg or a pause is taken only if the walker can still get
+// there in time at 0.55 m/s, and then it waits and walks over. Between two waypoints a walker is
+// never faster than 0.7 m/s, rounding included: a leg's time is rounded up, a cut leg's way short.
 void walk(Rng& rng, double lx, double ly, double t0, double t1, const std::string& indent, std::string& out,
           std::optional<Spot> to = std::nullopt) {
-  double x = rng.uniform(0.8, lx - 0.8), y = rng.uniform(0.8, ly - 0.8), t = t0;
-  if (to && std::hypot(to->x - x, to->y - y) > 0.7 * (t1 - t0)) {  // too far to start from: start nearer
-    const double f = 0.7 * (t1 - t0) / std::hypot(to->x - x, to->y - y);
-    x = to->x + f * (x - to->x), y = to->y + f * (y - to->y);
+  t0 = milli(t0), t1 = milli(t1);
+  if (to) to = Spot{milli(to->x), milli(to->y)};
+  double x = milli(rng.uniform(0.8, lx - 0.8)), y = milli(rng.uniform(0.8, ly - 0.8)), t = t0;
+  const auto distance_to = [](const Spot& s, double px, double py) { return std::hypot(s.x - px, s.y - py); };
+  if (to && distance_to(*to, x, y) > 0.69 * (t1 - t0)) {  // too far to start from: start nearer
+    const double f = std::max(0.0, 0.69 * (t1 - t0) - 0.002) / distance_to(*to, x, y);
+    x = milli(to->x + f * (x - to->x)), y = milli(to->y + f * (y - to->y));
   }
   const auto waypoint = [&] { out += fmt::format("{}- {{t: {}, position: [{}, {}]}}\n", indent, num(t), num(x), num(y)); };
   waypoint();
   while (t < t1) {
-    const double nx = rng.uniform(0.8, lx - 0.8), ny = rng.uniform(0.8, ly - 0.8);
-    const double d = std::hypot(nx - x, ny - y);
-    const double leg = std::max(0.5, d / rng.uniform(0.4, 0.7));
-    if (to && t + leg + std::hypot(to->x - nx, to->y - ny) / 0.55 > t1) break;
-    const double reached = std::min(1.0, (t1 - t) / leg);
-    x += reached * (nx - x);
-    y += reached * (ny - y);
-    t = reached < 1.0 ? t1 : t + leg;
+    const double nx = milli(rng.uniform(0.8, lx - 0.8)), ny = milli(rng.uniform(0.8, ly - 0.8));
+    const double d = std::hypot(nx - x, ny - y), speed = rng.uniform(0.4, 0.7);
+    const double leg = std::max(0.5, d / speed);
+    if (to && t + leg + distance_to(*to, nx, ny) / 0.55 > t1) break;
+    if (t + leg <= t1) {
+      x = nx, y = ny, t = milli_up(t + leg);
+    } else {  // cut at t1, 2 mm short so that rounding the position cannot make it faster
+      const double way = std::max(0.0, std::min(d, speed * (t1 - t)) - 0.002);
+      if (way > 0 && d > 0) x = milli(x + way / d * (nx - x)), y = milli(y + way / d * (ny - y));
+      t = t1;
+    }
     waypoint();
     if (t < t1 && rng.uniform() < 0.3) {
       const double pause = rng.uniform(1.0, 3.0);
-      if (to && t + pause + std::hypot(to->x - x, to->y - y) / 0.55 > t1) continue;
-      t = std::min(t1, t + pause);
+      if (to && t + pause + distance_to(*to, x, y) / 0.55 > t1) continue;
+      t = std::min(t1, milli(t + pause));
       waypoint();
     }
   }
   if (!to) return;
-  const double go = std::hypot(to->x - x, to->y - y) / 0.55;
-  if (t < t1 - go) {  // wait, then walk over at 0.55 m/s (faster, never beyond 0.7, only from the start)
-    t = t1 - go;
+  const double leave = milli_down(t1 - distance_to(*to, x, y) / 0.55);
+  if (leave > t) {  // wait, then walk over at 0.55 m/s (faster, never beyond 0.69, only from the start)
+    t = leave;
     waypoint();
   }
 }
 
 // The robot's velocity schedule: from a corner, six random commands; one that would take it within
 // `margin` of a wall is a turn on the spot instead (speed 0), as a robot stops before an obstacle.
+// The trial drives the commands as the scene file rounds them, switched at the times it writes.
 std::string robot_schedule(Rng& rng, double lx, double ly, double duration, double margin) {
-  const double heading_deg = rng.uniform(20, 70);
+  const double heading_deg = milli(rng.uniform(20, 70));
   std::string out = fmt::format("robot:\n  start: {{x: 0.7, y: 0.7, heading: {}}}\n  commands:\n", num(heading_deg));
   RobotMotion motion({0.0, 0.7, 0.7, heading_deg * std::numbers::pi / 180.0});
-  const double step = duration / 6;
   for (int k = 0; k < 6; ++k) {
-    const double c = k * step;
-    double speed = rng.uniform(0.0, 0.12);
-    const double turn = rng.uniform(-0.15, 0.15);
+    const double c = milli(k * duration / 6), next = k == 5 ? duration : milli((k + 1) * duration / 6);
+    double speed = milli(rng.uniform(0.0, 0.12));
+    const double turn = milli(rng.uniform(-0.15, 0.15));
     RobotMotion trial = motion;
-    for (double t = c; t < c + step && speed > 0; t += 0.1) {
-      trial.advance(std::min(c + step, t + 0.1), speed, turn);
+    for (double t = c; t < next && speed > 0; t += 0.05) {
+      trial.advance(std::min(next, t + 0.05), speed, turn);
       const RobotState& s = trial.state();
       if (s.x < margin || s.y < margin || s.x > lx - margin || s.y > ly - margin) speed = 0;
     }
-    motion.advance(c + step, speed, turn);
+    motion.advance(next, speed, turn);
     out += fmt::format("    - {{t: {}, speed: {}, turn_rate: {}}}\n", num(c), num(speed), num(turn));
   }
   return out;
@@ -210,7 +223,8 @@ KseraDatasetSummary make_ksera_dataset(const KseraDatasetOptions& options) {
           // Off toward the middle of the room at 0.55 m/s, as far as the recording lasts.
           const double sx = chair_x - 0.1, sy = chair_y - 0.1, off = std::hypot(lx / 2 - sx, ly / 2 - sy);
           const double f = std::min(1.0, 0.55 * (duration - up - change) / off);
-          t += fmt::format("      - {{t: {}, position: [{}, {}]}}\n", num(duration), num(sx + f * (lx / 2 - sx)), num(sy + f * (ly / 2 - sy)));
+          t += fmt::format("      - {{t: {}, position: [{}, {}]}}\n", num(duration), num(sx + f * (lx / 2 - sx)),
+                           num(sy + f * (ly / 2 - sy)));
         } else {
           walk(rng, lx, ly, 0, duration, "      ", t);
         }

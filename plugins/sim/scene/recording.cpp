@@ -311,7 +311,9 @@ namespace {
 // simulation that is interrupted or fails leaves no folder that looks like a recording (truth.csv
 // comes long before video.avi is complete), and `scripts/demo.sh` would reuse it.
 fs::path staging_folder_of(const fs::path& dir) {
-  fs::path d = dir.lexically_normal();
+  // Beside where the folder really is (a symbolic link to another disk included), so that the files
+  // are renamed in, never copied.
+  fs::path d = fs::weakly_canonical(fs::absolute(dir)).lexically_normal();
   if (!d.has_filename()) d = d.parent_path();
   return d.parent_path() / ("." + d.filename().string() + ".part");
 }
@@ -327,11 +329,15 @@ void move_files_into(const fs::path& from, const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(fmt::format("cannot create the output folder '{}': {}", dir.string(), ec.message()));
-  for (const char* name : kRecordingFiles)
-    if (!fs::exists(from / name)) {
-      fs::remove(dir / name, ec);
-      if (ec) throw std::runtime_error(fmt::format("cannot remove '{}' of the earlier recording: {}", (dir / name).string(), ec.message()));
-    }
+  // Only over an earlier recording (the simulator's: it has conditions.json); a folder of the user's
+  // own keeps every file the new scene does not write.
+  if (fs::exists(dir / "conditions.json"))
+    for (const char* name : kRecordingFiles)
+      if (!fs::exists(from / name)) {
+        fs::remove(dir / name, ec);
+        if (ec)
+          throw std::runtime_error(fmt::format("cannot remove '{}' of the earlier recording: {}", (dir / name).string(), ec.message()));
+      }
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(from)) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
@@ -360,6 +366,14 @@ class StagingFolder {
 };
 
 }  // namespace
+
+void remove_recording_files(const fs::path& dir) {
+  for (const char* name : kRecordingFiles) {
+    std::error_code ec;
+    fs::remove(dir / name, ec);
+    if (ec) throw std::runtime_error(fmt::format("cannot remove '{}' of the earlier recording: {}", (dir / name).string(), ec.message()));
+  }
+}
 
 void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t seed, const fs::path& out) {
   const StagingFolder staging(staging_folder_of(out));

@@ -21,6 +21,9 @@ namespace percept::scene {
 
 // Writes every file into `dir` (created). Throws std::runtime_error naming a file it cannot write.
 void write_recording(const Scene& scene, const Simulation& sim, std::uint64_t seed, const std::filesystem::path& dir);
+// Removes the files a recording may hold (conventions.md, "Recording folders") from `dir`, and
+// nothing else.
+void remove_recording_files(const std::filesystem::path& dir);
 
 // Reads, simulates and writes in one go (the `percept simulate SCENE` command); `seed` overrides the
 // scene's. Throws InvalidScene for a scene with problems, std::runtime_error otherwise.
