@@ -23,7 +23,7 @@ core=$(ldd "$percept" | awk '/libpercept_core/ {print $3}')
 [ -n "$core" ] && [ "$(realpath "$core")" = "$(realpath "$prefix/lib")/$(basename "$core")" ] \
   || { echo "check_install: $percept links '$core', not the core installed in $prefix/lib" >&2; exit 1; }
 
-cmake -S examples/out_of_tree -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_PREFIX_PATH="$prefix" \
+cmake -S examples/out_of_tree -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_PREFIX_PATH="$prefix" -DLOUDNESS_BUILD_TESTS=ON \
   -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" > /dev/null
 cmake --build "$work/build" > /dev/null
 ctest --test-dir "$work/build" --output-on-failure > "$work/ctest.txt" || { cat "$work/ctest.txt" >&2; exit 1; }

@@ -259,7 +259,7 @@ int run_pipeline(const RunArgs& args) {
     write_failure_summary(out_dir / "summary.json", p, args.pipeline, e.what());
     if (e.in_open()) {
       // A configuration only the node itself could check: invalid input, as for the checks before.
-      fmt::print(stderr, "error: {}\nNothing was run.\n", e.what());
+      fmt::print(stderr, "error: {}\nNothing was run (sinks opened before the node may have emptied their files).\n", e.what());
       return kExitInvalid;
     }
     fmt::print(stderr, "error: {}\nThe run stopped; every node was closed, so outputs written so far in {} are complete.\n", e.what(),

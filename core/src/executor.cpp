@@ -777,9 +777,12 @@ RunSummary Executor::run() {
       TaskContext ctx(n, 0, {}, true);
       n.node->open(ctx);
       n.phase = Phase::kOpen;
-    } catch (const std::exception& e) {
+    } catch (const NodeError& e) {  // the node refused its parameters, file or device (ctx.fail)
       error = failed(n, "open()", e.what());
       in_open = true;
+      break;
+    } catch (const std::exception& e) {  // anything else (memory, a bug) is a failure like any other
+      error = failed(n, "open()", e.what());
       break;
     }
   }

@@ -4,6 +4,7 @@
 // visual histograms of one second carry the same stamp. A period in which no window passed the gate
 // gives an explicit "no evidence" histogram.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 
@@ -67,13 +68,17 @@ class DoaHistogram final : public Node {
     if (by_confidence_ && !(d->confidence >= 0 && std::isfinite(d->confidence)))
       ctx.fail(fmt::format("the direction estimate at t = {} s has confidence {}; `weighting: confidence` needs a finite value ≥ 0",
                            format_seconds(t), d->confidence));
-    const int bin = current_.bin_of(d->azimuth_head_deg);
-    if (bin < 0) return;
-    if (!current_.observed[static_cast<std::size_t>(bin)])
+    const bool ranged = observed_high_ > observed_low_;
+    if (ranged && (d->azimuth_head_deg < observed_low_ || d->azimuth_head_deg > observed_high_))
       ctx.fail(
           fmt::format("the direction estimate at t = {} s points to {}°, outside `observed_deg` [{}, {}]: widen `observed_deg` to "
                       "the estimator's range",
                       format_seconds(t), d->azimuth_head_deg, observed_low_, observed_high_));
+    // The range is closed: an estimate at its upper end (a pair's 180°) counts in the last bin the
+    // range covers, not in the unobserved one that starts there.
+    const double at = ranged && d->azimuth_head_deg >= observed_high_ ? std::nextafter(observed_high_, observed_low_) : d->azimuth_head_deg;
+    const int bin = current_.bin_of(at);
+    if (bin < 0) return;
     current_.probability[static_cast<std::size_t>(bin)] += by_confidence_ ? d->confidence : 1.0;
     seen_any_ = true;
   }
@@ -87,7 +92,7 @@ class DoaHistogram final : public Node {
     const auto range = ctx.param<std::vector<double>>("observed_deg");
     if (range.empty()) return;
     if (range.size() != 2 || !(range[0] < range[1]))
-      ctx.fail(fmt::format("`observed_deg` expects [low, high] with low < high, got {} value(s)", range.size()));
+      ctx.fail(fmt::format("`observed_deg` expects [low, high] with low < high, got [{}]", fmt::join(range, ", ")));
     observed_low_ = range[0];
     observed_high_ = range[1];
     bool any = false;

@@ -154,7 +154,8 @@ TEST(AudioDoaPipeline, EveryVariantFindsTheSourceOnARecordingTheTestWrites) {
                                           {"block+interpolation_1", false}};
   for (const auto& c : cases) {
     SCOPED_TRACE("variant '" + c.variant + "'");
-    const auto out = run_pipeline(c.variant, {{"input", dir.string()}, {"geometry", (kSource / "config/arrays/robot_head.yaml").string()}});
+    // No `geometry`: the srp variant reads the recording's own microphones.yaml, as the pipeline says.
+    const auto out = run_pipeline(c.variant, {{"input", dir.string()}});
     const auto seconds = histogram_seconds(out);
     ASSERT_EQ(seconds.size(), 4u);
     EXPECT_FALSE(seconds[0].evidence);

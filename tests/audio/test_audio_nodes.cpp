@@ -280,10 +280,12 @@ TEST_F(AudioNodes, DoaHistogramMarksOnlyTheEstimatorsRangeObserved) {
       {"bins", "36"}, {"min_deg", "-180"}, {"max_deg", "180"}, {"observed_deg", "[0, 180]"}};
   NodeHarness h("doa_histogram", full_circle);
   h.feed("direction", seconds_to_ns(0.1), at_deg(95));
+  h.feed("direction", seconds_to_ns(0.2), at_deg(180));  // the range is closed: bin 35, [170°, 180°)
   h.run();
   const AngleHistogram first = h.values<AngleHistogram>("histogram").at(0);
   for (std::size_t b = 0; b < 36; ++b) EXPECT_EQ(first.observed[b] != 0, b >= 18) << "bin " << b;
-  EXPECT_DOUBLE_EQ(first.probability[27], 1.0);
+  EXPECT_DOUBLE_EQ(first.probability[27], 0.5);
+  EXPECT_DOUBLE_EQ(first.probability[35], 0.5);
 
   NodeHarness behind("doa_histogram", full_circle);
   behind.feed("direction", seconds_to_ns(0.1), at_deg(-30));

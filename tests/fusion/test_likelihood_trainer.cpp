@@ -5,6 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <ctime>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -79,6 +82,7 @@ TEST_F(LikelihoodTrainer, RowsAreTheMeanHistogramsOfEachTrueBin) {
   EXPECT_EQ(t.provenance.at("dataset"), "synthetic");
   EXPECT_EQ(t.provenance.at("revision"), "r1");
   EXPECT_EQ(t.provenance.at("recordings"), "a");
+  for (const auto& [key, value] : t.provenance) EXPECT_EQ(key.find("date"), std::string::npos) << key;
   EXPECT_TRUE(std::filesystem::exists(dir_ / "tables_audio.png"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "tables_vision.png"));
 }
@@ -105,6 +109,14 @@ TEST_F(LikelihoodTrainer, TrainingTheSameSessionAgainWritesTheSameBytes) {
     EXPECT_FALSE(texts[0][i].empty()) << i;
     EXPECT_EQ(texts[0][i], texts[1][i]) << "file " << i << " differs between two trainings of the same session";
   }
+  // Nor anything that would differ on another day or machine, which two runs here cannot show.
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  const std::time_t now = std::time(nullptr);
+  char year[8] = {};
+  std::strftime(year, sizeof year, "%Y", std::gmtime(&now));
+  EXPECT_EQ(texts[0][0].find(host), std::string::npos) << "the host name is in tables.yaml";
+  EXPECT_EQ(texts[0][0].find(std::string(year) + "-"), std::string::npos) << "a date is in tables.yaml";
 }
 
 TEST_F(LikelihoodTrainer, TwoAccumulatedRunsGiveTheTablesOfOne) {

@@ -443,7 +443,7 @@ nodes:
                            std::string("PERCEPT_PLUGIN_PATH='") + PERCEPT_TEST_PLUGIN_DIR + "'");
   EXPECT_EQ(r.code, 2) << "a configuration the node refuses is invalid input\n" << Show(r);
   EXPECT_THAT(r.err, HasSubstr("broken_device.yaml:10:3: node 'device' (fail_at) failed in open(): the device is not there")) << Show(r);
-  EXPECT_THAT(r.err, HasSubstr("Nothing was run.")) << Show(r);
+  EXPECT_THAT(r.err, HasSubstr("Nothing was run")) << Show(r);
   // No packet ran, so no sink holds a row (csv_sink writes its header with its first row).
   for (const char* name : {"numbers.csv", "device.csv"}) {
     if (fs::exists(dir_ / "out" / name)) {
@@ -521,7 +521,7 @@ TEST_F(CliSignals, ASecondSignalMoreThanASecondLaterAbortsAtOnce) {
   // `last` takes a minute to close, so the first signal's orderly stop would take that long.
   const pid_t child = Start("  last:\n    type: slow_close\n    inputs: {in: src.out}\n    params: {close_seconds: 60}\n");
   ::kill(child, SIGINT);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // well past the second that a repeat is ignored for
   ::kill(child, SIGINT);
   EXPECT_EQ(Wait(child, 20), 130) << "the second signal did not end the run\n" << Slurp(dir_ / "run.log");
   EXPECT_THAT(Slurp(dir_ / "run.log"), HasSubstr("a second Ctrl-C aborts at once"));

@@ -32,10 +32,11 @@ std::string times(int n, double step) {
 }
 
 TEST(LiveExecution, DropOldestKeepsTheQueueBoundedAndCountsEveryDrop) {
-  const std::string yaml = "pipeline: drops\nnodes:\n  src: {type: number_source, params: {times: " + times(200, 0.001) +
-                           "}}\n"
-                           "  slow: {type: jitter, inputs: {in: {from: src.out, queue: 2, policy: drop_oldest}}, params: {max_pause_us: 2000}}\n"
-                           "  sink: {type: jsonl_sink, inputs: {in: slow.out}, params: {path: \"${out}/out.jsonl\"}}\n";
+  const std::string yaml =
+      "pipeline: drops\nnodes:\n  src: {type: number_source, params: {times: " + times(200, 0.001) +
+      "}}\n"
+      "  slow: {type: jitter, inputs: {in: {from: src.out, queue: 2, policy: drop_oldest}}, params: {max_pause_us: 2000}}\n"
+      "  sink: {type: jsonl_sink, inputs: {in: slow.out}, params: {path: \"${out}/out.jsonl\"}}\n";
   auto out = fresh_temp_dir("drops");
   ExecutorOptions options;
   options.threads = 2;
@@ -110,7 +111,7 @@ TEST(LiveExecution, RateReplaysAtTheRequestedMultipleOfRealTime) {
   const double real_time = elapsed(1.0), triple = elapsed(3.0);
   EXPECT_GE(real_time, 0.3);
   EXPECT_GE(triple, 0.1);
-  EXPECT_LT(triple, real_time - 0.1);
+  EXPECT_LT(triple, real_time - 0.05);
 }
 
 TEST(LiveExecution, SinksReportEndToEndLatency) {

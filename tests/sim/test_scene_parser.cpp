@@ -321,7 +321,7 @@ room: {size: [6, 5, 3], t60: 0.4}
 head: {position: [3, 2, 1.2]}
 speed_of_sound: 0.01
 )yaml"),
-              4, 17, {"the speed of sound must be within 290-390 m/s"});
+              4, 17, {"the speed of sound must be within 300-400 m/s"});
 }
 
 TEST_F(SceneParser, AnUtteranceBeyondTheLongestSceneOrShorterThanAFrameIsRefused) {

@@ -332,15 +332,17 @@ TEST_F(Simulate, MicrophoneNamesThatAreNoPlainYamlAreQuotedInMicrophonesYaml) {
   const fs::path scene = write("names.yaml", R"yaml(scene: names
 room: {size: [5, 4, 3], t60: 0}
 head: {position: [2.5, 2, 1.2]}
-microphones: {positions: [[-0.07, 0, 0], [0.07, 0, 0]], names: ["left, front}", "right: x"]}
+microphones: {positions: [[-0.07, 0, 0], [0.07, 0, 0], [0, 0.07, 0]], names: ["left, front}", "right: x", "null"]}
 people:
   - {name: s, position: {azimuth: 30, distance: 1.2}, utterances: [{start: 1.1, file: voice.wav}]}
 )yaml");
   ASSERT_EQ(simulate(scene, dir_ / "out").code, 0);
   const YAML::Node mics = YAML::LoadFile((dir_ / "out" / "microphones.yaml").string())["microphones"];
-  ASSERT_EQ(mics.size(), 2u);
+  ASSERT_EQ(mics.size(), 3u);
   EXPECT_EQ(mics[0]["name"].as<std::string>(), "left, front}");
   EXPECT_EQ(mics[1]["name"].as<std::string>(), "right: x");
+  ASSERT_FALSE(mics[2]["name"].IsNull()) << "a microphone named null read back as no name";
+  EXPECT_EQ(mics[2]["name"].as<std::string>(), "null");
 }
 
 TEST_F(Simulate, ASceneSimulatedOverAnEarlierRecordingReplacesItAndAFailureLeavesNothing) {

@@ -44,9 +44,15 @@ std::string yaml_number(double v) {
 // A name as a YAML scalar: plain when that reads back as the same text, else double-quoted (a JSON
 // string is a valid YAML one), so that "left, front}" or "right: x" cannot break the file.
 std::string yaml_text(const std::string& name) {
-  const bool plain = !name.empty() && name.front() != '-' && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.';
-  });
+  std::string lower;
+  for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  // Words a YAML reader takes for a null or a boolean.
+  const bool reserved = lower == "null" || lower == "true" || lower == "false" || lower == "yes" || lower == "no" || lower == "on" ||
+                        lower == "off" || lower == "y" || lower == "n";
+  const bool plain = !name.empty() && !reserved && std::isalpha(static_cast<unsigned char>(name.front())) != 0 &&
+                     std::all_of(name.begin(), name.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.';
+                     });
   return plain ? name : json_quote(name);
 }
 

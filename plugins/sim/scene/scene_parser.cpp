@@ -64,10 +64,11 @@ class SceneParser {
       }
     }
     if (Yaml c = top["speed_of_sound"]) {
-      // Air from −50 °C to +100 °C; far outside it the RIRs grow without bound (or to nothing).
+      // Air from −50 °C to +125 °C, the range gcc_phat and srp_phat accept; far outside it the RIRs
+      // grow without bound (or to nothing).
       const auto v = r_.real(c, "speed_of_sound", "the speed of sound (m/s)");
-      if (v && !(*v >= 290 && *v <= 390))
-        r_.error(c, "speed_of_sound", fmt::format("the speed of sound must be within 290-390 m/s (air), got {}", *v),
+      if (v && !(*v >= 300 && *v <= 400))
+        r_.error(c, "speed_of_sound", fmt::format("the speed of sound must be within 300-400 m/s (air), got {}", *v),
                  "343 is air at 20 °C");
       else if (v)
         scene.speed_of_sound = *v;

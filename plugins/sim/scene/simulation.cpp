@@ -163,6 +163,7 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
   // Every voice and recording first, so that all such problems are reported together.
   std::vector<PersonSound> people;
   double last_end = 0;
+  SourceLocation last_words;  // the utterance that ends last
   for (const auto& p : scene.people) {
     PersonSound ps{&p, {}};
     for (std::size_t i = 0; i < p.utterances.size(); ++i) {
@@ -171,7 +172,7 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
       ps.utterances.push_back(x);
       if (x == nullptr) continue;
       const double end = u.start + static_cast<double>(x->size()) / rate;
-      last_end = std::max(last_end, end);
+      if (end > last_end) last_end = end, last_words = u.where;
       if (i + 1 < p.utterances.size() && end > p.utterances[i + 1].start)
         diag.error(p.utterances[i + 1].where,
                    fmt::format("'{}' starts an utterance at {} s while the previous one ({:.3f} s long after trimming its silence) lasts "
@@ -200,14 +201,13 @@ Simulation simulate(const Scene& scene, std::uint64_t seed) {
     if (last_end <= 0 && diag.empty())  // (a voice that failed to load has been reported already)
       diag.error(SourceLocation{file, 0, 0, "duration"}, "the scene has no `duration` and no utterance to take it from",
                  "add `duration: <seconds>`");
-    duration = std::ceil((last_end + 1.0) * 10.0) / 10.0;  // a second after the last word, in tenths
-    if (duration > kMaxSceneSeconds) {
-      diag.error(SourceLocation{file, 0, 0, "duration"},
-                 fmt::format("the scene has no `duration`, and its last words end at {:.1f} s; a scene lasts at most {} s", last_end,
+    // A second after the last word, in tenths, and never beyond the longest scene.
+    duration = std::min(kMaxSceneSeconds, std::ceil((last_end + 1.0) * 10.0) / 10.0);
+    if (last_end > kMaxSceneSeconds)
+      diag.error(last_words,
+                 fmt::format("these words end at {:.1f} s, and the scene has no `duration`; a scene lasts at most {} s", last_end,
                              kMaxSceneSeconds),
                  "split it into several scenes");
-      duration = kMaxSceneSeconds;
-    }
   }
   const Person* target = scene.target();
   if (target != nullptr && diag.empty())  // (with a voice missing, the duration is a guess)
