@@ -293,8 +293,13 @@ void apply_variant(const ParsedVariant& v, std::vector<NodeSpec>& nodes, Diagnos
     }
     if (it == nodes.end()) {
       if (!patch.has_type) {
-        diag.error(patch.spec.where, fmt::format("variant '{}' adds node '{}' without a `type`", v.info.name, patch.spec.name),
-                   "give the new node a type, or fix the name of the node to patch");
+        std::vector<std::string> names;
+        for (const auto& n : nodes) names.push_back(n.name);
+        const std::string hint = did_you_mean(patch.spec.name, names);
+        diag.error(
+            patch.spec.where,
+            fmt::format("variant '{}' adds node '{}' without a `type`{}", v.info.name, patch.spec.name, hint.empty() ? "" : "; " + hint),
+            "give the new node a type, or fix the name of the node to patch");
         continue;
       }
       nodes.push_back(patch.spec);

@@ -684,6 +684,27 @@ variants:
   ExpectOnly(diag, 9, 1, {"unknown variant 'fsat'", "did you mean 'fast'?"}, {"variants of this pipeline: base, slow, fast"});
 }
 
+TEST_F(Validation, AVariantPatchingAMisspelledNodeSuggestsTheNearestOne) {
+  // The patch of `thn` is read as a new node without a type, at its key: line 12, column 7.
+  PipelineRequest request;
+  request.variant = "slow";
+  ExpectOnly(Check(R"yaml(pipeline: p
+nodes:
+  src:
+    type: number_source
+    params: {times: [0.1]}
+  thin:
+    type: throttle
+    inputs: {in: src.out}
+variants:
+  slow:
+    nodes:
+      thn: {params: {period: 2}}
+)yaml",
+                   request),
+             12, 7, {"variant 'slow' adds node 'thn' without a `type`", "did you mean 'thin'?"});
+}
+
 TEST_F(Validation, SeveralProblemsAreReportedTogetherInFileOrder) {
   // Found in the order 17:5 (unknown key, parser), 12:22 (undefined variable, substitution), then
   // 5:22 (bad choice) and 8:17 (type mismatch) by the graph builder; reported sorted by position.
