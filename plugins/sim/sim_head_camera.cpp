@@ -60,11 +60,12 @@ class SimHeadCamera final : public Node {
     if (next_ >= frames_) return ctx.stop();
     const double pan = reported_pan(ctx, kPan, scene_pan_, first_pan_seen_);
     scene::HeadFrame f = renderer_->render(next_, pan_offset_ + pan);
+    const Timestamp t = renderer_->frame_time(next_);
     Image image;
-    image.capture_time = renderer_->frame_time(next_);
+    image.capture_time = t;
     image.camera_id = "head";
     image.pixels = ReadOnlyMat(std::move(f.bgr));
-    ctx.emit(kImage, image.capture_time, std::move(image));
+    ctx.emit(kImage, t, std::move(image));
     ++next_;
     ctx.set_progress(static_cast<double>(next_) / static_cast<double>(frames_));
   }

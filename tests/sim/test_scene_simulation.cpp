@@ -346,6 +346,10 @@ people:
 }
 
 TEST_F(Simulate, ASceneSimulatedOverAnEarlierRecordingReplacesItAndAFailureLeavesNothing) {
+  // The first recording has a camera, whose people wear the shared data set's face photos.
+  if (!fs::exists(test_support::kData / "faces" / "images" / "2008_001009.jpg") ||
+      !fs::exists("/usr/share/doc/opencv-doc/examples/data/home.jpg"))
+    GTEST_SKIP() << "the face photos (../shared/data/faces) or opencv-doc's samples are absent";
   write_noise_voice(dir_ / "voice.wav", 1.0, 6);
   const fs::path out = dir_ / "rec";
   const fs::path with_camera = write("camera.yaml", R"yaml(scene: camera

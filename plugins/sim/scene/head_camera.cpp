@@ -133,8 +133,8 @@ HeadCameraRenderer::HeadCameraRenderer(const Scene& scene, std::uint64_t seed)
       Rng pick(derive_seed(seed, fmt::format("camera/clutter/texture/{}", i)));
       const int w = std::max(8, static_cast<int>(tex.cols * pick.uniform(0.33, 0.5)));
       const int h = std::max(8, static_cast<int>(tex.rows * pick.uniform(0.33, 0.5)));
-      const int x = static_cast<int>(pick.below(static_cast<std::uint64_t>(tex.cols - w + 1)));
-      const int y = static_cast<int>(pick.below(static_cast<std::uint64_t>(tex.rows - h + 1)));
+      const int x = static_cast<int>(pick.below(static_cast<std::uint64_t>(tex.cols) - static_cast<std::uint64_t>(w) + 1));
+      const int y = static_cast<int>(pick.below(static_cast<std::uint64_t>(tex.rows) - static_cast<std::uint64_t>(h) + 1));
       clutter_textures_.push_back(tex(cv::Rect(x, y, w, h)).clone());
     }
   }
